@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+
+# deal.II must be found before project(): it sets the compiler and the
+# cached build type (Debug unless CMAKE_BUILD_TYPE=Release is given).
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(swellcheck VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Git QUIET)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SwellcheckTargets)
+
+enable_testing()
+
+add_subdirectory(dem)
+add_subdirectory(continuum)
+add_subdirectory(compare)
+add_subdirectory(reports)
+add_subdirectory(tests)
+
+# DESIGN.md section 2: dem/ and compare/ stay free of deal.II.
+swellcheck_forbid_dependency(swellcheck_dem deal.II)
+swellcheck_forbid_dependency(swellcheck_compare deal.II)

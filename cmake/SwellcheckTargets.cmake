@@ -1,0 +1,95 @@
+# Helpers shared by the folders' CMakeLists.txt.
+include(GoogleTest)
+
+# Warnings and optimisation for the project's own targets.
+# deal_ii_initialize_cached_variables() empties CMAKE_CXX_FLAGS_RELEASE, so
+# targets that do not link deal.II (dem/, compare/) get their Release
+# optimisation here.
+function(swellcheck_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+    $<$<CONFIG:Release>:-O3 -DNDEBUG>)
+endfunction()
+
+# swellcheck_add_gtest(NAME n LABELS l... SOURCES s... LIBRARIES lib...)
+# One GoogleTest executable; every test case in it is a ctest test carrying
+# the given labels (unit, property, convergence, regression).
+function(swellcheck_add_gtest)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    SWELLCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SWELLCHECK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  swellcheck_target_defaults(${ARG_NAME})
+  gtest_discover_tests(${ARG_NAME}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+# Collects every library a target links, transitively, into OUT.
+function(_swellcheck_collect_links target out)
+  set(seen ${${out}})
+  get_target_property(direct ${target} LINK_LIBRARIES)
+  get_target_property(iface ${target} INTERFACE_LINK_LIBRARIES)
+  foreach(lib IN LISTS direct iface)
+    if(lib AND NOT lib IN_LIST seen AND NOT lib MATCHES "-NOTFOUND$")
+      list(APPEND seen ${lib})
+      if(TARGET ${lib})
+        _swellcheck_collect_links(${lib} seen)
+      endif()
+    endif()
+  endforeach()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+
+# Fails the configuration if TARGET links (directly or not) anything whose
+# name mentions PACKAGE, or was set up with its include directories.
+function(swellcheck_forbid_dependency target package)
+  set(links "")
+  _swellcheck_collect_links(${target} links)
+  get_target_property(includes ${target} INCLUDE_DIRECTORIES)
+  string(TOLOWER "${package}" needle)
+  string(REPLACE "." "\\." needle "${needle}")
+  foreach(item IN LISTS links includes)
+    string(TOLOWER "${item}" lower)
+    if(lower MATCHES "${needle}|dealii")
+      message(FATAL_ERROR
+        "${target} must not depend on ${package} (DESIGN.md section 2), "
+        "but it links or includes '${item}'.")
+    endif()
+  endforeach()
+endfunction()
+
+# Links deal.II to TARGET with PUBLIC usage requirements, so that whatever
+# links TARGET compiles and links against the same deal.II flavour.
+# (deal_ii_setup_target() does the same, but with the plain signature of
+# target_link_libraries(), which CMake refuses to mix with the keyword
+# signature used everywhere else here.)
+function(swellcheck_link_dealii target)
+  if(NOT DEAL_II_TARGET_CONFIG_INCLUDED)
+    include(${DEAL_II_TARGET_CONFIG})
+    set(DEAL_II_TARGET_CONFIG_INCLUDED TRUE PARENT_SCOPE)
+  endif()
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug" AND DEAL_II_BUILD_TYPE MATCHES "Debug")
+    set(flavour DEBUG)
+  elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
+    set(flavour RELEASE)
+  else()
+    message(FATAL_ERROR "CMAKE_BUILD_TYPE must be Release or Debug for deal.II, "
+      "not '${CMAKE_BUILD_TYPE}'.")
+  endif()
+  target_include_directories(${target} SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
+  set(flags "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_${flavour}}")
+  separate_arguments(flags)
+  target_compile_options(${target} PUBLIC $<$<COMPILE_LANGUAGE:CXX>:${flags}>)
+  target_compile_definitions(${target} PUBLIC
+    ${DEAL_II_USER_DEFINITIONS} ${DEAL_II_USER_DEFINITIONS_${flavour}})
+  set(link_flags "${DEAL_II_LINKER_FLAGS} ${DEAL_II_LINKER_FLAGS_${flavour}}")
+  separate_arguments(link_flags)
+  target_link_options(${target} PUBLIC ${link_flags})
+  target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_${flavour}})
+endfunction()

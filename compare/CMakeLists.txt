@@ -1,0 +1,8 @@
+# The comparison layer: reads DEM and continuum results as plain data, never
+# runs them. No deal.II here (DESIGN.md section 2).
+add_library(swellcheck_compare STATIC
+  check.cc
+)
+target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swellcheck_compare PUBLIC swellcheck_dem Eigen3::Eigen GSL::gsl)
+swellcheck_target_defaults(swellcheck_compare)

@@ -1,0 +1,18 @@
+// Plain parameter struct of the comparison layer. Filled from a scene by
+// reports/scene.cc.
+#pragma once
+
+#include <cstdint>
+
+namespace swellcheck::compare
+{
+  struct Parameters
+  {
+    double        annulus_width          = 2.0;  ///< in D_min
+    double        inner_radius           = 3.0;  ///< innermost region: a disk of this radius
+    unsigned int  fit_times              = 4;    ///< snapshots before failure used by the fits
+    unsigned int  bootstrap_samples      = 1000;
+    std::uint64_t bootstrap_seed         = 7;
+    double        independent_test_strain = 1e-4; ///< imposed strain of the elastic test
+  };
+} // namespace swellcheck::compare

@@ -1,0 +1,44 @@
+// Plain parameter struct of the continuum model. Filled from a scene by
+// reports/scene.cc.
+#pragma once
+
+#include <string>
+
+namespace swellcheck::continuum
+{
+  /// Which two-dimensional idealisation of the disk.
+  enum class PlaneModel
+  {
+    plane_stress,
+    plane_strain
+  };
+
+  /// SUNDIALS time integrator of the finite-element solve.
+  enum class TimeIntegrator
+  {
+    arkode_explicit,
+    arkode_implicit,
+    ida
+  };
+
+  std::string    to_string(PlaneModel model);
+  PlaneModel     plane_model_from_string(const std::string &name);
+  std::string    to_string(TimeIntegrator integrator);
+  TimeIntegrator time_integrator_from_string(const std::string &name);
+
+  struct Parameters
+  {
+    double         youngs_modulus     = 1.0;  ///< E (effective, 2D)
+    double         poisson_ratio      = 0.3;  ///< nu
+    double         swelling_rate      = 1e-5; ///< alpha (Loading/swelling rate)
+    double         initial_radius     = 19.6; ///< R0
+    double         end_time           = 200.0;
+    unsigned int   output_times       = 5;    ///< profile times in (0, end time]
+    PlaneModel     plane              = PlaneModel::plane_stress;
+    unsigned int   element_degree     = 2;
+    unsigned int   refinements        = 4;    ///< global refinements of the radial mesh
+    TimeIntegrator integrator         = TimeIntegrator::arkode_implicit;
+    double         relative_tolerance = 1e-10;
+    double         absolute_tolerance = 1e-14;
+  };
+} // namespace swellcheck::continuum

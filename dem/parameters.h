@@ -1,0 +1,81 @@
+// Plain parameter structs of the discrete-element model. Filled from a scene
+// by reports/scene.cc; dem/ itself reads no files.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace swellcheck::dem
+{
+  /// How particle diameters change (DESIGN.md section 1).
+  enum class SwellingField
+  {
+    gradient,        ///< s_i = alpha r_i / R0
+    uniform,         ///< s_i = alpha for every particle: a homothety
+    single_particle  ///< one particle swells (alpha > 0) or shrinks
+  };
+
+  /// When a DEM run stops.
+  enum class EndCondition
+  {
+    end_time,      ///< at Integration/end time
+    first_break,   ///< at the first broken bond (or the end time)
+    crack_through  ///< when the crack has run through the sample (or the end time)
+  };
+
+  std::string   to_string(SwellingField field);
+  SwellingField swelling_field_from_string(const std::string &name);
+  std::string   to_string(EndCondition condition);
+  EndCondition  end_condition_from_string(const std::string &name);
+
+  struct SampleParameters
+  {
+    unsigned int  particles            = 1133;
+    double        minimum_diameter     = 1.0;
+    double        diameter_ratio       = 1.2; ///< D_max / D_min
+    double        compaction_friction  = 0.1; ///< friction while compacting
+    double        density              = 1.0;
+    std::uint64_t seed                 = 1;
+    double        equilibrium_tolerance = 1e-4; ///< max unbalanced / mean contact force
+  };
+
+  struct ContactParameters
+  {
+    double normal_stiffness       = 1.0;  ///< E_n
+    double tangential_stiffness   = 0.5;  ///< E_t
+    double rotational_stiffness   = 0.1;  ///< E_gamma
+    double normal_yield_force     = 1e-3; ///< f_n^y (tensile strength of a bond)
+    double tangential_yield_force = 1e-3; ///< f_t^y
+    double yield_moment           = 1e-4; ///< M^y
+    double damping_ratio          = 0.1;  ///< viscous damping, fraction of critical
+    double friction               = 0.1;  ///< mu of frictional contacts
+  };
+
+  struct LoadingParameters
+  {
+    double        swelling_rate = 1e-5; ///< alpha; > 0 swelling, < 0 shrinkage
+    SwellingField field         = SwellingField::gradient;
+    int           particle      = -1;   ///< single-particle: id, -1 = nearest the centre
+    bool          mass_follows_diameter = true;
+  };
+
+  struct IntegrationParameters
+  {
+    double       time_step_fraction       = 0.1; ///< of the critical time step
+    bool         allow_unstable_time_step = false;
+    double       end_time                 = 1000.0;
+    EndCondition end_condition            = EndCondition::first_break;
+    double       neighbour_skin           = 0.1; ///< Verlet skin, in D_min
+    unsigned int series_interval          = 100; ///< steps between series rows
+    std::vector<double> snapshot_times;
+  };
+
+  struct Parameters
+  {
+    SampleParameters      sample;
+    ContactParameters     contact;
+    LoadingParameters     loading;
+    IntegrationParameters integration;
+  };
+} // namespace swellcheck::dem

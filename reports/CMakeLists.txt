@@ -1,0 +1,1 @@
+# (the swellcheck command line: being written)
