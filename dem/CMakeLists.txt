@@ -1,6 +1,20 @@
 # The discrete-element model: no deal.II here (DESIGN.md section 2).
 add_library(swellcheck_dem STATIC
+  bonds.cc
+  contact_forces.cc
+  crack_tracker.cc
+  energy.cc
+  frictional_contacts.cc
+  lattice_sample.cc
+  neighbour_grid.cc
   parameters.cc
+  particles.cc
+  simulation.cc
+  swelling.cc
+  system.cc
+  time_step.cc
+  velocity_verlet.cc
+  yield_surface.cc
 )
 target_include_directories(swellcheck_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_dem PUBLIC Eigen3::Eigen GSL::gsl)

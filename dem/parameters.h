@@ -69,6 +69,9 @@ namespace swellcheck::dem
     double       neighbour_skin           = 0.1; ///< Verlet skin, in D_min
     unsigned int series_interval          = 100; ///< steps between series rows
     std::vector<double> snapshot_times;
+    /// crack_through: a crack joins r/R <= inner to r/R >= outer (crack_tracker.h).
+    double       crack_through_inner      = 0.1;
+    double       crack_through_outer      = 0.9;
   };
 
   struct Parameters

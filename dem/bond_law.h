@@ -1,0 +1,108 @@
+// Elastic law of a cohesive bond (paper: f_n = E_n d_n, f_t = E_t d_t,
+// M = E_gamma gamma), on the relative displacement of the two body-fixed edge
+// points that coincided with the contact point when the bond formed.
+//
+// The law derives from the potential
+//   U = E_n d_n^2 / 2 + E_t d_t^2 / 2 + E_gamma gamma^2 / 2,
+//   Delta = p_j - p_i,  d_n = -Delta.n,  d_t = -Delta.t,
+//   gamma = theta_j - theta_i - (theta_j - theta_i)_bonding,
+// with n the unit vector from the centre of i to the centre of j and
+// t = z x n. Forces and torques are minus its exact gradient, so the bond
+// conserves energy and angular momentum under Verlet, and its normal
+// component is exactly f_n = E_n d_n. Because n turns with the centres, the
+// gradient adds a tangential "geometric" force (1 - E_t/E_n) f_n d_t / L,
+// applied at the centres; it is second order in the displacements (below
+// 1e-3 of f_t in any intact bond of the paper's parameters) and vanishes in
+// pure shear, pure tension and pure bending. f_t reported and used in the
+// yield function is the spring's E_t d_t.
+//
+// Swapping i and j flips n, t, Delta and gamma: d_n, d_t, U and the force on
+// each particle are unchanged (cf. LAMMPS issue 4945).
+#pragma once
+
+#include "dem/yield_surface.h"
+
+#include <cmath>
+
+namespace swellcheck::dem
+{
+  struct BondStiffness
+  {
+    double normal;     ///< E_n
+    double tangential; ///< E_t
+    double rotational; ///< E_gamma
+  };
+
+  /// Current state of one end of a bond.
+  struct BondEnd
+  {
+    double x, y;                 ///< centre
+    double cos_rotation, sin_rotation;
+    double rotation;             ///< theta (unwrapped)
+    double radius;               ///< current D/2
+    double arm_x, arm_y;         ///< body-frame edge point, per radius (Bonds)
+  };
+
+  struct BondAction
+  {
+    double d_n, d_t, gamma;      ///< relative displacements (compression: d_n > 0)
+    double f_n, f_t, moment;     ///< E_n d_n, E_t d_t, E_gamma gamma
+    double nx, ny;               ///< unit normal, i towards j
+    double force_x, force_y;     ///< total elastic force exerted on j (minus on i)
+    double torque_i, torque_j;   ///< elastic torques on i and j
+    double edge_i_x, edge_i_y;   ///< lab-frame offset of i's edge point from its centre
+    double edge_j_x, edge_j_y;   ///< same for j
+    double contact_x, contact_y; ///< midpoint of the two edge points
+    double energy;               ///< U
+    double energy_per_diameter_i, energy_per_diameter_j; ///< dU/dD at fixed positions
+  };
+
+  inline BondAction evaluate_bond(const BondEnd &i, const BondEnd &j,
+                                  const double rotation_reference,
+                                  const BondStiffness &stiffness)
+  {
+    BondAction a;
+    a.edge_i_x = i.radius * (i.cos_rotation * i.arm_x - i.sin_rotation * i.arm_y);
+    a.edge_i_y = i.radius * (i.sin_rotation * i.arm_x + i.cos_rotation * i.arm_y);
+    a.edge_j_x = j.radius * (j.cos_rotation * j.arm_x - j.sin_rotation * j.arm_y);
+    a.edge_j_y = j.radius * (j.sin_rotation * j.arm_x + j.cos_rotation * j.arm_y);
+    const double lx = j.x - i.x, ly = j.y - i.y;
+    const double inverse_length = 1.0 / std::sqrt(lx * lx + ly * ly);
+    a.nx = lx * inverse_length;
+    a.ny = ly * inverse_length;
+    const double tx = -a.ny, ty = a.nx;
+    // Delta = p_j - p_i, written so that it is exactly zero when the edge
+    // points coincide (no cancellation of the large centre coordinates).
+    const double delta_x = lx + a.edge_j_x - a.edge_i_x;
+    const double delta_y = ly + a.edge_j_y - a.edge_i_y;
+    a.d_n   = -(delta_x * a.nx + delta_y * a.ny);
+    a.d_t   = -(delta_x * tx + delta_y * ty);
+    a.gamma = j.rotation - i.rotation - rotation_reference;
+    a.f_n    = stiffness.normal * a.d_n;
+    a.f_t    = stiffness.tangential * a.d_t;
+    a.moment = stiffness.rotational * a.gamma;
+
+    // -dU/dDelta, applied at the edge point of j (and its opposite at i's).
+    const double spring_x = a.f_n * a.nx + a.f_t * tx;
+    const double spring_y = a.f_n * a.ny + a.f_t * ty;
+    // Turning of n with the centres: applied at the centres.
+    const double geometric = (stiffness.normal - stiffness.tangential) * a.d_n * a.d_t * inverse_length;
+    a.force_x = spring_x - geometric * tx;
+    a.force_y = spring_y - geometric * ty;
+    a.torque_j = a.edge_j_x * spring_y - a.edge_j_y * spring_x - a.moment;
+    a.torque_i = -(a.edge_i_x * spring_y - a.edge_i_y * spring_x) + a.moment;
+    a.contact_x = i.x + 0.5 * (lx + a.edge_i_x + a.edge_j_x);
+    a.contact_y = i.y + 0.5 * (ly + a.edge_i_y + a.edge_j_y);
+    a.energy = 0.5 * (a.f_n * a.d_n + a.f_t * a.d_t + a.moment * a.gamma);
+    // p_i moves with D_i as edge_i / D_i; dU/dp_j = -spring.
+    a.energy_per_diameter_i = (spring_x * a.edge_i_x + spring_y * a.edge_i_y) / (2.0 * i.radius);
+    a.energy_per_diameter_j = -(spring_x * a.edge_j_x + spring_y * a.edge_j_y) / (2.0 * j.radius);
+    return a;
+  }
+
+  /// zeta of a bond's action (yield_surface.h).
+  inline double bond_yield_function(const BondAction &action, const YieldStrength &strength)
+  {
+    return yield_function(action.f_n, action.f_t, action.moment, strength);
+  }
+} // namespace swellcheck::dem

@@ -1,0 +1,36 @@
+// Cohesive bonds, structure of arrays. Each bond stores, for both of its
+// particles, the body-fixed edge point that coincided with the contact point
+// when the bond formed (paper Fig. 1b), in the particle's own frame and in
+// units of the particle's CURRENT radius: the edge point of particle i is
+//   p_i = x_i + (D_i / 2) R(theta_i) (arm_x_i, arm_y_i).
+// Scaling every position and diameter by one factor therefore maps both edge
+// points of every bond onto each other exactly (a homothety acts on no bond).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace swellcheck::dem
+{
+  struct Particles;
+
+  struct Bonds
+  {
+    std::vector<std::uint32_t> i, j;     ///< local particle indices
+    std::vector<double> arm_i_x, arm_i_y; ///< edge point of i, body frame, / radius
+    std::vector<double> arm_j_x, arm_j_y; ///< edge point of j, body frame, / radius
+    std::vector<double> rotation_reference; ///< theta_j - theta_i at bonding
+
+    std::size_t size() const { return i.size(); }
+
+    /// Bonds particles a and b in their current configuration: the contact
+    /// point is on the line of centres in the middle of the overlap (or gap),
+    /// so both edge points start on it and every action starts at zero
+    /// (to round-off), whatever the overlap.
+    void add(const Particles &particles, std::uint32_t a, std::uint32_t b);
+
+    /// Removes bond k by moving the last bond into its place.
+    void remove(std::size_t k);
+  };
+} // namespace swellcheck::dem

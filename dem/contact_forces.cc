@@ -1,0 +1,213 @@
+#include "dem/contact_forces.h"
+
+#include "dem/contact_damping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swellcheck::dem
+{
+  ContactLaw make_contact_law(const ContactParameters &p)
+  {
+    ContactLaw law;
+    law.stiffness     = {p.normal_stiffness, p.tangential_stiffness, p.rotational_stiffness};
+    law.strength      = {p.normal_yield_force, p.tangential_yield_force, p.yield_moment};
+    law.friction      = {p.normal_stiffness, p.tangential_stiffness, p.friction};
+    law.damping_ratio = p.damping_ratio;
+    return law;
+  }
+
+  namespace
+  {
+    void evaluate_frictional(System &s, const std::size_t k, const ContactLaw &law,
+                             const double time_step, ContactEvaluation &e,
+                             std::vector<ContactRecord> *records)
+    {
+      const Particles &p = s.particles;
+      const std::uint32_t i = s.contacts.i[k], j = s.contacts.j[k];
+      const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i];
+      const double radius_i = 0.5 * p.diameter[i], radius_j = 0.5 * p.diameter[j];
+      const double reach = radius_i + radius_j;
+      double &history = s.contacts.tangential_displacement[k];
+      const double length_squared = lx * lx + ly * ly;
+      if (length_squared >= reach * reach && history == 0.0)
+        return; // the common case: a candidate that does not touch
+      const double length = std::sqrt(length_squared);
+      const double nx = lx / length, ny = ly / length, tx = -ny, ty = nx;
+      const double overlap = reach - length;
+      const double arm_i = radius_i - 0.5 * overlap, arm_j = radius_j - 0.5 * overlap;
+
+      // xi's increment: drift velocities of the material points at the
+      // contact point, over the step that moved the positions.
+      const double sliding_rate = (p.vx[j] - p.vx[i]) * tx + (p.vy[j] - p.vy[i]) * ty -
+                                  p.omega[j] * arm_j - p.omega[i] * arm_i;
+      const double overlap_rate =
+        0.5 * (s.swelling_rate[i] * p.diameter[i] + s.swelling_rate[j] * p.diameter[j]) -
+        ((s.vx_predicted[j] - s.vx_predicted[i]) * nx + (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
+      const double damping =
+        law.damping_ratio > 0.0 ?
+          viscous_coefficient(law.damping_ratio, law.friction.normal_stiffness,
+                              normal_mode_mass(p.mass[i], p.mass[j])) :
+          0.0;
+      const FrictionalAction a = evaluate_frictional_contact(
+        overlap, overlap_rate, sliding_rate * time_step, history, damping, law.friction);
+      history = a.tangential_displacement;
+      e.friction_dissipation += a.dissipated;
+      if (!a.touching)
+        return;
+      ++e.touching_contacts;
+      e.elastic_frictional_energy += a.energy;
+
+      const double fx = a.normal_force * nx + a.tangential_force * tx;
+      const double fy = a.normal_force * ny + a.tangential_force * ty;
+      ParticleLoads &loads = s.loads;
+      loads.fx[j] += fx;
+      loads.fy[j] += fy;
+      loads.fx[i] -= fx;
+      loads.fy[i] -= fy;
+      // Arms along n: only f_t has a moment, about both centres.
+      loads.torque[j] -= arm_j * a.tangential_force;
+      loads.torque[i] -= arm_i * a.tangential_force;
+      // U_n = E_n overlap^2 / 2 and d(overlap)/dD = 1/2 for both particles.
+      loads.energy_per_diameter[i] += 0.5 * a.elastic_normal_force;
+      loads.energy_per_diameter[j] += 0.5 * a.elastic_normal_force;
+      const double damping_force = a.normal_force - a.elastic_normal_force;
+      e.damping_power += damping_force * ((s.vx_predicted[j] - s.vx_predicted[i]) * nx +
+                                          (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
+      if (records)
+        records->push_back({p.id[i], p.id[j], false, a.elastic_normal_force, a.tangential_force, 0.0,
+                            std::numeric_limits<double>::quiet_NaN(), fx, fy,
+                            p.x[i] + arm_i * nx, p.y[i] + arm_i * ny, lx, ly});
+    }
+  } // namespace
+
+  ContactEvaluation evaluate_contacts(System &s,
+                                      const ContactLaw &law,
+                                      const double time_step,
+                                      const double time,
+                                      const std::uint64_t step,
+                                      std::vector<BreakRecord> &breaks,
+                                      std::vector<ContactRecord> *records)
+  {
+    ContactEvaluation e;
+    Particles &p = s.particles;
+    ParticleLoads &loads = s.loads;
+    const std::size_t n = p.size();
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        s.cos_rotation[k] = std::cos(p.rotation[k]);
+        s.sin_rotation[k] = std::sin(p.rotation[k]);
+      }
+    loads.set_zero();
+
+    std::vector<ContactRecord> frictional_records;
+    std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
+    const std::size_t existing_contacts = s.contacts.size();
+    for (std::size_t k = 0; k < existing_contacts; ++k)
+      evaluate_frictional(s, k, law, time_step, e, friction_out);
+
+    const bool damped = law.damping_ratio > 0.0;
+    std::vector<std::size_t> broken;
+    Bonds &b = s.bonds;
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const std::uint32_t i = b.i[k], j = b.j[k];
+        const BondEnd end_i{p.x[i], p.y[i], s.cos_rotation[i], s.sin_rotation[i], p.rotation[i],
+                            0.5 * p.diameter[i], b.arm_i_x[k], b.arm_i_y[k]};
+        const BondEnd end_j{p.x[j], p.y[j], s.cos_rotation[j], s.sin_rotation[j], p.rotation[j],
+                            0.5 * p.diameter[j], b.arm_j_x[k], b.arm_j_y[k]};
+        const BondAction a = evaluate_bond(end_i, end_j, b.rotation_reference[k], law.stiffness);
+        const double zeta = bond_yield_function(a, law.strength);
+        if (zeta >= 0.0)
+          {
+            // Irreversible rupture: recorded here, the only place bonds break.
+            breaks.push_back({time, step, p.id[i], p.id[j], a.contact_x, a.contact_y, 0.0,
+                              a.f_n, a.f_t, a.moment, zeta,
+                              dominant_yield_term(a.f_n, a.f_t, a.moment, law.strength)});
+            e.breaking_release += a.energy;
+            broken.push_back(k);
+            continue;
+          }
+        e.max_zeta = std::max(e.max_zeta, zeta);
+        if (a.f_n < 0.0)
+          {
+            ++e.tensile_bonds;
+            e.max_tensile_force = std::max(e.max_tensile_force, -a.f_n);
+            e.sum_tensile_force -= a.f_n;
+          }
+        e.elastic_bond_energy += a.energy;
+
+        double fx = a.force_x, fy = a.force_y;
+        double torque_i = a.torque_i, torque_j = a.torque_j;
+        if (damped)
+          {
+            // Rate of the edge points' relative displacement, with the
+            // velocities at the evaluation time and the swelling of the radii.
+            const double vpi_x = s.vx_predicted[i] - s.omega_predicted[i] * a.edge_i_y + s.swelling_rate[i] * a.edge_i_x;
+            const double vpi_y = s.vy_predicted[i] + s.omega_predicted[i] * a.edge_i_x + s.swelling_rate[i] * a.edge_i_y;
+            const double vpj_x = s.vx_predicted[j] - s.omega_predicted[j] * a.edge_j_y + s.swelling_rate[j] * a.edge_j_x;
+            const double vpj_y = s.vy_predicted[j] + s.omega_predicted[j] * a.edge_j_x + s.swelling_rate[j] * a.edge_j_y;
+            const double rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
+            const double tx = -a.ny, ty = a.nx;
+            const double rate_n = rel_x * a.nx + rel_y * a.ny;
+            const double rate_t = rel_x * tx + rel_y * ty;
+            const double rate_rotation = s.omega_predicted[j] - s.omega_predicted[i];
+            const double arm_i = std::sqrt(a.edge_i_x * a.edge_i_x + a.edge_i_y * a.edge_i_y);
+            const double arm_j = std::sqrt(a.edge_j_x * a.edge_j_x + a.edge_j_y * a.edge_j_y);
+            const double c_n = viscous_coefficient(law.damping_ratio, law.stiffness.normal,
+                                                   normal_mode_mass(p.mass[i], p.mass[j]));
+            const double c_t = viscous_coefficient(law.damping_ratio, law.stiffness.tangential,
+                                                   tangential_mode_mass(p.mass[i], p.mass[j], p.inertia[i],
+                                                                        p.inertia[j], arm_i, arm_j));
+            const double c_r = viscous_coefficient(law.damping_ratio, law.stiffness.rotational,
+                                                   normal_mode_mass(p.inertia[i], p.inertia[j]));
+            const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
+            const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
+            const double damping_moment = c_r * rate_rotation; // on i; minus on j
+            // Damping forces act at the contact point.
+            const double cj_x = a.contact_x - p.x[j], cj_y = a.contact_y - p.y[j];
+            const double ci_x = a.contact_x - p.x[i], ci_y = a.contact_y - p.y[i];
+            const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
+            const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
+            e.damping_power += dfx * (s.vx_predicted[j] - s.vx_predicted[i]) +
+                               dfy * (s.vy_predicted[j] - s.vy_predicted[i]) +
+                               dtorque_j * s.omega_predicted[j] + dtorque_i * s.omega_predicted[i];
+            fx += dfx;
+            fy += dfy;
+            torque_i += dtorque_i;
+            torque_j += dtorque_j;
+          }
+        loads.fx[j] += fx;
+        loads.fy[j] += fy;
+        loads.fx[i] -= fx;
+        loads.fy[i] -= fy;
+        loads.torque[i] += torque_i;
+        loads.torque[j] += torque_j;
+        loads.energy_per_diameter[i] += a.energy_per_diameter_i;
+        loads.energy_per_diameter[j] += a.energy_per_diameter_j;
+        if (records)
+          records->push_back({p.id[i], p.id[j], true, a.f_n, a.f_t, a.moment, zeta, fx, fy,
+                              a.contact_x, a.contact_y, p.x[j] - p.x[i], p.y[j] - p.y[i]});
+      }
+
+    // Broken bonds become frictional contacts, evaluated in this same pass
+    // with a fresh tangential history.
+    e.new_breaks = broken.size();
+    const std::size_t first_new_contact = s.contacts.size();
+    for (auto k = broken.rbegin(); k != broken.rend(); ++k)
+      {
+        s.contacts.add(b.i[*k], b.j[*k]);
+        b.remove(*k);
+      }
+    for (std::size_t k = first_new_contact; k < s.contacts.size(); ++k)
+      {
+        const double before = e.elastic_frictional_energy;
+        evaluate_frictional(s, k, law, 0.0, e, friction_out);
+        e.breaking_release -= e.elastic_frictional_energy - before;
+      }
+    if (records)
+      records->insert(records->end(), frictional_records.begin(), frictional_records.end());
+    return e;
+  }
+} // namespace swellcheck::dem

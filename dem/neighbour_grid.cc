@@ -1,0 +1,99 @@
+#include "dem/neighbour_grid.h"
+
+#include "dem/frictional_contacts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace swellcheck::dem
+{
+  NeighbourGrid::NeighbourGrid(const double skin) : skin_(skin)
+  {
+    if (!(skin > 0.0))
+      throw std::invalid_argument("neighbour skin must be > 0");
+  }
+
+  const std::vector<std::uint64_t> &NeighbourGrid::build(const Particles &p)
+  {
+    ++builds_;
+    const std::size_t n = p.size();
+    x_at_build_ = p.x;
+    y_at_build_ = p.y;
+    radius_at_build_.resize(n);
+    pairs_.clear();
+    if (n == 0)
+      return pairs_;
+    double x_min = p.x[0], x_max = p.x[0], y_min = p.y[0], y_max = p.y[0], d_max = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        radius_at_build_[k] = 0.5 * p.diameter[k];
+        x_min = std::min(x_min, p.x[k]);
+        x_max = std::max(x_max, p.x[k]);
+        y_min = std::min(y_min, p.y[k]);
+        y_max = std::max(y_max, p.y[k]);
+        d_max = std::max(d_max, p.diameter[k]);
+      }
+    // A cell is at least the largest reach, so neighbours are in the 3x3 block.
+    const double cell = d_max + skin_;
+    const std::size_t nx = std::size_t((x_max - x_min) / cell) + 1;
+    const std::size_t ny = std::size_t((y_max - y_min) / cell) + 1;
+    const auto cell_of = [&](const std::size_t k, std::size_t &cx, std::size_t &cy) {
+      cx = std::min(nx - 1, std::size_t((p.x[k] - x_min) / cell));
+      cy = std::min(ny - 1, std::size_t((p.y[k] - y_min) / cell));
+    };
+    // Counting sort of the particles into cells.
+    cell_start_.assign(nx * ny + 1, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        std::size_t cx, cy;
+        cell_of(k, cx, cy);
+        ++cell_start_[cy * nx + cx + 1];
+      }
+    for (std::size_t c = 0; c < nx * ny; ++c)
+      cell_start_[c + 1] += cell_start_[c];
+    cell_particles_.resize(n);
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        std::size_t cx, cy;
+        cell_of(k, cx, cy);
+        cell_particles_[fill[cy * nx + cx]++] = std::uint32_t(k);
+      }
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        std::size_t cx, cy;
+        cell_of(k, cx, cy);
+        for (std::size_t gy = (cy == 0 ? 0 : cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy)
+          for (std::size_t gx = (cx == 0 ? 0 : cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx)
+            for (std::uint32_t q = cell_start_[gy * nx + gx]; q < cell_start_[gy * nx + gx + 1]; ++q)
+              {
+                const std::uint32_t other = cell_particles_[q];
+                if (other <= k)
+                  continue;
+                const double dx = p.x[other] - p.x[k], dy = p.y[other] - p.y[k];
+                const double reach = radius_at_build_[k] + radius_at_build_[other] + skin_;
+                if (dx * dx + dy * dy < reach * reach)
+                  pairs_.push_back(pair_key(std::uint32_t(k), other));
+              }
+      }
+    std::sort(pairs_.begin(), pairs_.end());
+    return pairs_;
+  }
+
+  bool NeighbourGrid::needs_rebuild(const Particles &p) const
+  {
+    if (x_at_build_.size() != p.size())
+      return true;
+    const double half_skin = 0.5 * skin_;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        const double growth = std::max(0.0, 0.5 * p.diameter[k] - radius_at_build_[k]);
+        const double dx = p.x[k] - x_at_build_[k], dy = p.y[k] - y_at_build_[k];
+        const double allowed = half_skin - growth;
+        if (allowed < 0.0 || dx * dx + dy * dy > allowed * allowed)
+          return true;
+      }
+    return false;
+  }
+} // namespace swellcheck::dem

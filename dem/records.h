@@ -1,0 +1,104 @@
+// Plain records a DEM run hands to the reports and compare layers. Nothing
+// here writes files: reports/ writes dem/series.csv, dem/breaks.csv and the
+// snapshots from these.
+#pragma once
+
+#include "dem/yield_surface.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace swellcheck::dem
+{
+  /// One row of dem/series.csv. Energies are cumulative from t = 0.
+  struct SeriesRow
+  {
+    double        time;
+    std::uint64_t step;
+    double        radius;            ///< R: mean edge distance of the outer ring, scaled to R0 at t = 0
+    double        radius_max;        ///< max over particles of r_i + D_i/2
+    double        kinetic_energy;    ///< translational + rotational
+    double        elastic_bond_energy;
+    double        elastic_frictional_energy; ///< overlap and tangential springs of frictional contacts
+    double        dissipated_by_damping;
+    double        dissipated_by_friction;
+    double        released_by_breaking;      ///< bond energy lost when bonds break
+    double        work_of_swelling;          ///< elastic work of the diameter change
+    double        kinetic_energy_of_mass_change; ///< only when mass follows the diameter
+    double        balance_residual;  ///< E_kin + E_el + dissipated - work - E(0)
+    std::uint64_t intact_bonds;
+    std::uint64_t broken_bonds;
+    std::uint64_t frictional_contacts; ///< touching, non-bonded
+    double        max_zeta;          ///< over intact bonds
+    double        max_tensile_force; ///< max of -f_n over intact bonds (0 if none tensile)
+    double        mean_tensile_force; ///< mean of -f_n over tensile intact bonds
+    double        net_force_x, net_force_y, net_torque; ///< sums over particles (free sample: 0)
+    double        sum_force_magnitude; ///< sum over particles of |force|, scale for the net force
+  };
+
+  /// One row of dem/breaks.csv.
+  struct BreakRecord
+  {
+    double        time;
+    std::uint64_t step;
+    std::uint64_t particle_i, particle_j; ///< global ids
+    double        x, y;                   ///< contact point
+    double        r_over_R;               ///< contact point's distance to the centre / current R
+    double        normal_force, tangential_force, moment; ///< actions at breaking
+    double        zeta;
+    YieldTerm     dominant;
+  };
+
+  /// One contact of a snapshot. Forces are those exerted BY i ON j; the
+  /// branch vector l = x_j - x_i, so sum over contacts of force (x) branch / V
+  /// is the Love-Weber stress with compression positive.
+  struct ContactRecord
+  {
+    std::uint64_t particle_i, particle_j; ///< global ids
+    bool          bonded;
+    double        normal_force;      ///< f_n (bond: E_n d_n; frictional: E_n overlap), compression > 0
+    double        tangential_force;  ///< f_t along t = z x n (bond: E_t d_t)
+    double        moment;            ///< bond: E_gamma gamma (0 for frictional)
+    double        zeta;              ///< bond: yield function; frictional: NaN
+    double        force_x, force_y;  ///< total force on j (springs, geometric term, damping)
+    double        contact_x, contact_y;
+    double        branch_x, branch_y;
+  };
+
+  struct ParticleSnapshot
+  {
+    std::vector<std::uint64_t> id;
+    std::vector<double> x, y, diameter, vx, vy, omega, rotation;
+  };
+
+  struct Snapshot
+  {
+    double        time;
+    std::uint64_t step;
+    double        radius; ///< R as in SeriesRow
+    ParticleSnapshot particles;
+    std::vector<ContactRecord> contacts; ///< intact bonds, then touching frictional contacts
+  };
+
+  enum class StopReason
+  {
+    end_time,
+    first_break,
+    crack_through
+  };
+
+  std::string to_string(StopReason reason);
+
+  struct RunResult
+  {
+    std::vector<SeriesRow>   series;
+    std::vector<BreakRecord> breaks;
+    std::vector<Snapshot>    snapshots;      ///< at the requested times
+    Snapshot                 final_state;    ///< at the stop
+    StopReason               stop_reason;
+    double                   time_step;
+    double                   critical_time_step;
+    std::uint64_t            steps;
+  };
+} // namespace swellcheck::dem

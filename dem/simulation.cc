@@ -1,0 +1,341 @@
+#include "dem/simulation.h"
+
+#include "dem/time_step.h"
+#include "dem/velocity_verlet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <sstream>
+#include <utility>
+
+namespace swellcheck::dem
+{
+  std::string to_string(const StopReason reason)
+  {
+    switch (reason)
+      {
+        case StopReason::end_time:
+          return "end time";
+        case StopReason::first_break:
+          return "first break";
+        case StopReason::crack_through:
+          return "crack through";
+      }
+    throw std::logic_error("unhandled StopReason");
+  }
+
+  Simulation::Simulation(Sample sample, Parameters parameters)
+    : parameters_(std::move(parameters))
+    , law_(make_contact_law(parameters_.contact))
+    , frame_{sample.centre_x, sample.centre_y, sample.initial_radius}
+    , grid_(parameters_.integration.neighbour_skin *
+            (sample.particles.size() ?
+               *std::min_element(sample.particles.diameter.begin(), sample.particles.diameter.end()) :
+               1.0))
+    , cracks_(sample.particles.size(), parameters_.integration.crack_through_inner,
+              parameters_.integration.crack_through_outer)
+  {
+    if (sample.particles.size() == 0)
+      throw std::invalid_argument("DEM sample has no particles");
+    if (!(sample.initial_radius > 0.0))
+      throw std::invalid_argument("DEM sample: R0 must be > 0");
+    system_.particles = std::move(sample.particles);
+    system_.bonds     = std::move(sample.bonds);
+    system_.resize_work_arrays();
+    const Particles &p = system_.particles;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      local_index_[p.id[k]] = std::uint32_t(k);
+
+    const LoadingParameters &loading = parameters_.loading;
+    if (loading.field == SwellingField::single_particle)
+      {
+        if (loading.particle < 0)
+          swelling_particle_ = nearest_particle(p, frame_.centre_x, frame_.centre_y);
+        else
+          {
+            const auto found = local_index_.find(std::uint64_t(loading.particle));
+            if (found == local_index_.end())
+              throw std::invalid_argument("Loading/particle: no particle with id " +
+                                          std::to_string(loading.particle));
+            swelling_particle_ = found->second;
+          }
+      }
+    // The outer ring measures R: disks whose edge is within D_max of R0.
+    const double d_max = *std::max_element(p.diameter.begin(), p.diameter.end());
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        const double edge = std::hypot(p.x[k] - frame_.centre_x, p.y[k] - frame_.centre_y) + 0.5 * p.diameter[k];
+        if (edge >= frame_.initial_radius - d_max)
+          {
+            outer_ring_.push_back(std::uint32_t(k));
+            outer_ring_initial_sum_ += edge;
+          }
+      }
+    snapshot_times_ = parameters_.integration.snapshot_times;
+    std::sort(snapshot_times_.begin(), snapshot_times_.end());
+
+    setup_contacts();
+    choose_time_step();
+  }
+
+  void Simulation::set_observer(RunObserver observer)
+  {
+    observer_ = std::move(observer);
+  }
+
+  RunResult Simulation::run()
+  {
+    record_series();
+    record_due_snapshots();
+    while (!end_condition_reached())
+      {
+        advance_one_step();
+        if (step_ % std::max(1u, parameters_.integration.series_interval) == 0)
+          record_series();
+        record_due_snapshots();
+      }
+    if (result_.series.empty() || result_.series.back().step != step_)
+      record_series();
+    result_.final_state        = make_snapshot();
+    result_.time_step          = time_step_;
+    result_.critical_time_step = critical_time_step_;
+    result_.steps              = step_;
+    const EndCondition end     = parameters_.integration.end_condition;
+    if (end == EndCondition::first_break && !result_.breaks.empty())
+      result_.stop_reason = StopReason::first_break;
+    else if (end == EndCondition::crack_through && cracks_.through())
+      result_.stop_reason = StopReason::crack_through;
+    else
+      result_.stop_reason = StopReason::end_time;
+    return std::move(result_);
+  }
+
+  void Simulation::setup_contacts()
+  {
+    update_neighbour_list();
+    std::vector<BreakRecord> breaks;
+    evaluation_ = evaluate_contacts(system_, law_, 0.0, 0.0, 0, breaks);
+    for (BreakRecord &b : breaks)
+      {
+        b.r_over_R = std::hypot(b.x - frame_.centre_x, b.y - frame_.centre_y) / current_radius();
+        result_.breaks.push_back(b);
+      }
+    ledger_.start(kinetic_energy(system_.particles), evaluation_);
+  }
+
+  void Simulation::choose_time_step()
+  {
+    const double fraction = parameters_.integration.time_step_fraction;
+    if (!(fraction > 0.0) || !std::isfinite(fraction))
+      throw std::invalid_argument("Integration/time step fraction must be a finite number > 0, not " +
+                                  std::to_string(fraction));
+    critical_time_step_ = dem::critical_time_step(system_, parameters_.contact);
+    if (fraction > 1.0 && !parameters_.integration.allow_unstable_time_step)
+      {
+        std::ostringstream message;
+        message << "Integration/time step fraction = " << fraction
+                << " exceeds 1: the time step would be above the critical time step "
+                << critical_time_step_
+                << " of velocity-Verlet for this contact network (dem/time_step.h). "
+                   "Use a fraction <= 1, or set allow unstable time step to force it.";
+        throw std::invalid_argument(message.str());
+      }
+    time_step_ = fraction * critical_time_step_;
+  }
+
+  void Simulation::advance_one_step()
+  {
+    const double dt = time_step_;
+    kick_and_drift(system_, dt);
+    swell_particles();
+    update_neighbour_list();
+    const ContactEvaluation previous = evaluation_;
+    const std::size_t breaks_before   = result_.breaks.size();
+    evaluation_ = evaluate_contacts(system_, law_, dt, time_ + dt, step_ + 1, result_.breaks);
+
+    double work_of_swelling = 0.0;
+    if (parameters_.loading.swelling_rate != 0.0)
+      {
+        const Particles &p = system_.particles;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          work_of_swelling += 0.5 * (previous_energy_per_diameter_[k] + system_.loads.energy_per_diameter[k]) *
+                              (p.diameter[k] - previous_diameter_[k]);
+      }
+    const double kinetic = finish_kick(system_, dt);
+    ledger_.book_step(kinetic, previous, evaluation_, dt, work_of_swelling, added_kinetic_step_);
+    time_ += dt;
+    ++step_;
+    if (result_.breaks.size() > breaks_before)
+      {
+        for (std::size_t b = breaks_before; b < result_.breaks.size(); ++b)
+          {
+            BreakRecord &record = result_.breaks[b];
+            record.r_over_R = std::hypot(record.x - frame_.centre_x, record.y - frame_.centre_y) / current_radius();
+            cracks_.add_break(local_index_.at(record.particle_i), local_index_.at(record.particle_j),
+                              record.r_over_R);
+            if (observer_.on_break)
+              observer_.on_break(record);
+          }
+      }
+    check_stability();
+  }
+
+  void Simulation::swell_particles()
+  {
+    added_kinetic_step_ = 0.0;
+    if (parameters_.loading.swelling_rate == 0.0)
+      return;
+    previous_diameter_           = system_.particles.diameter;
+    previous_energy_per_diameter_ = system_.loads.energy_per_diameter;
+    compute_swelling_rates(system_.particles, parameters_.loading, frame_, swelling_particle_,
+                           system_.swelling_rate);
+    added_kinetic_step_ = swell_diameters(system_.particles, system_.swelling_rate, time_step_,
+                                          parameters_.loading.mass_follows_diameter);
+  }
+
+  void Simulation::update_neighbour_list()
+  {
+    if (!grid_.needs_rebuild(system_.particles))
+      return;
+    const std::vector<std::uint64_t> &candidates = grid_.build(system_.particles);
+    std::vector<std::uint64_t> bonded(system_.bonds.size());
+    for (std::size_t k = 0; k < bonded.size(); ++k)
+      bonded[k] = pair_key(system_.bonds.i[k], system_.bonds.j[k]);
+    std::sort(bonded.begin(), bonded.end());
+    std::vector<std::uint64_t> frictional;
+    frictional.reserve(candidates.size());
+    std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
+                        std::back_inserter(frictional));
+    system_.contacts.replace(frictional);
+  }
+
+  void Simulation::check_stability() const
+  {
+    const double mechanical = ledger_.mechanical();
+    const double supplied = ledger_.initial_total + std::max(0.0, ledger_.work_of_swelling) +
+                            ledger_.kinetic_of_mass_change;
+    // Floor: 1e-12 of the energy of every particle's bonds at yield, so that
+    // round-off in a state at rest is not taken for growth.
+    const ContactParameters &c = parameters_.contact;
+    const double floor = 1e-12 * double(system_.particles.size()) * c.normal_yield_force *
+                         c.normal_yield_force / c.normal_stiffness;
+    const bool finite = std::isfinite(mechanical) && std::isfinite(ledger_.residual());
+    if (finite && mechanical <= 10.0 * supplied + floor)
+      return;
+    std::ostringstream message;
+    message << "numerical instability at t = " << time_ << " (step " << step_ << "): ";
+    if (!finite)
+      message << "the state is no longer finite";
+    else
+      message << "mechanical energy " << mechanical << " exceeds ten times the energy supplied ("
+              << supplied << ")";
+    message << "; time step " << time_step_ << " = " << parameters_.integration.time_step_fraction
+            << " x critical " << critical_time_step_
+            << ". Reduce Integration/time step fraction (<= 1 is stable).";
+    throw NumericalInstability(message.str());
+  }
+
+  double Simulation::current_radius() const
+  {
+    const Particles &p = system_.particles;
+    double sum = 0.0;
+    for (const std::uint32_t k : outer_ring_)
+      sum += std::hypot(p.x[k] - frame_.centre_x, p.y[k] - frame_.centre_y) + 0.5 * p.diameter[k];
+    return frame_.initial_radius * sum / outer_ring_initial_sum_;
+  }
+
+  double Simulation::current_radius_max() const
+  {
+    const Particles &p = system_.particles;
+    double largest = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      largest = std::max(largest, std::hypot(p.x[k] - frame_.centre_x, p.y[k] - frame_.centre_y) + 0.5 * p.diameter[k]);
+    return largest;
+  }
+
+  void Simulation::record_series()
+  {
+    SeriesRow row{};
+    row.time                          = time_;
+    row.step                          = step_;
+    row.radius                        = current_radius();
+    row.radius_max                    = current_radius_max();
+    row.kinetic_energy                = ledger_.kinetic;
+    row.elastic_bond_energy           = ledger_.elastic_bonds;
+    row.elastic_frictional_energy     = ledger_.elastic_frictional;
+    row.dissipated_by_damping         = ledger_.dissipated_by_damping;
+    row.dissipated_by_friction        = ledger_.dissipated_by_friction;
+    row.released_by_breaking          = ledger_.released_by_breaking;
+    row.work_of_swelling              = ledger_.work_of_swelling;
+    row.kinetic_energy_of_mass_change = ledger_.kinetic_of_mass_change;
+    row.balance_residual              = ledger_.residual();
+    row.intact_bonds                  = system_.bonds.size();
+    row.broken_bonds                  = result_.breaks.size();
+    row.frictional_contacts           = evaluation_.touching_contacts;
+    row.max_zeta                      = evaluation_.max_zeta;
+    row.max_tensile_force             = evaluation_.max_tensile_force;
+    row.mean_tensile_force            = evaluation_.tensile_bonds ?
+                                          evaluation_.sum_tensile_force / double(evaluation_.tensile_bonds) :
+                                          0.0;
+    const Particles &p = system_.particles;
+    const ParticleLoads &l = system_.loads;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        row.net_force_x += l.fx[k];
+        row.net_force_y += l.fy[k];
+        // Torque about the sample centre: spins plus moments of the forces.
+        row.net_torque += l.torque[k] + (p.x[k] - frame_.centre_x) * l.fy[k] - (p.y[k] - frame_.centre_y) * l.fx[k];
+        row.sum_force_magnitude += std::hypot(l.fx[k], l.fy[k]);
+      }
+    result_.series.push_back(row);
+    if (observer_.on_series)
+      observer_.on_series(row);
+  }
+
+  void Simulation::record_due_snapshots()
+  {
+    // A snapshot is taken at the end of the first step reaching its time.
+    while (next_snapshot_ < snapshot_times_.size() && snapshot_times_[next_snapshot_] <= time_)
+      {
+        result_.snapshots.push_back(make_snapshot());
+        if (observer_.on_snapshot)
+          observer_.on_snapshot(result_.snapshots.back());
+        ++next_snapshot_;
+      }
+  }
+
+  Snapshot Simulation::make_snapshot()
+  {
+    Snapshot snapshot;
+    snapshot.time   = time_;
+    snapshot.step   = step_;
+    snapshot.radius = current_radius();
+    const Particles &p = system_.particles;
+    snapshot.particles = {p.id, p.x, p.y, p.diameter, p.vx, p.vy, p.omega, p.rotation};
+    // Re-evaluating the same state with a zero step reproduces this step's
+    // actions exactly (histories and loads unchanged, no new rupture).
+    std::vector<BreakRecord> breaks;
+    evaluate_contacts(system_, law_, 0.0, time_, step_, breaks, &snapshot.contacts);
+    if (!breaks.empty())
+      throw std::logic_error("snapshot re-evaluation broke a bond");
+    return snapshot;
+  }
+
+  bool Simulation::end_condition_reached() const
+  {
+    const IntegrationParameters &integration = parameters_.integration;
+    if (time_ >= integration.end_time - 1e-9 * time_step_)
+      return true;
+    switch (integration.end_condition)
+      {
+        case EndCondition::end_time:
+          return false;
+        case EndCondition::first_break:
+          return !result_.breaks.empty();
+        case EndCondition::crack_through:
+          return cracks_.through();
+      }
+    return false;
+  }
+} // namespace swellcheck::dem

@@ -1,0 +1,104 @@
+// The DEM run: a Sample and Parameters in, series rows, breaks and snapshots
+// out (plain records, no files). Read run() first: it is the algorithm.
+//
+//   Simulation simulation(make_bonded_triangular_lattice(p.sample), p);
+//   simulation.set_observer({...});          // optional streaming
+//   const RunResult result = simulation.run();
+//
+// The time step is IntegrationParameters::time_step_fraction of
+// critical_time_step() (time_step.h); a fraction above 1 is refused unless
+// allow_unstable_time_step, and an instability (non-finite state, or
+// mechanical energy beyond ten times all the energy ever put in) stops the
+// run with NumericalInstability: an unstable run never returns results.
+#pragma once
+
+#include "dem/contact_forces.h"
+#include "dem/crack_tracker.h"
+#include "dem/energy.h"
+#include "dem/neighbour_grid.h"
+#include "dem/parameters.h"
+#include "dem/records.h"
+#include "dem/sample.h"
+#include "dem/swelling.h"
+#include "dem/system.h"
+
+#include <functional>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace swellcheck::dem
+{
+  /// Thrown when a run goes numerically unstable.
+  class NumericalInstability : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// Optional callbacks, called as records are made (they are also returned).
+  struct RunObserver
+  {
+    std::function<void(const SeriesRow &)>   on_series;
+    std::function<void(const BreakRecord &)> on_break;
+    std::function<void(const Snapshot &)>    on_snapshot;
+  };
+
+  class Simulation
+  {
+  public:
+    Simulation(Sample sample, Parameters parameters);
+
+    void set_observer(RunObserver observer);
+
+    /// Runs to the end condition and returns everything recorded.
+    RunResult run();
+
+    double time_step() const { return time_step_; }
+    double critical_time_step() const { return critical_time_step_; }
+    double time() const { return time_; }
+    const System &system() const { return system_; }
+    const EnergyLedger &energy() const { return ledger_; }
+    const SwellingFrame &frame() const { return frame_; }
+
+  private:
+    void setup_contacts();
+    void choose_time_step();
+    void advance_one_step();
+    void swell_particles();
+    void update_neighbour_list();
+    void check_stability() const;
+    void record_series();
+    void record_due_snapshots();
+    Snapshot make_snapshot();
+    bool end_condition_reached() const;
+    double current_radius() const;
+    double current_radius_max() const;
+
+    Parameters    parameters_;
+    ContactLaw    law_;
+    System        system_;
+    SwellingFrame frame_;
+    NeighbourGrid grid_;
+    CrackTracker  cracks_;
+    EnergyLedger  ledger_;
+    ContactEvaluation evaluation_;
+
+    std::unordered_map<std::uint64_t, std::uint32_t> local_index_;
+    std::size_t   swelling_particle_ = 0;
+    std::vector<std::uint32_t> outer_ring_;
+    double        outer_ring_initial_sum_ = 0.0;
+    std::vector<double> previous_diameter_, previous_energy_per_diameter_;
+    double        added_kinetic_step_ = 0.0;
+
+    double        critical_time_step_ = 0.0;
+    double        time_step_ = 0.0;
+    double        time_ = 0.0;
+    std::uint64_t step_ = 0;
+    std::size_t   next_snapshot_ = 0;
+    std::vector<double> snapshot_times_;
+
+    RunObserver observer_;
+    RunResult   result_;
+  };
+} // namespace swellcheck::dem

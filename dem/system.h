@@ -1,0 +1,31 @@
+// Everything a step of the discrete model works on, as plain arrays: the
+// particles, the loads on them, the bonds and the frictional contacts, and
+// the per-particle work arrays of the integrator.
+#pragma once
+
+#include "dem/bonds.h"
+#include "dem/frictional_contacts.h"
+#include "dem/particles.h"
+
+#include <vector>
+
+namespace swellcheck::dem
+{
+  struct System
+  {
+    Particles          particles;
+    ParticleLoads      loads;
+    Bonds              bonds;
+    FrictionalContacts contacts;
+    std::vector<double> swelling_rate; ///< s_i = dD_i/dt / D_i, current
+    /// Velocity estimates at the time of the force evaluation (v_n + dt a_n,
+    /// second-order accurate), used by the velocity-dependent damping.
+    std::vector<double> vx_predicted, vy_predicted, omega_predicted;
+    std::vector<double> cos_rotation, sin_rotation; ///< filled per evaluation
+
+    /// Sizes the loads and work arrays to the particles (zeros, predicted
+    /// velocities = current velocities).
+    void resize_work_arrays();
+    void set_predicted_velocities_to_current();
+  };
+} // namespace swellcheck::dem

@@ -1,0 +1,58 @@
+#include "dem/velocity_verlet.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swellcheck::dem
+{
+  double kick_and_drift(System &s, const double dt)
+  {
+    Particles &p = s.particles;
+    const ParticleLoads &l = s.loads;
+    const double half = 0.5 * dt;
+    double largest_squared = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        const double ax = l.fx[k] / p.mass[k], ay = l.fy[k] / p.mass[k];
+        const double alpha = l.torque[k] / p.inertia[k];
+        p.vx[k] += half * ax;
+        p.vy[k] += half * ay;
+        p.omega[k] += half * alpha;
+        s.vx_predicted[k] = p.vx[k] + half * ax;
+        s.vy_predicted[k] = p.vy[k] + half * ay;
+        s.omega_predicted[k] = p.omega[k] + half * alpha;
+        const double dx = dt * p.vx[k], dy = dt * p.vy[k];
+        p.x[k] += dx;
+        p.y[k] += dy;
+        p.rotation[k] += dt * p.omega[k];
+        largest_squared = std::max(largest_squared, dx * dx + dy * dy);
+      }
+    return std::sqrt(largest_squared);
+  }
+
+  double finish_kick(System &s, const double dt)
+  {
+    Particles &p = s.particles;
+    const ParticleLoads &l = s.loads;
+    const double half = 0.5 * dt;
+    double twice_kinetic = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        p.vx[k] += half * l.fx[k] / p.mass[k];
+        p.vy[k] += half * l.fy[k] / p.mass[k];
+        p.omega[k] += half * l.torque[k] / p.inertia[k];
+        twice_kinetic += p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
+                         p.inertia[k] * p.omega[k] * p.omega[k];
+      }
+    return 0.5 * twice_kinetic;
+  }
+
+  double kinetic_energy(const Particles &p)
+  {
+    double twice_kinetic = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      twice_kinetic += p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
+                       p.inertia[k] * p.omega[k] * p.omega[k];
+    return 0.5 * twice_kinetic;
+  }
+} // namespace swellcheck::dem

@@ -1,0 +1,47 @@
+// The bond's yield surface (the paper's Eq. 1), written once.
+//
+// Sign convention: compression positive, f_n > 0 pushes the particles apart.
+// The paper prints zeta = f_n/f_n^y + ... and in the same paragraph says that
+// compression is positive, that f_n is unbounded in compression and that its
+// lower bound is -f_n^y. Taken literally the printed formula would break a
+// bond in compression at f_n = +f_n^y; the stated behaviour requires the
+// normal term to enter with the tensile force -f_n. So here
+//   zeta = -f_n/f_n^y + (f_t/f_t^y)^2 + (M/M^y)^2 - 1,
+// pure tension breaks at f_n = -f_n^y, compression raises the shear and
+// bending strength and never breaks a bond on its own.
+#pragma once
+
+#include <string>
+
+namespace swellcheck::dem
+{
+  struct YieldStrength
+  {
+    double normal_force;     ///< f_n^y > 0, tensile strength
+    double tangential_force; ///< f_t^y > 0
+    double moment;           ///< M^y > 0
+  };
+
+  /// Which term of zeta weighs most when a bond breaks.
+  enum class YieldTerm
+  {
+    normal,     ///< tension: -f_n/f_n^y
+    tangential, ///< (f_t/f_t^y)^2
+    rotational  ///< (M/M^y)^2
+  };
+
+  std::string to_string(YieldTerm term);
+
+  /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
+  inline double yield_function(const double f_n, const double f_t, const double moment,
+                               const YieldStrength &strength)
+  {
+    const double shear   = f_t / strength.tangential_force;
+    const double bending = moment / strength.moment;
+    return -f_n / strength.normal_force + shear * shear + bending * bending - 1.0;
+  }
+
+  /// The largest of the three terms of zeta + 1 (ties go to the first).
+  YieldTerm dominant_yield_term(double f_n, double f_t, double moment,
+                                const YieldStrength &strength);
+} // namespace swellcheck::dem
