@@ -1,0 +1,215 @@
+// Unit tests of the dynamics of two disks against closed forms: damped
+// normal oscillation, restitution, the critical time step and its guard,
+// and the exact diameter update.
+#include "dem/simulation.h"
+#include "dem/swelling.h"
+#include "dem/time_step.h"
+#include "test_samples.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace swellcheck::dem
+{
+  namespace
+  {
+    /// Two bonded unit disks compressed by d0 along x, released at rest.
+    Sample compressed_pair(const double d0)
+    {
+      Sample sample = testing::two_disks();
+      sample.particles.x[1] -= d0;
+      return sample;
+    }
+
+    /// Normal displacement of a damped linear oscillator released at rest.
+    double damped_displacement(const double d0, const double omega, const double z, const double t)
+    {
+      const double omega_d = omega * std::sqrt(1.0 - z * z);
+      return d0 * std::exp(-z * omega * t) *
+             (std::cos(omega_d * t) + z / std::sqrt(1.0 - z * z) * std::sin(omega_d * t));
+    }
+  } // namespace
+
+  TEST(TwoDiskDynamics, DampedNormalOscillationMatchesTheAnalyticSolution)
+  {
+    const double d0 = 1e-4, z = 0.1;
+    Parameters p = testing::quiet_parameters();
+    p.contact.damping_ratio = z;
+    p.loading.swelling_rate = 0.0;
+    p.integration.time_step_fraction = 0.02;
+    p.integration.end_time = 30.0;
+    for (int k = 1; k <= 60; ++k)
+      p.integration.snapshot_times.push_back(0.5 * k);
+    Simulation simulation(compressed_pair(d0), p);
+    const RunResult result = simulation.run();
+    const double mass = M_PI / 4.0;
+    const double omega = std::sqrt(p.contact.normal_stiffness / (0.5 * mass));
+    const double h = result.time_step;
+    double worst = 0.0;
+    for (const Snapshot &snap : result.snapshots)
+      {
+        const double d = 1.0 - (snap.particles.x[1] - snap.particles.x[0]);
+        worst = std::max(worst, std::fabs(d - damped_displacement(d0, omega, z, snap.time)));
+      }
+    // Verlet's phase error is (omega h)^2 omega t / 24 per unit amplitude;
+    // with omega h ~ 0.06 and omega t <= 68 that is <= 1e-2 d0; the bound
+    // below (2e-2 d0) is that estimate times two. A damping that lagged by
+    // half a step would be off by z omega h / 2 ~ 3e-3 in the decay rate,
+    // i.e. a few 1e-2 d0 at late times, but the mode shape test against
+    // the analytic decay is in the restitution test.
+    const double estimate = (omega * h) * (omega * h) * omega * 30.0 / 24.0 * d0;
+    EXPECT_LT(worst, 2.0 * estimate) << "omega h = " << omega * h;
+    EXPECT_GT(worst, 0.0);
+  }
+
+  TEST(TwoDiskDynamics, RestitutionCoefficientMatchesTheSpringDashpot)
+  {
+    // Two unbonded disks collide head-on; e = exp(-pi z / sqrt(1 - z^2)).
+    for (const double z : {0.05, 0.3})
+      {
+        Sample sample = testing::two_disks(1.0 + 1e-3, false);
+        const double v0 = 1e-3;
+        sample.particles.vx = {v0, -v0};
+        Parameters p = testing::quiet_parameters();
+        p.contact.damping_ratio = z;
+        p.contact.friction = 0.0;
+        p.loading.swelling_rate = 0.0;
+        p.integration.time_step_fraction = 0.01;
+        p.integration.end_time = 10.0; // contact lasts pi / omega_d ~ 2
+        Simulation simulation(sample, p);
+        simulation.run();
+        const Particles &q = simulation.system().particles;
+        const double e = (q.vx[1] - q.vx[0]) / (2.0 * v0);
+        const double expected = std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
+        // The contact opens and closes between steps: an O(omega dt) error
+        // in the contact time, omega dt ~ 1e-2 here, so 1e-2 relative.
+        EXPECT_NEAR(e, expected, 1e-2 * expected) << "z = " << z;
+      }
+  }
+
+  TEST(CriticalTimeStep, BoundForTwoBondedDisksIsTheSumOfTheirModes)
+  {
+    System s = testing::system_of(testing::two_disks());
+    ContactParameters c;
+    const double m = M_PI / 4.0, inertia = m / 8.0, arm = 0.5;
+    const double expected = c.normal_stiffness * 2.0 / m +
+                            c.tangential_stiffness * (2.0 / m + 2.0 * arm * arm / inertia) +
+                            c.rotational_stiffness * 2.0 / inertia;
+    EXPECT_NEAR(highest_frequency_squared_bound(s, c), expected, 1e-14 * expected);
+    const double z = c.damping_ratio;
+    EXPECT_NEAR(critical_time_step(s, c), 2.0 * (std::sqrt(1 + z * z) - z) / std::sqrt(expected), 1e-15);
+  }
+
+  TEST(CriticalTimeStep, IsExactForTheNormalModeAndInstabilityIsDetected)
+  {
+    // With only the normal spring, the bound is the pair's exact normal
+    // frequency: just below the critical step the run is stable, just
+    // above it Verlet diverges and the run stops with NumericalInstability.
+    Parameters p = testing::quiet_parameters();
+    p.contact.tangential_stiffness = 0.0;
+    p.contact.rotational_stiffness = 0.0;
+    p.contact.damping_ratio = 0.0;
+    p.contact.normal_yield_force = 1e9;
+    p.loading.swelling_rate = 0.0;
+    p.integration.allow_unstable_time_step = true;
+    p.integration.end_time = 2000.0;
+    p.integration.time_step_fraction = 0.98;
+    {
+      Simulation stable(compressed_pair(1e-4), p);
+      EXPECT_NO_THROW(stable.run());
+    }
+    p.integration.time_step_fraction = 1.02;
+    Simulation unstable(compressed_pair(1e-4), p);
+    try
+      {
+        unstable.run();
+        FAIL() << "an unstable run returned results";
+      }
+    catch (const NumericalInstability &error)
+      {
+        EXPECT_NE(std::string(error.what()).find("numerical instability"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("time step fraction"), std::string::npos) << error.what();
+      }
+  }
+
+  TEST(CriticalTimeStep, FractionAboveOneIsRefusedUnlessForced)
+  {
+    Parameters p = testing::quiet_parameters();
+    p.integration.time_step_fraction = 1.5;
+    try
+      {
+        Simulation simulation(compressed_pair(1e-4), p);
+        FAIL() << "a time step above the critical one was accepted";
+      }
+    catch (const std::invalid_argument &error)
+      {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("time step fraction = 1.5 exceeds 1"), std::string::npos) << message;
+        EXPECT_NE(message.find("allow unstable time step"), std::string::npos) << message;
+      }
+    p.integration.time_step_fraction = -0.1;
+    EXPECT_THROW(Simulation(compressed_pair(1e-4), p), std::invalid_argument);
+    p.integration.time_step_fraction = 1.5;
+    p.integration.allow_unstable_time_step = true;
+    EXPECT_NO_THROW(Simulation(compressed_pair(1e-4), p));
+  }
+
+  TEST(CriticalTimeStep, ForcedUnstableLatticeRunStopsWithAClearError)
+  {
+    Sample sample = testing::lattice(61, 1.2);
+    Parameters p = testing::quiet_parameters();
+    p.loading.swelling_rate = 1e-4;
+    p.integration.allow_unstable_time_step = true;
+    p.integration.time_step_fraction = 5.0;
+    p.integration.end_time = 1e4;
+    p.integration.end_condition = EndCondition::first_break;
+    Simulation simulation(sample, p);
+    EXPECT_THROW(simulation.run(), NumericalInstability);
+  }
+
+  TEST(Swelling, DiameterFollowsTheExponentialOfTheRateExactly)
+  {
+    Sample sample = testing::lattice(19);
+    Parameters p = testing::quiet_parameters();
+    p.loading.field = SwellingField::uniform;
+    p.loading.swelling_rate = 1e-3;
+    p.integration.end_time = 50.0;
+    Simulation simulation(sample, p);
+    const RunResult result = simulation.run();
+    const Particles &q = simulation.system().particles;
+    const double t = result.steps * result.time_step;
+    for (std::size_t k = 0; k < q.size(); ++k)
+      {
+        // exp(s dt)^n against exp(s n dt): n round-offs of 1e-16, n < 1e4.
+        EXPECT_NEAR(q.diameter[k], std::exp(p.loading.swelling_rate * t), 1e-12);
+        // Mass follows the diameter by default: m ~ D^2, I ~ D^4.
+        EXPECT_NEAR(q.mass[k], M_PI / 4.0 * q.diameter[k] * q.diameter[k], 1e-12);
+        EXPECT_NEAR(q.inertia[k], q.mass[k] * q.diameter[k] * q.diameter[k] / 8.0, 1e-12);
+      }
+  }
+
+  TEST(Swelling, GradientAndSingleParticleRates)
+  {
+    Sample sample = testing::lattice(37);
+    const SwellingFrame frame{sample.centre_x, sample.centre_y, sample.initial_radius};
+    LoadingParameters loading;
+    loading.swelling_rate = 2e-3;
+    std::vector<double> rates;
+    loading.field = SwellingField::gradient;
+    compute_swelling_rates(sample.particles, loading, frame, 0, rates);
+    for (std::size_t k = 0; k < rates.size(); ++k)
+      EXPECT_NEAR(rates[k],
+                  2e-3 * std::hypot(sample.particles.x[k] - frame.centre_x, sample.particles.y[k] - frame.centre_y) /
+                    frame.initial_radius,
+                  1e-18);
+    loading.field = SwellingField::single_particle;
+    const std::size_t chosen = nearest_particle(sample.particles, frame.centre_x, frame.centre_y);
+    EXPECT_LT(std::hypot(sample.particles.x[chosen] - frame.centre_x, sample.particles.y[chosen] - frame.centre_y),
+              0.5);
+    compute_swelling_rates(sample.particles, loading, frame, chosen, rates);
+    for (std::size_t k = 0; k < rates.size(); ++k)
+      EXPECT_EQ(rates[k], k == chosen ? 2e-3 : 0.0);
+  }
+} // namespace swellcheck::dem
