@@ -28,7 +28,10 @@ namespace swellcheck::dem
       const std::uint32_t i = s.contacts.i[k], j = s.contacts.j[k];
       const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i];
       const double radius_i = 0.5 * p.diameter[i], radius_j = 0.5 * p.diameter[j];
-      const double reach = radius_i + radius_j;
+      // Repulsion acts on the overlap beyond the reference of a broken bond
+      // (frictional_contacts.h); it follows the radii.
+      const double unloaded = 1.0 - s.contacts.reference_overlap[k];
+      const double reach = unloaded * (radius_i + radius_j);
       double &history = s.contacts.tangential_displacement[k];
       const double length_squared = lx * lx + ly * ly;
       if (length_squared >= reach * reach && history == 0.0)
@@ -36,14 +39,16 @@ namespace swellcheck::dem
       const double length = std::sqrt(length_squared);
       const double nx = lx / length, ny = ly / length, tx = -ny, ty = nx;
       const double overlap = reach - length;
-      const double arm_i = radius_i - 0.5 * overlap, arm_j = radius_j - 0.5 * overlap;
+      // Contact point in the middle of the geometric overlap (or gap).
+      const double geometric_overlap = radius_i + radius_j - length;
+      const double arm_i = radius_i - 0.5 * geometric_overlap, arm_j = radius_j - 0.5 * geometric_overlap;
 
       // xi's increment: drift velocities of the material points at the
       // contact point, over the step that moved the positions.
       const double sliding_rate = (p.vx[j] - p.vx[i]) * tx + (p.vy[j] - p.vy[i]) * ty -
                                   p.omega[j] * arm_j - p.omega[i] * arm_i;
       const double overlap_rate =
-        0.5 * (s.swelling_rate[i] * p.diameter[i] + s.swelling_rate[j] * p.diameter[j]) -
+        0.5 * unloaded * (s.swelling_rate[i] * p.diameter[i] + s.swelling_rate[j] * p.diameter[j]) -
         ((s.vx_predicted[j] - s.vx_predicted[i]) * nx + (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
       const double damping =
         law.damping_ratio > 0.0 ?
@@ -69,9 +74,9 @@ namespace swellcheck::dem
       // Arms along n: only f_t has a moment, about both centres.
       loads.torque[j] -= arm_j * a.tangential_force;
       loads.torque[i] -= arm_i * a.tangential_force;
-      // U_n = E_n overlap^2 / 2 and d(overlap)/dD = 1/2 for both particles.
-      loads.energy_per_diameter[i] += 0.5 * a.elastic_normal_force;
-      loads.energy_per_diameter[j] += 0.5 * a.elastic_normal_force;
+      // U_n = E_n overlap^2 / 2 and d(overlap)/dD = (1 - reference)/2.
+      loads.energy_per_diameter[i] += 0.5 * unloaded * a.elastic_normal_force;
+      loads.energy_per_diameter[j] += 0.5 * unloaded * a.elastic_normal_force;
       const double damping_force = a.normal_force - a.elastic_normal_force;
       e.damping_power += damping_force * ((s.vx_predicted[j] - s.vx_predicted[i]) * nx +
                                           (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
@@ -197,7 +202,11 @@ namespace swellcheck::dem
     const std::size_t first_new_contact = s.contacts.size();
     for (auto k = broken.rbegin(); k != broken.rend(); ++k)
       {
-        s.contacts.add(b.i[*k], b.j[*k]);
+        // The bond's reference overlap: its edge points sat at |arm| radii.
+        const double radius_i = 0.5 * p.diameter[b.i[*k]], radius_j = 0.5 * p.diameter[b.j[*k]];
+        const double reference = radius_i * (1.0 - std::hypot(b.arm_i_x[*k], b.arm_i_y[*k])) +
+                                 radius_j * (1.0 - std::hypot(b.arm_j_x[*k], b.arm_j_y[*k]));
+        s.contacts.add(b.i[*k], b.j[*k], 0.0, reference / (radius_i + radius_j), true);
         b.remove(*k);
       }
     for (std::size_t k = first_new_contact; k < s.contacts.size(); ++k)

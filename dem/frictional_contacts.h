@@ -1,5 +1,15 @@
-// Candidate frictional contacts (pairs within the neighbour skin that are not
-// bonded), with their tangential history, structure of arrays.
+// Frictional contacts, structure of arrays: the candidate pairs within the
+// neighbour skin that are not bonded, and every broken bond, with their
+// tangential history.
+//
+// A broken bond keeps its bond's normal reference: the overlap (or gap) the
+// pair had when it was bonded, as a fraction of r_i + r_j so that it follows
+// the diameters. Repulsion acts on the overlap beyond it. Without this, a
+// bond formed with an overlap (a polydisperse lattice, a compacted sample)
+// would on breaking release a repulsion E_n * overlap that it never stored:
+// energy from nothing. For pairs that were never bonded it is zero. Broken
+// bonds stay in the list for good (they are few); candidates come and go
+// with the neighbour list.
 #pragma once
 
 #include <cstddef>
@@ -18,13 +28,16 @@ namespace swellcheck::dem
   {
     std::vector<std::uint32_t> i, j;             ///< local indices, i < j
     std::vector<double> tangential_displacement; ///< xi
+    std::vector<double> reference_overlap;       ///< per (r_i + r_j); 0 unless a broken bond
+    std::vector<std::uint8_t> broken_bond;       ///< 1: kept for good
 
     std::size_t size() const { return i.size(); }
 
-    void add(std::uint32_t a, std::uint32_t b, double displacement = 0.0);
+    void add(std::uint32_t a, std::uint32_t b, double displacement = 0.0,
+             double overlap_fraction = 0.0, bool from_broken_bond = false);
 
-    /// Replaces the list by the given sorted, unique pair keys, keeping the
-    /// history of pairs already present.
+    /// Replaces the candidates by the given sorted, unique pair keys, keeping
+    /// the history of pairs already present and every broken bond.
     void replace(const std::vector<std::uint64_t> &sorted_keys);
   };
 } // namespace swellcheck::dem
