@@ -8,6 +8,7 @@ add_library(swellcheck_dem STATIC
   lattice_sample.cc
   neighbour_grid.cc
   parameters.cc
+  sample_preparation.cc
   particles.cc
   simulation.cc
   swelling.cc

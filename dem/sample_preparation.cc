@@ -1,0 +1,488 @@
+#include "dem/sample_preparation.h"
+
+#include "dem/contact_forces.h"
+#include "dem/neighbour_grid.h"
+#include "dem/system.h"
+#include "dem/time_step.h"
+#include "dem/velocity_verlet.h"
+
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace swellcheck::dem
+{
+  namespace
+  {
+    constexpr double pi = 3.14159265358979323846;
+
+    // Solid fraction the loose placement aims at, and the one assumed of the
+    // compacted assembly when sizing it (a 2D polydisperse packing).
+    constexpr double placement_solid_fraction = 0.45;
+    constexpr double packed_solid_fraction    = 0.85;
+    // Overlap at the centre of the compacted assembly that sets the body
+    // force, relative to D_min: small against the disks, large against
+    // round-off.
+    constexpr double compaction_overlap = 1e-3;
+    // Time step as a fraction of the critical one (dem/time_step.h).
+    constexpr double time_step_fraction = 0.3;
+    // Contact damping during preparation: its dynamics are not the physics
+    // under study, only their end state, so they are damped hard.
+    constexpr double preparation_damping_ratio = 0.7;
+    // Unbalanced-force criterion of the compaction (the relaxation uses
+    // Sample/equilibrium tolerance).
+    constexpr double compaction_tolerance = 1e-3;
+    constexpr std::uint64_t check_interval = 50;
+    constexpr std::uint64_t step_budget    = 400000;
+
+    double disk_area(const double D)
+    {
+      return 0.25 * pi * D * D;
+    }
+
+    // Area of the intersection of a disk (centre at distance d, radius a)
+    // with the circle of radius R about the origin.
+    double disk_circle_overlap_area(const double d, const double a, const double R)
+    {
+      if (d + a <= R)
+        return pi * a * a;
+      if (d >= R + a)
+        return 0.0;
+      if (d + R <= a)
+        return pi * R * R;
+      const double alpha = std::acos(std::clamp((d * d + a * a - R * R) / (2 * d * a), -1.0, 1.0));
+      const double beta  = std::acos(std::clamp((d * d + R * R - a * a) / (2 * d * R), -1.0, 1.0));
+      return a * a * (alpha - std::sin(2 * alpha) / 2) + R * R * (beta - std::sin(2 * beta) / 2);
+    }
+
+    // The loop shared by the compaction and the relaxation: velocity-Verlet
+    // with the contact law, an optional centripetal body force, until the
+    // largest unbalanced force over the mean contact force is below
+    // `tolerance`.
+    class EquilibriumRun
+    {
+    public:
+      EquilibriumRun(System &system, const ContactLaw &law, const ContactParameters &contact,
+                     const double centre_x, const double centre_y, const double body_force,
+                     const double skin)
+        : system_(system)
+        , law_(law)
+        , centre_x_(centre_x)
+        , centre_y_(centre_y)
+        , body_force_(body_force)
+        , grid_(skin)
+      {
+        system_.resize_work_arrays();
+        refresh_contacts();
+        ContactParameters damped = contact;
+        damped.damping_ratio     = law.damping_ratio;
+        time_step_ = time_step_fraction * critical_time_step(system_, damped);
+        evaluate(nullptr);
+      }
+
+      PreparationStage run(const std::string &name, const double tolerance)
+      {
+        PreparationStage stage;
+        stage.name = name;
+        double ratio = std::numeric_limits<double>::infinity();
+        std::uint64_t step = 0;
+        while (step < step_budget)
+          {
+            kick_and_drift(system_, time_step_);
+            refresh_contacts();
+            const bool check = (step + 1) % check_interval == 0;
+            std::vector<ContactRecord> records;
+            evaluate(check ? &records : nullptr);
+            stage.kinetic_energy = finish_kick(system_, time_step_);
+            ++step;
+            if (check)
+              {
+                ratio = unbalanced_ratio(records);
+                if (ratio < tolerance)
+                  break;
+              }
+          }
+        stage.steps            = step;
+        stage.time             = step * time_step_;
+        stage.unbalanced_ratio = ratio;
+        std::ostringstream criterion;
+        criterion << "largest unbalanced force / mean contact force = " << ratio << " < "
+                  << tolerance;
+        stage.criterion = criterion.str();
+        if (!(ratio < tolerance))
+          {
+            std::ostringstream message;
+            message << "sample preparation: stage '" << name << "' did not reach equilibrium in "
+                    << step_budget << " steps: largest unbalanced force / mean contact force = "
+                    << ratio << ", needed < " << tolerance;
+            throw std::runtime_error(message.str());
+          }
+        return stage;
+      }
+
+      /// Largest unbalanced force over the mean normal contact force now.
+      double current_unbalanced_ratio()
+      {
+        std::vector<ContactRecord> records;
+        std::vector<BreakRecord>   breaks;
+        evaluate_contacts(system_, law_, 0.0, 0.0, 0, breaks, &records);
+        add_body_force();
+        return unbalanced_ratio(records);
+      }
+
+    private:
+      void refresh_contacts()
+      {
+        if (!grid_.needs_rebuild(system_.particles))
+          return;
+        const std::vector<std::uint64_t> &candidates = grid_.build(system_.particles);
+        std::vector<std::uint64_t>        bonded(system_.bonds.size());
+        for (std::size_t k = 0; k < bonded.size(); ++k)
+          bonded[k] = pair_key(system_.bonds.i[k], system_.bonds.j[k]);
+        std::sort(bonded.begin(), bonded.end());
+        std::vector<std::uint64_t> frictional;
+        std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
+                            std::back_inserter(frictional));
+        system_.contacts.replace(frictional);
+      }
+
+      void evaluate(std::vector<ContactRecord> *records)
+      {
+        std::vector<BreakRecord> breaks;
+        evaluate_contacts(system_, law_, time_step_, 0.0, 0, breaks, records);
+        if (!breaks.empty())
+          throw std::logic_error("sample preparation: a bond broke (the preparation's bonds "
+                                 "have no yield limit)");
+        add_body_force();
+      }
+
+      void add_body_force()
+      {
+        if (body_force_ == 0.0)
+          return;
+        Particles &p = system_.particles;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          {
+            const double dx = p.x[k] - centre_x_, dy = p.y[k] - centre_y_;
+            const double r  = std::max(std::hypot(dx, dy), 0.5 * p.diameter[k]);
+            system_.loads.fx[k] -= p.mass[k] * body_force_ * dx / r;
+            system_.loads.fy[k] -= p.mass[k] * body_force_ * dy / r;
+          }
+      }
+
+      double unbalanced_ratio(const std::vector<ContactRecord> &records) const
+      {
+        double sum = 0.0;
+        std::size_t n = 0;
+        for (const auto &c : records)
+          if (c.normal_force != 0.0)
+            {
+              sum += std::abs(c.normal_force);
+              ++n;
+            }
+        if (n == 0 || sum == 0.0)
+          return std::numeric_limits<double>::infinity();
+        double largest = 0.0;
+        const ParticleLoads &l = system_.loads;
+        for (std::size_t k = 0; k < l.fx.size(); ++k)
+          largest = std::max(largest, std::hypot(l.fx[k], l.fy[k]));
+        return largest / (sum / n);
+      }
+
+      System           &system_;
+      const ContactLaw &law_;
+      double            centre_x_, centre_y_;
+      double            body_force_;
+      NeighbourGrid     grid_;
+      double            time_step_ = 0.0;
+    };
+
+    ContactLaw preparation_law(const ContactParameters &contact, const double friction)
+    {
+      ContactLaw law = make_contact_law(contact);
+      // The preparation's bonds hold whatever the relaxation asks of them.
+      const double unbreakable = std::numeric_limits<double>::max();
+      law.strength          = {unbreakable, unbreakable, unbreakable};
+      law.friction.friction = friction;
+      law.damping_ratio     = preparation_damping_ratio;
+      return law;
+    }
+  } // namespace
+
+  SampleStatistics sample_statistics(const Sample &sample, const std::size_t histogram_bins)
+  {
+    SampleStatistics s;
+    const Particles &p = sample.particles;
+    s.n_particles      = p.size();
+    s.n_bonds          = sample.bonds.size();
+    s.R0               = sample.initial_radius;
+    if (p.size() == 0)
+      return s;
+    const double d_min = *std::min_element(p.diameter.begin(), p.diameter.end());
+    const double d_max = *std::max_element(p.diameter.begin(), p.diameter.end());
+    const double bulk  = std::max(s.R0 - d_max, 0.5 * s.R0);
+    double inside_bulk = 0.0, inside_whole = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        const double d = std::hypot(p.x[k] - sample.centre_x, p.y[k] - sample.centre_y);
+        inside_bulk += disk_circle_overlap_area(d, 0.5 * p.diameter[k], bulk);
+        inside_whole += disk_circle_overlap_area(d, 0.5 * p.diameter[k], s.R0);
+      }
+    s.solid_fraction       = inside_bulk / (pi * bulk * bulk);
+    s.solid_fraction_whole = inside_whole / (pi * s.R0 * s.R0);
+
+    std::vector<std::size_t> bonds_of(p.size(), 0);
+    for (std::size_t k = 0; k < sample.bonds.size(); ++k)
+      {
+        ++bonds_of[sample.bonds.i[k]];
+        ++bonds_of[sample.bonds.j[k]];
+      }
+    s.coordination = 2.0 * s.n_bonds / double(p.size());
+    // Rattlers: fewer than two bonds (a disk held by one contact is not held).
+    std::size_t bonds_between_others = 0;
+    for (std::size_t k = 0; k < sample.bonds.size(); ++k)
+      bonds_between_others +=
+        bonds_of[sample.bonds.i[k]] >= 2 && bonds_of[sample.bonds.j[k]] >= 2;
+    for (const std::size_t n : bonds_of)
+      s.rattlers += n < 2;
+    const std::size_t others = p.size() - s.rattlers;
+    s.coordination_without_rattlers = others ? 2.0 * bonds_between_others / double(others) : 0.0;
+
+    const double width = (d_max - d_min) / double(histogram_bins);
+    for (std::size_t b = 0; b <= histogram_bins; ++b)
+      s.diameter_histogram_edges.push_back(d_min + b * width);
+    s.diameter_histogram_counts.assign(histogram_bins, 0);
+    for (const double D : p.diameter)
+      {
+        const std::size_t bin =
+          width > 0.0 ? std::min(histogram_bins - 1, std::size_t((D - d_min) / width)) : 0;
+        ++s.diameter_histogram_counts[bin];
+      }
+    return s;
+  }
+
+  SamplePreparation::SamplePreparation(const SampleParameters  &sample,
+                                       const ContactParameters &contact)
+    : sample_parameters_(sample)
+    , contact_parameters_(contact)
+  {
+    if (sample.particles < 2)
+      throw std::invalid_argument("Sample/particles: at least 2 disks are needed");
+    if (!(sample.diameter_ratio >= 1.0) || !(sample.minimum_diameter > 0.0))
+      throw std::invalid_argument("Sample: need minimum diameter > 0 and diameter ratio >= 1");
+  }
+
+  PreparedSample SamplePreparation::run()
+  {
+    place_disks();
+    compact();
+    cut_circle();
+    switch_on_bonds();
+    relax();
+    reset_reference();
+    result_.sample     = std::move(sample_);
+    result_.statistics = sample_statistics(result_.sample);
+    return std::move(result_);
+  }
+
+  void SamplePreparation::place_disks()
+  {
+    const SampleParameters &sp     = sample_parameters_;
+    const double            d_min  = sp.minimum_diameter;
+    const double            d_max  = sp.diameter_ratio * d_min;
+    const double            d_mean = 0.5 * (d_min + d_max);
+    const double mean_area = pi / 12.0 * (d_min * d_min + d_min * d_max + d_max * d_max);
+    // Enough disks that the cut circle lies two D_max inside the assembly.
+    const double R0_estimate = std::sqrt(sp.particles * mean_area / (packed_solid_fraction * pi));
+    const auto   total       = static_cast<std::size_t>(
+      std::ceil(sp.particles * std::pow((R0_estimate + 2.0 * d_max) / R0_estimate, 2)));
+
+    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937),
+                                                          gsl_rng_free);
+    gsl_rng_set(rng.get(), static_cast<unsigned long>(sp.seed));
+    std::vector<double> diameters(total);
+    for (double &D : diameters)
+      D = d_min + (d_max - d_min) * gsl_rng_uniform(rng.get());
+    // Largest first: random sequential addition then never stalls.
+    std::sort(diameters.begin(), diameters.end(), std::greater<>());
+
+    const double placement_radius =
+      std::sqrt(total * mean_area / (placement_solid_fraction * pi));
+    // A coarse grid of placed disks for the overlap test.
+    const double cell  = d_max;
+    const int    cells = static_cast<int>(std::ceil(2 * placement_radius / cell)) + 1;
+    std::vector<std::vector<std::uint32_t>> grid(std::size_t(cells) * cells);
+    const auto cell_of = [&](const double v) {
+      return std::clamp(static_cast<int>((v + placement_radius) / cell), 0, cells - 1);
+    };
+    Particles &p = sample_.particles;
+    p.reserve(total);
+    for (std::size_t n = 0; n < total; ++n)
+      {
+        const double D      = diameters[n];
+        bool         placed = false;
+        for (int attempt = 0; attempt < 100000 && !placed; ++attempt)
+          {
+            const double r     = (placement_radius - 0.5 * D) * std::sqrt(gsl_rng_uniform(rng.get()));
+            const double angle = 2 * pi * gsl_rng_uniform(rng.get());
+            const double x = r * std::cos(angle), y = r * std::sin(angle);
+            const int    cx = cell_of(x), cy = cell_of(y);
+            bool         free = true;
+            for (int gx = std::max(0, cx - 1); gx <= std::min(cells - 1, cx + 1) && free; ++gx)
+              for (int gy = std::max(0, cy - 1); gy <= std::min(cells - 1, cy + 1) && free; ++gy)
+                for (const std::uint32_t other : grid[std::size_t(gx) * cells + gy])
+                  if (std::hypot(p.x[other] - x, p.y[other] - y) < 0.5 * (D + p.diameter[other]))
+                    {
+                      free = false;
+                      break;
+                    }
+            if (!free)
+              continue;
+            grid[std::size_t(cx) * cells + cy].push_back(std::uint32_t(p.size()));
+            p.add(p.size(), x, y, D, sp.density);
+            placed = true;
+          }
+        if (!placed)
+          throw std::runtime_error("sample preparation: could not place disk " + std::to_string(n) +
+                                   " without overlap");
+      }
+    // The gravity that gives the compaction overlap at the centre:
+    // pressure ~ phi rho g R, contact force ~ pressure D_mean = E_n overlap.
+    const double R_packed = std::sqrt(total * mean_area / (packed_solid_fraction * pi));
+    body_force_ = compaction_overlap * d_min * contact_parameters_.normal_stiffness /
+                  (packed_solid_fraction * sp.density * R_packed * d_mean);
+  }
+
+  void SamplePreparation::compact()
+  {
+    System system;
+    system.particles = std::move(sample_.particles);
+    const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);
+    EquilibriumRun run(system, law, contact_parameters_, 0.0, 0.0, body_force_,
+                       0.2 * sample_parameters_.minimum_diameter);
+    result_.stages.push_back(run.run("compaction", compaction_tolerance));
+    sample_.particles = std::move(system.particles);
+  }
+
+  void SamplePreparation::cut_circle()
+  {
+    Particles &p = sample_.particles;
+    // The centre: the assembly's area-weighted centroid.
+    double area = 0.0, cx = 0.0, cy = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        const double a = disk_area(p.diameter[k]);
+        area += a;
+        cx += a * p.x[k];
+        cy += a * p.y[k];
+      }
+    cx /= area;
+    cy /= area;
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto distance = [&](const std::size_t k) { return std::hypot(p.x[k] - cx, p.y[k] - cy); };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const std::size_t a, const std::size_t b) { return distance(a) < distance(b); });
+    const std::size_t n = sample_parameters_.particles;
+    if (order.size() <= n)
+      throw std::logic_error("sample preparation: the assembly has no disk to cut away");
+    // The circle between the last disk kept and the first removed.
+    sample_.initial_radius = 0.5 * (distance(order[n - 1]) + distance(order[n]));
+    sample_.centre_x       = 0.0;
+    sample_.centre_y       = 0.0;
+    Particles kept;
+    kept.reserve(n);
+    // Kept in order of distance; ids 0..N-1; the centre moved to the origin.
+    for (std::size_t m = 0; m < n; ++m)
+      {
+        const std::size_t k = order[m];
+        kept.add(m, p.x[k] - cx, p.y[k] - cy, p.diameter[k], sample_parameters_.density);
+        kept.rotation.back() = p.rotation[k];
+      }
+    p = std::move(kept);
+  }
+
+  void SamplePreparation::switch_on_bonds()
+  {
+    // Every touching pair is bonded, with the touching state as reference:
+    // edge points on the two surfaces along the line of centres (arms of
+    // unit length), so each bond starts with the compaction's normal force
+    // f_n = E_n overlap.
+    const Particles &p = sample_.particles;
+    NeighbourGrid    grid(1e-6 * sample_parameters_.minimum_diameter);
+    const auto      &pairs = grid.build(p);
+    Bonds           &b     = sample_.bonds;
+    for (const std::uint64_t key : pairs)
+      {
+        const auto   i = std::uint32_t(key >> 32), j = std::uint32_t(key & 0xffffffffu);
+        const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i];
+        const double L  = std::hypot(lx, ly);
+        if (L >= 0.5 * (p.diameter[i] + p.diameter[j]))
+          continue;
+        const double nx = lx / L, ny = ly / L;
+        const auto   body = [&](const std::uint32_t k, const double ux, const double uy,
+                              std::vector<double> &ax, std::vector<double> &ay) {
+          const double c = std::cos(p.rotation[k]), s = std::sin(p.rotation[k]);
+          ax.push_back(c * ux + s * uy);
+          ay.push_back(-s * ux + c * uy);
+        };
+        b.i.push_back(i);
+        b.j.push_back(j);
+        body(i, nx, ny, b.arm_i_x, b.arm_i_y);
+        body(j, -nx, -ny, b.arm_j_x, b.arm_j_y);
+        b.rotation_reference.push_back(p.rotation[j] - p.rotation[i]);
+      }
+    body_force_ = 0.0;
+  }
+
+  void SamplePreparation::relax()
+  {
+    System system;
+    system.particles = std::move(sample_.particles);
+    system.bonds     = std::move(sample_.bonds);
+    const ContactLaw law = preparation_law(contact_parameters_, contact_parameters_.friction);
+    EquilibriumRun run(system, law, contact_parameters_, 0.0, 0.0, 0.0,
+                       0.2 * sample_parameters_.minimum_diameter);
+    result_.stages.push_back(run.run("relaxation", sample_parameters_.equilibrium_tolerance));
+    result_.residual_unbalanced_ratio = run.current_unbalanced_ratio();
+    sample_.particles = std::move(system.particles);
+    sample_.bonds     = std::move(system.bonds);
+  }
+
+  void SamplePreparation::reset_reference()
+  {
+    // The reference state: at rest, unrotated, every bond formed anew in the
+    // current configuration (Bonds::add puts both edge points on the
+    // contact point), so every contact action is zero.
+    Particles &p = sample_.particles;
+    std::fill(p.vx.begin(), p.vx.end(), 0.0);
+    std::fill(p.vy.begin(), p.vy.end(), 0.0);
+    std::fill(p.omega.begin(), p.omega.end(), 0.0);
+    std::fill(p.rotation.begin(), p.rotation.end(), 0.0);
+    const Bonds old = std::move(sample_.bonds);
+    sample_.bonds   = Bonds{};
+    for (std::size_t k = 0; k < old.size(); ++k)
+      sample_.bonds.add(p, old.i[k], old.j[k]);
+    // Touching pairs that were not bonded (contacts made while relaxing)
+    // would push on each other: they are bonded too, at zero action.
+    NeighbourGrid grid(1e-6 * sample_parameters_.minimum_diameter);
+    std::vector<std::uint64_t> bonded;
+    for (std::size_t k = 0; k < sample_.bonds.size(); ++k)
+      bonded.push_back(pair_key(sample_.bonds.i[k], sample_.bonds.j[k]));
+    std::sort(bonded.begin(), bonded.end());
+    for (const std::uint64_t key : grid.build(p))
+      {
+        const auto i = std::uint32_t(key >> 32), j = std::uint32_t(key & 0xffffffffu);
+        if (std::binary_search(bonded.begin(), bonded.end(), key))
+          continue;
+        if (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) < 0.5 * (p.diameter[i] + p.diameter[j]))
+          sample_.bonds.add(p, i, j);
+      }
+  }
+} // namespace swellcheck::dem
