@@ -1,1 +1,33 @@
-# (the swellcheck command line: being written)
+# The command line, scene files, run directories, summaries and reports.
+
+# The git commit for --version, refreshed at every build.
+add_custom_target(swellcheck_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/swellcheck_git_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/swellcheck_git_commit.h
+  COMMENT "Reading the git commit")
+
+add_library(swellcheck_reports STATIC
+  command_line.cc
+  pipeline.cc
+  run_directory.cc
+  scene.cc
+  version.cc
+)
+add_dependencies(swellcheck_reports swellcheck_git_commit)
+target_include_directories(swellcheck_reports
+  PUBLIC ${PROJECT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(swellcheck_reports PRIVATE
+  SWELLCHECK_VERSION="${PROJECT_VERSION}"
+  SWELLCHECK_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(swellcheck_reports PUBLIC
+  swellcheck_dem swellcheck_continuum swellcheck_compare
+  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+swellcheck_link_dealii(swellcheck_reports)
+swellcheck_target_defaults(swellcheck_reports)
+
+add_executable(swellcheck main.cc)
+target_link_libraries(swellcheck PRIVATE swellcheck_reports)
+swellcheck_target_defaults(swellcheck)

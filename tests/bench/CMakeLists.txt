@@ -1,1 +1,7 @@
-# benchmarks (being written)
+# Google Benchmark executable: built with the project, never run by ctest.
+# Run it on a Release build: build/tests/bench/swellcheck-bench
+add_executable(swellcheck-bench
+  scene_bench.cc
+)
+target_link_libraries(swellcheck-bench PRIVATE swellcheck_reports benchmark::benchmark_main)
+swellcheck_target_defaults(swellcheck-bench)

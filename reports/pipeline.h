@@ -1,0 +1,43 @@
+// The stages of a run (sample, dem, continuum, compare, report) and the
+// verification that runs them in order for each scene.
+#pragma once
+
+#include "reports/run_directory.h"
+#include "reports/scene.h"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace swellcheck::reports
+{
+  /// A scene loaded for a run, with its directory DIR/SCENE.
+  struct SceneRun
+  {
+    Scene        scene;
+    RunDirectory directory;
+  };
+
+  /// Loads the scene, and readies DIR/SCENE for a stage that changes its
+  /// results: removes a stale summary.json and writes used.prm.
+  SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out);
+
+  // One function per stage. Each throws NotBuiltYet while its machinery
+  // does not exist, InputError on bad input.
+  void run_sample_stage(const SceneRun &run);
+  void run_dem_stage(const SceneRun &run);
+  void run_continuum_stage(const SceneRun &run);
+  void run_compare_stage(const std::filesystem::path &scene_directory);
+  void run_report_stage(const std::filesystem::path &scene_directory);
+
+  /// The scene directories a `compare` or `report` DIR stands for: DIR itself
+  /// if it holds used.prm, else each of its subdirectories that does.
+  std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir);
+
+  /// Runs every stage for each scene; returns the exit status (0 only if
+  /// every stage ran and every check passed). Progress goes to `log`.
+  int run_verify(const std::vector<std::string> &scenes,
+                 const std::filesystem::path    &out,
+                 std::ostream                   &log);
+} // namespace swellcheck::reports
