@@ -2,6 +2,9 @@
 # runs them. No deal.II here (DESIGN.md section 2).
 add_library(swellcheck_compare STATIC
   check.cc
+  coarse_grained_stress.cc
+  modulus_fit.cc
+  sample_radius.cc
 )
 target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_compare PUBLIC swellcheck_dem Eigen3::Eigen GSL::gsl)

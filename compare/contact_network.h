@@ -1,0 +1,51 @@
+// The plain data the comparison layer reads from a DEM snapshot: disks and
+// contact forces with their branch vectors. Filled by the reports layer
+// from dem/ snapshots; nothing here runs a simulation.
+#pragma once
+
+#include <vector>
+
+namespace swellcheck::compare
+{
+  struct Point
+  {
+    double x = 0.0;
+    double y = 0.0;
+  };
+
+  struct Disk
+  {
+    double x        = 0.0;
+    double y        = 0.0;
+    double diameter = 0.0;
+  };
+
+  /// One contact. The branch vector l runs from the centre of the first
+  /// particle (at `start`) to the centre of the second; f is the force the
+  /// first particle exerts on the second. With this pairing f . l > 0 for a
+  /// compressive contact, so the stress sum_c f_i l_j / V is compression
+  /// positive, as everywhere in swellcheck.
+  struct ContactForce
+  {
+    Point  position;   ///< the contact point: where the contribution is rotated to polar axes
+    Point  start;      ///< centre of the first particle
+    double lx = 0.0;   ///< branch vector, first centre -> second centre
+    double ly = 0.0;
+    double fx = 0.0;   ///< force on the second particle from the first
+    double fy = 0.0;
+  };
+
+  /// A 2x2 tensor, row-major: (xx, xy; yx, yy). Coarse-grained stresses of
+  /// discrete systems need not be symmetric, so all four components are kept.
+  struct Tensor2
+  {
+    double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0;
+
+    Tensor2 &operator+=(const Tensor2 &o)
+    {
+      xx += o.xx, xy += o.xy, yx += o.yx, yy += o.yy;
+      return *this;
+    }
+    Tensor2 operator*(const double s) const { return {xx * s, xy * s, yx * s, yy * s}; }
+  };
+} // namespace swellcheck::compare
