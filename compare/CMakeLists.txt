@@ -3,6 +3,7 @@
 add_library(swellcheck_compare STATIC
   check.cc
   coarse_grained_stress.cc
+  failure_analysis.cc
   modulus_fit.cc
   sample_radius.cc
 )

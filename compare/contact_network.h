@@ -33,6 +33,16 @@ namespace swellcheck::compare
     double ly = 0.0;
     double fx = 0.0;   ///< force on the second particle from the first
     double fy = 0.0;
+    double normal_force = 0.0; ///< f_n, compression positive
+    bool   bonded       = false;
+  };
+
+  /// A broken bond (from dem/breaks.csv).
+  struct BreakEvent
+  {
+    double time     = 0.0;
+    Point  position;        ///< where the bond was
+    double r_over_R = 0.0;  ///< its distance to the centre over the sample radius
   };
 
   /// A 2x2 tensor, row-major: (xx, xy; yx, yy). Coarse-grained stresses of
