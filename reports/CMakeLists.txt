@@ -10,6 +10,8 @@ add_custom_target(swellcheck_git_commit
 
 add_library(swellcheck_reports STATIC
   command_line.cc
+  csv_writer.cc
+  junit_report.cc
   pipeline.cc
   run_directory.cc
   scene.cc

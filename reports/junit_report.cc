@@ -1,0 +1,75 @@
+#include "reports/junit_report.h"
+
+#include "reports/csv_writer.h"
+
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  std::string xml_escape(const std::string &text)
+  {
+    std::string out;
+    for (const char c : text)
+      switch (c)
+        {
+          case '&':
+            out += "&amp;";
+            break;
+          case '<':
+            out += "&lt;";
+            break;
+          case '>':
+            out += "&gt;";
+            break;
+          case '"':
+            out += "&quot;";
+            break;
+          case '\'':
+            out += "&apos;";
+            break;
+          default:
+            out += c;
+        }
+    return out;
+  }
+
+  void write_junit_report(std::ostream &out, const std::vector<SceneChecks> &scenes)
+  {
+    std::size_t tests = 0, failures = 0;
+    for (const auto &[scene, checks] : scenes)
+      for (const auto &check : checks)
+        {
+          ++tests;
+          failures += !check.pass;
+        }
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        << "<testsuites name=\"swellcheck\" tests=\"" << tests << "\" failures=\"" << failures
+        << "\">\n";
+    for (const auto &[scene, checks] : scenes)
+      {
+        std::size_t scene_failures = 0;
+        for (const auto &check : checks)
+          scene_failures += !check.pass;
+        out << "  <testsuite name=\"" << xml_escape(scene) << "\" tests=\"" << checks.size()
+            << "\" failures=\"" << scene_failures << "\">\n";
+        for (const auto &check : checks)
+          {
+            const std::string what = "value " + full_precision(check.value) + ", reference " +
+                                     full_precision(check.reference) + ", tolerance " +
+                                     full_precision(check.tolerance) + " (" +
+                                     compare::to_string(check.kind) + ")";
+            out << "    <testcase classname=\"" << xml_escape(scene) << "\" name=\""
+                << xml_escape(check.name) << "\">\n";
+            if (!check.pass)
+              out << "      <failure message=\"" << xml_escape(what) << "\">"
+                  << xml_escape(check.note) << "</failure>\n";
+            else
+              out << "      <system-out>" << xml_escape(what + ": " + check.note)
+                  << "</system-out>\n";
+            out << "    </testcase>\n";
+          }
+        out << "  </testsuite>\n";
+      }
+    out << "</testsuites>\n";
+  }
+} // namespace swellcheck::reports

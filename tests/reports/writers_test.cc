@@ -1,0 +1,52 @@
+// The run-directory writers: CSV at full precision, JUnit XML of checks.
+#include "reports/csv_writer.h"
+#include "reports/junit_report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace swellcheck::reports
+{
+  TEST(CsvWriter, WritesDoublesThatReadBackBitForBit)
+  {
+    std::ostringstream out;
+    CsvWriter          csv(out, {"model", "t", "x"});
+    const double       value = std::nextafter(0.1, 1.0);
+    csv.row({"fe", 1.0 / 3.0, value});
+    std::istringstream in(out.str());
+    std::string        header, line;
+    std::getline(in, header);
+    std::getline(in, line);
+    EXPECT_EQ(header, "model,t,x");
+    const auto last = line.rfind(',');
+    EXPECT_EQ(std::stod(line.substr(last + 1)), value);
+    EXPECT_EQ(line.substr(0, 3), "fe,");
+    EXPECT_THROW(csv.row({1.0}), std::logic_error);
+    EXPECT_THROW(csv.row({"a,b", 1.0, 2.0}), std::logic_error);
+  }
+
+  TEST(JunitReport, ListsEveryCheckAndMarksFailures)
+  {
+    using compare::make_check;
+    using compare::ToleranceKind;
+    const std::vector<SceneChecks> scenes = {
+      {"paper-swelling",
+       {make_check("radius <error>", 0.01, 0.0, 0.02, ToleranceKind::at_most, "R & R0"),
+        make_check("strength.ratio", 9.0, 4.3, 1.0, ToleranceKind::absolute, "paper")}},
+      {"paper-shrinkage", {make_check("x", 1.0, 1.0, 0.0, ToleranceKind::absolute, "")}}};
+    std::ostringstream out;
+    write_junit_report(out, scenes);
+    const std::string xml = out.str();
+    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"3\" failures=\"1\">"),
+              std::string::npos)
+      << xml;
+    EXPECT_NE(xml.find("name=\"radius &lt;error&gt;\""), std::string::npos);
+    EXPECT_NE(xml.find("<failure message=\"value 9, reference 4.2999999999999998, tolerance 1 "
+                       "(absolute)\">paper</failure>"),
+              std::string::npos)
+      << xml;
+    EXPECT_EQ(xml.find("<failure", xml.find("paper-shrinkage")), std::string::npos);
+  }
+} // namespace swellcheck::reports
