@@ -10,6 +10,7 @@ add_custom_target(swellcheck_git_commit
 
 add_library(swellcheck_reports STATIC
   command_line.cc
+  csv_reader.cc
   csv_writer.cc
   junit_report.cc
   pipeline.cc

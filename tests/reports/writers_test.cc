@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace swellcheck::reports
@@ -48,5 +49,59 @@ namespace swellcheck::reports
               std::string::npos)
       << xml;
     EXPECT_EQ(xml.find("<failure", xml.find("paper-shrinkage")), std::string::npos);
+  }
+} // namespace swellcheck::reports
+
+#include "reports/csv_reader.h"
+#include "reports/errors.h"
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    std::string message_of(const std::function<void()> &f)
+    {
+      try
+        {
+          f();
+        }
+      catch (const InputError &error)
+        {
+          return error.what();
+        }
+      return "";
+    }
+  } // namespace
+
+  TEST(CsvTable, ReadsWhatTheWriterWrote)
+  {
+    std::ostringstream out;
+    CsvWriter          csv(out, {"id", "x"});
+    csv.row({7u, 0.1});
+    csv.row({9u, -1e-300});
+    const CsvTable table(out.str(), "p.csv");
+    table.require_columns({"id", "x"});
+    ASSERT_EQ(table.rows(), 2u);
+    EXPECT_EQ(table.unsigned_integer(1, "id"), 9u);
+    EXPECT_EQ(table.number(0, "x"), 0.1);
+    EXPECT_EQ(table.number(1, "x"), -1e-300);
+  }
+
+  TEST(CsvTable, BadFilesGiveMessagesNamingFileLineAndColumn)
+  {
+    EXPECT_NE(message_of([] { CsvTable("id,x\n1,2\n", "p.csv").require_columns({"id", "D"}); })
+                .find("p.csv: missing column(s) D"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { CsvTable("id,x\n1,2\n3\n", "p.csv"); }).find("p.csv: line 3: 1 values"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { CsvTable("id,x\n1,abc\n", "p.csv").number(0, "x"); })
+                .find("p.csv: line 2, column x: 'abc' is not a finite number"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { CsvTable("id,x\n-1,2\n", "p.csv").unsigned_integer(0, "id"); })
+                .find("not a non-negative integer"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { CsvTable("", "p.csv"); }).find("p.csv: empty"), std::string::npos);
+    EXPECT_NE(message_of([] { CsvTable::read("/nonexistent/p.csv"); }).find("cannot be read"),
+              std::string::npos);
   }
 } // namespace swellcheck::reports
