@@ -8,7 +8,29 @@ add_custom_target(swellcheck_git_commit
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/swellcheck_git_commit.h
   COMMENT "Reading the git commit")
 
+# The embedded default sample (reports/embedded_data.h), compiled into the
+# binary from reports/samples/paper/ when its files are there.
+set(embedded_names sample.json particles.csv bonds.csv)
+set(embedded_paths "")
+foreach(name IN LISTS embedded_names)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/samples/paper/${name})
+    list(APPEND embedded_paths ${CMAKE_CURRENT_SOURCE_DIR}/samples/paper/${name})
+  endif()
+endforeach()
+# A file added there re-runs the configuration, so it gets embedded.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/paper)
+string(REPLACE ";" "," embedded_names_argument "${embedded_names}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
+  COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${CMAKE_CURRENT_SOURCE_DIR}/samples/paper
+          -DPREFIX=paper-sample -DNAMES=${embedded_names_argument}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${embedded_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the default sample")
+
 add_library(swellcheck_reports STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
   command_line.cc
   csv_reader.cc
   csv_writer.cc
