@@ -34,9 +34,14 @@ add_library(swellcheck_reports STATIC
   command_line.cc
   csv_reader.cc
   csv_writer.cc
+  dem_files.cc
+  dem_stage.cc
+  dem_vtu.cc
   junit_report.cc
   pipeline.cc
   run_directory.cc
+  sample_files.cc
+  sample_stage.cc
   scene.cc
   version.cc
 )

@@ -111,11 +111,12 @@ namespace swellcheck::reports
             scene.print(out, format == "json" ? ParameterFormat::json : ParameterFormat::prm);
           }
         else if (prepare->parsed())
-          run_sample_stage(begin_scene_run(prepare_arguments.scene, prepare_arguments.out));
+          run_prepare_stage(begin_scene_run(prepare_arguments.scene, prepare_arguments.out, err));
         else if (dem->parsed())
-          run_dem_stage(begin_scene_run(dem_arguments.scene, dem_arguments.out));
+          run_dem_stage(begin_scene_run(dem_arguments.scene, dem_arguments.out, err));
         else if (continuum->parsed())
-          run_continuum_stage(begin_scene_run(continuum_arguments.scene, continuum_arguments.out));
+          run_continuum_stage(
+            begin_scene_run(continuum_arguments.scene, continuum_arguments.out, err));
         else if (compare->parsed())
           for (const auto &dir : scene_directories(compare_dir))
             run_compare_stage(dir);

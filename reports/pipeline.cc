@@ -11,23 +11,14 @@
 
 namespace swellcheck::reports
 {
-  SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out)
+  SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out,
+                           std::ostream &log)
   {
     Scene        scene = Scene::load(scene_name);
     RunDirectory directory(out, scene.name());
     directory.invalidate_summary();
     directory.write_text("used.prm", scene.used_prm());
-    return SceneRun{std::move(scene), std::move(directory)};
-  }
-
-  void run_sample_stage(const SceneRun &)
-  {
-    throw NotBuiltYet("sample preparation is not built yet (issue 4: sample preparation)");
-  }
-
-  void run_dem_stage(const SceneRun &)
-  {
-    throw NotBuiltYet("the DEM engine is not built yet (issue 3: DEM engine)");
+    return SceneRun{std::move(scene), std::move(directory), &log};
   }
 
   void run_continuum_stage(const SceneRun &)
@@ -93,7 +84,7 @@ namespace swellcheck::reports
     for (const auto &name : scene_names)
       {
         ++index;
-        const SceneRun        run = begin_scene_run(name, out);
+        const SceneRun        run = begin_scene_run(name, out, log);
         std::set<std::string> unavailable;
         for (const auto &stage : stages)
           {

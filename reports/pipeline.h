@@ -5,6 +5,8 @@
 #include "reports/run_directory.h"
 #include "reports/scene.h"
 
+#include "dem/sample.h"
+
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -15,17 +17,26 @@ namespace swellcheck::reports
   /// A scene loaded for a run, with its directory DIR/SCENE.
   struct SceneRun
   {
-    Scene        scene;
-    RunDirectory directory;
+    Scene         scene;
+    RunDirectory  directory;
+    std::ostream *log; ///< progress and statistics
   };
 
   /// Loads the scene, and readies DIR/SCENE for a stage that changes its
   /// results: removes a stale summary.json and writes used.prm.
-  SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out);
+  SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out,
+                           std::ostream &log);
 
   // One function per stage. Each throws NotBuiltYet while its machinery
   // does not exist, InputError on bad input.
+
+  /// Prepares the scene's sample (dem/sample_preparation.h) into DIR/SCENE/sample/.
+  void run_prepare_stage(const SceneRun &run);
+  /// DIR/SCENE/sample/ from Sample/directory, the embedded default sample
+  /// (when made with the scene's Sample parameters), or prepared.
   void run_sample_stage(const SceneRun &run);
+  /// The run's sample, acquired by run_sample_stage() if it has none yet.
+  dem::Sample read_run_sample(const SceneRun &run);
   void run_dem_stage(const SceneRun &run);
   void run_continuum_stage(const SceneRun &run);
   void run_compare_stage(const std::filesystem::path &scene_directory);

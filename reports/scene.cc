@@ -68,7 +68,7 @@ namespace swellcheck::reports
             "f_n^y: a bond holds tensile normal forces down to -f_n^y.");
       entry("Contact", "tangential yield force", "1e-3", Patterns::Double(1e-300, 1e12),
             "f_t^y: tangential yield force in zeta = f_n/f_n^y + (f_t/f_t^y)^2 + (M/M^y)^2 - 1.");
-      entry("Contact", "yield moment", "1e-4", Patterns::Double(1e-300, 1e12),
+      entry("Contact", "yield moment", "1e-3", Patterns::Double(1e-300, 1e12),
             "M^y: yield moment in the yield function zeta.");
       entry("Contact", "damping ratio", "0.1", Patterns::Double(0.0, 10.0),
             "Viscous contact damping as a fraction of the critical damping.");
@@ -145,7 +145,9 @@ namespace swellcheck::reports
       // --- Output.
       entry("Output", "snapshot times", "",
             Patterns::List(Patterns::Double(0.0), 0, 100000, ","),
-            "DEM snapshot times (comma separated); empty: evenly spaced up to failure.");
+            "DEM snapshot times (comma separated), in addition to the snapshot interval.");
+      entry("Output", "snapshot interval", "20", Patterns::Double(0.0, 1e12),
+            "A DEM snapshot every this much time, up to the end time; 0: none.");
       entry("Output", "write vtu", "true", Patterns::Bool(),
             "Write VTU + PVD snapshots for ParaView beside the CSV ones.");
     }
@@ -416,7 +418,14 @@ namespace swellcheck::reports
     const auto times = dealii::Patterns::Tools::Convert<std::vector<double>>::to_value(
       p.get({"Output"}, "snapshot times"), Patterns::List(Patterns::Double(0.0), 0, 100000, ","));
     out.integration.snapshot_times = times;
+    const double interval = p.get_double({"Output"}, "snapshot interval");
+    if (interval > 0.0)
+      for (double t = interval; t <= out.integration.end_time * (1.0 + 1e-12); t += interval)
+        out.integration.snapshot_times.push_back(t);
     std::sort(out.integration.snapshot_times.begin(), out.integration.snapshot_times.end());
+    out.integration.snapshot_times.erase(
+      std::unique(out.integration.snapshot_times.begin(), out.integration.snapshot_times.end()),
+      out.integration.snapshot_times.end());
     return out;
   }
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <sstream>
 #include <stdexcept>
 
 #include <sys/wait.h>
@@ -91,7 +92,8 @@ namespace swellcheck::reports
     const ScratchDirectory dir;
     const RunDirectory     earlier(dir.path(), "small-swelling");
     earlier.write_text("summary.json", "{\"verdict\": \"from an earlier run\"}");
-    const SceneRun run = begin_scene_run("small-swelling", dir.path());
+    std::ostringstream log;
+    const SceneRun     run = begin_scene_run("small-swelling", dir.path(), log);
     EXPECT_FALSE(std::filesystem::exists(dir / "small-swelling/summary.json"));
     const std::string used = read_file(dir / "small-swelling/used.prm");
     EXPECT_NE(used.find("set particles = 300"), std::string::npos);

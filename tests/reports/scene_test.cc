@@ -124,7 +124,8 @@ namespace swellcheck::reports
     EXPECT_EQ(from_prm.dem_parameters().contact.friction, 0.1); // default kept
 
     const auto json = dir.write("mine2.json", R"({"Loading": {"swelling rate": -2e-5,
-      "mass follows diameter": false}, "Output": {"snapshot times": "5, 1, 3"}})");
+      "mass follows diameter": false}, "Output": {"snapshot times": "5, 1, 3",
+      "snapshot interval": 0}})");
     const auto from_json = Scene::load(json.string());
     EXPECT_DOUBLE_EQ(from_json.dem_parameters().loading.swelling_rate, -2e-5);
     EXPECT_FALSE(from_json.dem_parameters().loading.mass_follows_diameter);

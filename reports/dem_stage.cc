@@ -1,0 +1,53 @@
+// The DEM stage: the scene's discrete simulation on its sample, written to
+// DIR/SCENE/dem/.
+#include "reports/dem_files.h"
+#include "reports/errors.h"
+#include "reports/pipeline.h"
+
+#include "dem/simulation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <optional>
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  void run_dem_stage(const SceneRun &run)
+  {
+    dem::Sample           sample     = read_run_sample(run);
+    const dem::Parameters parameters = run.scene.dem_parameters();
+    const std::size_t     particles  = sample.particles.size();
+    std::optional<dem::Simulation> simulation;
+    try
+      {
+        simulation.emplace(std::move(sample), parameters);
+      }
+    catch (const std::invalid_argument &error)
+      {
+        throw InputError(run.scene.source() + ": " + error.what());
+      }
+    const auto           start  = std::chrono::steady_clock::now();
+    const dem::RunResult result = simulation->run(); // NumericalInstability: nothing is written
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+
+    write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);
+    const double particle_steps = double(result.steps) * double(particles);
+    const nlohmann::json info = {
+      {"stop_reason", dem::to_string(result.stop_reason)},
+      {"end_time", result.final_state.time},
+      {"time_step", result.time_step},
+      {"critical_time_step", result.critical_time_step},
+      {"steps", result.steps},
+      {"breaks", result.breaks.size()},
+      {"snapshots", result.snapshots.size() + 1},
+      {"wall_s", wall.count()},
+      {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
+    run.directory.write_text("dem/run.json", info.dump(2) + "\n");
+    *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
+             << result.time_step / result.critical_time_step << " of critical), stopped at t = "
+             << result.final_state.time << " (" << dem::to_string(result.stop_reason) << "), "
+             << result.breaks.size() << " broken bonds, " << wall.count() << " s\n";
+  }
+} // namespace swellcheck::reports
