@@ -3,6 +3,7 @@
 add_library(swellcheck_compare STATIC
   check.cc
   coarse_grained_stress.cc
+  elastic_moduli.cc
   failure_analysis.cc
   modulus_fit.cc
   sample_radius.cc

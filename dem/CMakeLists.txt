@@ -9,6 +9,8 @@ add_library(swellcheck_dem STATIC
   neighbour_grid.cc
   parameters.cc
   sample_preparation.cc
+  static_relaxation.cc
+  elastic_test.cc
   particles.cc
   simulation.cc
   swelling.cc

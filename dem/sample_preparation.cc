@@ -2,9 +2,8 @@
 
 #include "dem/contact_forces.h"
 #include "dem/neighbour_grid.h"
+#include "dem/static_relaxation.h"
 #include "dem/system.h"
-#include "dem/time_step.h"
-#include "dem/velocity_verlet.h"
 
 #include <gsl/gsl_rng.h>
 
@@ -30,7 +29,8 @@ namespace swellcheck::dem
     // force, relative to D_min: small against the disks, large against
     // round-off.
     constexpr double compaction_overlap = 1e-3;
-    // Time step as a fraction of the critical one (dem/time_step.h).
+    // Time step as a fraction of the critical one (dem/time_step.h): the
+    // relaxations need only be stable, not accurate.
     constexpr double time_step_fraction = 0.3;
     // Contact damping during preparation: its dynamics are not the physics
     // under study, only their end state, so they are damped hard.
@@ -38,8 +38,6 @@ namespace swellcheck::dem
     // Unbalanced-force criterion of the compaction (the relaxation uses
     // Sample/equilibrium tolerance).
     constexpr double compaction_tolerance = 1e-3;
-    constexpr std::uint64_t check_interval = 50;
-    constexpr std::uint64_t step_budget    = 400000;
 
     double disk_area(const double D)
     {
@@ -60,148 +58,6 @@ namespace swellcheck::dem
       const double beta  = std::acos(std::clamp((d * d + R * R - a * a) / (2 * d * R), -1.0, 1.0));
       return a * a * (alpha - std::sin(2 * alpha) / 2) + R * R * (beta - std::sin(2 * beta) / 2);
     }
-
-    // The loop shared by the compaction and the relaxation: velocity-Verlet
-    // with the contact law, an optional centripetal body force, until the
-    // largest unbalanced force over the mean contact force is below
-    // `tolerance`.
-    class EquilibriumRun
-    {
-    public:
-      EquilibriumRun(System &system, const ContactLaw &law, const ContactParameters &contact,
-                     const double centre_x, const double centre_y, const double body_force,
-                     const double skin)
-        : system_(system)
-        , law_(law)
-        , centre_x_(centre_x)
-        , centre_y_(centre_y)
-        , body_force_(body_force)
-        , grid_(skin)
-      {
-        system_.resize_work_arrays();
-        refresh_contacts();
-        ContactParameters damped = contact;
-        damped.damping_ratio     = law.damping_ratio;
-        time_step_ = time_step_fraction * critical_time_step(system_, damped);
-        evaluate(nullptr);
-      }
-
-      PreparationStage run(const std::string &name, const double tolerance)
-      {
-        PreparationStage stage;
-        stage.name = name;
-        double ratio = std::numeric_limits<double>::infinity();
-        std::uint64_t step = 0;
-        while (step < step_budget)
-          {
-            kick_and_drift(system_, time_step_);
-            refresh_contacts();
-            const bool check = (step + 1) % check_interval == 0;
-            std::vector<ContactRecord> records;
-            evaluate(check ? &records : nullptr);
-            stage.kinetic_energy = finish_kick(system_, time_step_);
-            ++step;
-            if (check)
-              {
-                ratio = unbalanced_ratio(records);
-                if (ratio < tolerance)
-                  break;
-              }
-          }
-        stage.steps            = step;
-        stage.time             = step * time_step_;
-        stage.unbalanced_ratio = ratio;
-        std::ostringstream criterion;
-        criterion << "largest unbalanced force / mean contact force = " << ratio << " < "
-                  << tolerance;
-        stage.criterion = criterion.str();
-        if (!(ratio < tolerance))
-          {
-            std::ostringstream message;
-            message << "sample preparation: stage '" << name << "' did not reach equilibrium in "
-                    << step_budget << " steps: largest unbalanced force / mean contact force = "
-                    << ratio << ", needed < " << tolerance;
-            throw std::runtime_error(message.str());
-          }
-        return stage;
-      }
-
-      /// Largest unbalanced force over the mean normal contact force now.
-      double current_unbalanced_ratio()
-      {
-        std::vector<ContactRecord> records;
-        std::vector<BreakRecord>   breaks;
-        evaluate_contacts(system_, law_, 0.0, 0.0, 0, breaks, &records);
-        add_body_force();
-        return unbalanced_ratio(records);
-      }
-
-    private:
-      void refresh_contacts()
-      {
-        if (!grid_.needs_rebuild(system_.particles))
-          return;
-        const std::vector<std::uint64_t> &candidates = grid_.build(system_.particles);
-        std::vector<std::uint64_t>        bonded(system_.bonds.size());
-        for (std::size_t k = 0; k < bonded.size(); ++k)
-          bonded[k] = pair_key(system_.bonds.i[k], system_.bonds.j[k]);
-        std::sort(bonded.begin(), bonded.end());
-        std::vector<std::uint64_t> frictional;
-        std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
-                            std::back_inserter(frictional));
-        system_.contacts.replace(frictional);
-      }
-
-      void evaluate(std::vector<ContactRecord> *records)
-      {
-        std::vector<BreakRecord> breaks;
-        evaluate_contacts(system_, law_, time_step_, 0.0, 0, breaks, records);
-        if (!breaks.empty())
-          throw std::logic_error("sample preparation: a bond broke (the preparation's bonds "
-                                 "have no yield limit)");
-        add_body_force();
-      }
-
-      void add_body_force()
-      {
-        if (body_force_ == 0.0)
-          return;
-        Particles &p = system_.particles;
-        for (std::size_t k = 0; k < p.size(); ++k)
-          {
-            const double dx = p.x[k] - centre_x_, dy = p.y[k] - centre_y_;
-            const double r  = std::max(std::hypot(dx, dy), 0.5 * p.diameter[k]);
-            system_.loads.fx[k] -= p.mass[k] * body_force_ * dx / r;
-            system_.loads.fy[k] -= p.mass[k] * body_force_ * dy / r;
-          }
-      }
-
-      double unbalanced_ratio(const std::vector<ContactRecord> &records) const
-      {
-        double sum = 0.0;
-        std::size_t n = 0;
-        for (const auto &c : records)
-          if (c.normal_force != 0.0)
-            {
-              sum += std::abs(c.normal_force);
-              ++n;
-            }
-        if (n == 0 || sum == 0.0)
-          return std::numeric_limits<double>::infinity();
-        double largest = 0.0;
-        const ParticleLoads &l = system_.loads;
-        for (std::size_t k = 0; k < l.fx.size(); ++k)
-          largest = std::max(largest, std::hypot(l.fx[k], l.fy[k]));
-        return largest / (sum / n);
-      }
-
-      System           &system_;
-      const ContactLaw &law_;
-      double            centre_x_, centre_y_;
-      double            body_force_;
-      NeighbourGrid     grid_;
-      double            time_step_ = 0.0;
-    };
 
     ContactLaw preparation_law(const ContactParameters &contact, const double friction)
     {
@@ -359,14 +215,32 @@ namespace swellcheck::dem
                   (packed_solid_fraction * sp.density * R_packed * d_mean);
   }
 
+  namespace
+  {
+    PreparationStage run_stage(System &system, const ContactLaw &law,
+                               const ContactParameters &contact, const double body_force,
+                               const double tolerance, const double d_min, const std::string &name)
+    {
+      RelaxationSettings settings;
+      settings.time_step_fraction = time_step_fraction;
+      settings.tolerance          = tolerance;
+      settings.skin               = 0.2 * d_min;
+      settings.body_force         = body_force;
+      const RelaxationOutcome outcome =
+        relax_to_equilibrium(system, law, contact, settings, "sample preparation: " + name);
+      return {name, outcome.criterion, outcome.steps, outcome.time, outcome.unbalanced_ratio,
+              outcome.kinetic_energy};
+    }
+  } // namespace
+
   void SamplePreparation::compact()
   {
     System system;
     system.particles = std::move(sample_.particles);
     const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);
-    EquilibriumRun run(system, law, contact_parameters_, 0.0, 0.0, body_force_,
-                       0.2 * sample_parameters_.minimum_diameter);
-    result_.stages.push_back(run.run("compaction", compaction_tolerance));
+    result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_,
+                                       compaction_tolerance, sample_parameters_.minimum_diameter,
+                                       "compaction"));
     sample_.particles = std::move(system.particles);
   }
 
@@ -447,10 +321,10 @@ namespace swellcheck::dem
     system.particles = std::move(sample_.particles);
     system.bonds     = std::move(sample_.bonds);
     const ContactLaw law = preparation_law(contact_parameters_, contact_parameters_.friction);
-    EquilibriumRun run(system, law, contact_parameters_, 0.0, 0.0, 0.0,
-                       0.2 * sample_parameters_.minimum_diameter);
-    result_.stages.push_back(run.run("relaxation", sample_parameters_.equilibrium_tolerance));
-    result_.residual_unbalanced_ratio = run.current_unbalanced_ratio();
+    result_.stages.push_back(run_stage(system, law, contact_parameters_, 0.0,
+                                       sample_parameters_.equilibrium_tolerance,
+                                       sample_parameters_.minimum_diameter, "relaxation"));
+    result_.residual_unbalanced_ratio = result_.stages.back().unbalanced_ratio;
     sample_.particles = std::move(system.particles);
     sample_.bonds     = std::move(system.bonds);
   }

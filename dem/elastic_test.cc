@@ -1,0 +1,201 @@
+#include "dem/elastic_test.h"
+
+#include "dem/contact_forces.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <array>
+#include <vector>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace swellcheck::dem
+{
+  ElasticTestOutcome strained_equilibrium(const Sample &sample, const ContactParameters &contact,
+                                          const HomogeneousStrain &strain,
+                                          const double boundary_width, const double tolerance)
+  {
+    if (!(boundary_width > 0.0) || !(boundary_width < sample.initial_radius))
+      throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
+    System system;
+    system.particles = sample.particles;
+    system.bonds     = sample.bonds;
+    Particles   &p   = system.particles;
+    const double cx = sample.centre_x, cy = sample.centre_y;
+    ElasticTestOutcome outcome;
+    outcome.interior_radius = sample.initial_radius - boundary_width;
+    RelaxationSettings settings;
+    settings.tolerance = tolerance;
+    double d_min       = p.diameter.empty() ? 1.0 : p.diameter[0];
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        d_min = std::min(d_min, p.diameter[k]);
+        const double dx = p.x[k] - cx, dy = p.y[k] - cy;
+        if (std::hypot(dx, dy) > outcome.interior_radius)
+          settings.held.push_back(std::uint32_t(k));
+        p.x[k] = cx + (1.0 + strain.xx) * dx + strain.xy * dy;
+        p.y[k] = cy + strain.xy * dx + (1.0 + strain.yy) * dy;
+      }
+    settings.skin          = 0.2 * d_min;
+    outcome.held_particles = settings.held.size();
+    const ContactLaw law   = make_contact_law(contact);
+    outcome.relaxation     = relax_to_equilibrium(system, law, contact, settings, "elastic test");
+    return outcome;
+  }
+  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample,
+                                                 const ContactParameters &contact,
+                                                 const HomogeneousStrain &strain,
+                                                 const double             boundary_width)
+  {
+    if (!(boundary_width > 0.0) || !(boundary_width < sample.initial_radius))
+      throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
+    const Particles &p = sample.particles;
+    const Bonds     &b = sample.bonds;
+    const std::size_t n = p.size(), dofs = 3 * n;
+    const double cx = sample.centre_x, cy = sample.centre_y;
+
+    // Per bond: the rows of d_n, d_t and gamma over (u_i, v_i, theta_i,
+    // u_j, v_j, theta_j), at the reference state (edge points coincide).
+    struct BondRows
+    {
+      std::array<double, 6> normal, tangential, rotation;
+      double nx, ny, tx, ty, contact_x, contact_y;
+    };
+    std::vector<BondRows> rows(b.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(36 * b.size());
+    std::vector<std::size_t> bonds_of(n, 0);
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const std::uint32_t i = b.i[k], j = b.j[k];
+        ++bonds_of[i];
+        ++bonds_of[j];
+        BondRows &r  = rows[k];
+        const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i], L = std::hypot(lx, ly);
+        r.nx = lx / L, r.ny = ly / L, r.tx = -r.ny, r.ty = r.nx;
+        // Edge-point offsets in the lab frame (reference rotation).
+        const auto offset = [&](const std::uint32_t q, const double ax, const double ay,
+                                double &ox, double &oy) {
+          const double c = std::cos(p.rotation[q]), s = std::sin(p.rotation[q]);
+          ox = 0.5 * p.diameter[q] * (c * ax - s * ay);
+          oy = 0.5 * p.diameter[q] * (s * ax + c * ay);
+        };
+        double aix, aiy, ajx, ajy;
+        offset(i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
+        offset(j, b.arm_j_x[k], b.arm_j_y[k], ajx, ajy);
+        r.contact_x = p.x[i] + aix;
+        r.contact_y = p.y[i] + aiy;
+        // Delta = (u_j + theta_j z x a_j) - (u_i + theta_i z x a_i);
+        // d_n = -Delta.n, d_t = -Delta.t, gamma = theta_j - theta_i.
+        const auto row = [&](const double ex, const double ey) {
+          return std::array<double, 6>{ex, ey, -aiy * ex + aix * ey,
+                                       -ex, -ey, -(-ajy * ex + ajx * ey)};
+        };
+        r.normal     = row(r.nx, r.ny);
+        r.tangential = row(r.tx, r.ty);
+        r.rotation   = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
+        const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
+                                                  3 * j, 3 * j + 1, 3 * j + 2};
+        for (int a = 0; a < 6; ++a)
+          for (int c = 0; c < 6; ++c)
+            entries.emplace_back(index[a], index[c],
+                                 contact.normal_stiffness * r.normal[a] * r.normal[c] +
+                                   contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
+                                   contact.rotational_stiffness * r.rotation[a] * r.rotation[c]);
+      }
+    Eigen::SparseMatrix<double> K(dofs, dofs);
+    K.setFromTriplets(entries.begin(), entries.end());
+
+    // Held degrees of freedom and their values.
+    ElasticTestOutcome outcome;
+    outcome.interior_radius = sample.initial_radius - boundary_width;
+    std::vector<char>   held(dofs, 0);
+    Eigen::VectorXd     u = Eigen::VectorXd::Zero(dofs);
+    for (std::size_t q = 0; q < n; ++q)
+      {
+        const double dx = p.x[q] - cx, dy = p.y[q] - cy;
+        u[3 * q]        = strain.xx * dx + strain.xy * dy;
+        u[3 * q + 1]    = strain.xy * dx + strain.yy * dy;
+        if (std::hypot(dx, dy) > outcome.interior_radius || bonds_of[q] == 0)
+          {
+            held[3 * q] = held[3 * q + 1] = held[3 * q + 2] = 1;
+            ++outcome.held_particles;
+          }
+      }
+    // A degree of freedom with no stiffness of its own (to round-off of the
+    // largest) would make K_ff singular: it is held.
+    double largest_diagonal = 0.0;
+    for (std::size_t d = 0; d < dofs; ++d)
+      largest_diagonal = std::max(largest_diagonal, K.coeff(d, d));
+    for (std::size_t d = 0; d < dofs; ++d)
+      if (K.coeff(d, d) <= 1e-12 * largest_diagonal)
+        held[d] = 1, u[d] = (d % 3 == 2) ? 0.0 : u[d];
+    std::vector<std::ptrdiff_t> free_index(dofs, -1);
+    std::ptrdiff_t              free_count = 0;
+    for (std::size_t d = 0; d < dofs; ++d)
+      if (!held[d])
+        free_index[d] = free_count++;
+
+    // K_ff u_f = -K_fh u_h
+    std::vector<Eigen::Triplet<double>> free_entries;
+    Eigen::VectorXd                     rhs = Eigen::VectorXd::Zero(free_count);
+    for (int column = 0; column < K.outerSize(); ++column)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, column); it; ++it)
+        {
+          const auto r = free_index[it.row()], c = free_index[it.col()];
+          if (r < 0)
+            continue;
+          if (c >= 0)
+            free_entries.emplace_back(r, c, it.value());
+          else
+            rhs[r] -= it.value() * u[it.col()];
+        }
+    Eigen::SparseMatrix<double> K_ff(free_count, free_count);
+    K_ff.setFromTriplets(free_entries.begin(), free_entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K_ff);
+    if (solver.info() != Eigen::Success)
+      throw std::runtime_error("elastic test: the bond network's stiffness matrix is singular "
+                               "(a mechanism among the free particles)");
+    const Eigen::VectorXd u_free = solver.solve(rhs);
+    for (std::size_t d = 0; d < dofs; ++d)
+      if (free_index[d] >= 0)
+        u[d] = u_free[free_index[d]];
+
+    auto &contacts = outcome.relaxation.contacts;
+    contacts.reserve(b.size());
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const BondRows &r = rows[k];
+        const std::uint32_t i = b.i[k], j = b.j[k];
+        const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
+                                                  3 * j, 3 * j + 1, 3 * j + 2};
+        double d_n = 0.0, d_t = 0.0, gamma = 0.0;
+        for (int a = 0; a < 6; ++a)
+          {
+            d_n += r.normal[a] * u[index[a]];
+            d_t += r.tangential[a] * u[index[a]];
+            gamma += r.rotation[a] * u[index[a]];
+          }
+        ContactRecord c{};
+        c.particle_i       = p.id[i];
+        c.particle_j       = p.id[j];
+        c.bonded           = true;
+        c.normal_force     = contact.normal_stiffness * d_n;
+        c.tangential_force = contact.tangential_stiffness * d_t;
+        c.moment           = contact.rotational_stiffness * gamma;
+        c.zeta             = 0.0;
+        c.force_x          = c.normal_force * r.nx + c.tangential_force * r.tx;
+        c.force_y          = c.normal_force * r.ny + c.tangential_force * r.ty;
+        c.contact_x        = r.contact_x;
+        c.contact_y        = r.contact_y;
+        c.branch_x         = p.x[j] - p.x[i];
+        c.branch_y         = p.y[j] - p.y[i];
+        contacts.push_back(c);
+      }
+    outcome.relaxation.criterion = "linear solve (sparse LDL^T)";
+    return outcome;
+  }
+} // namespace swellcheck::dem

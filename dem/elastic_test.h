@@ -1,0 +1,49 @@
+// The separate elastic test of a bonded sample: a small homogeneous strain
+// imposed through its boundary particles (held at the affinely displaced
+// positions), the interior relaxed to static equilibrium. The coarse-grained
+// stress of the interior (compare/) then gives the sample's own 2D moduli,
+// independently of any swelling run.
+#pragma once
+
+#include "dem/parameters.h"
+#include "dem/sample.h"
+#include "dem/static_relaxation.h"
+
+namespace swellcheck::dem
+{
+  struct HomogeneousStrain
+  {
+    double xx = 0.0, xy = 0.0, yy = 0.0; ///< symmetric, extension positive
+  };
+
+  struct ElasticTestOutcome
+  {
+    RelaxationOutcome relaxation; ///< contacts at equilibrium
+    double            interior_radius = 0.0; ///< free particles have r < this
+    std::size_t       held_particles  = 0;
+  };
+
+  /// Imposes x -> c + (I + strain)(x - c) on every particle, holds those with
+  /// r > R0 - boundary_width, and relaxes the others to equilibrium
+  /// (largest unbalanced / mean contact force below `tolerance`). Bonds do
+  /// not break in this test: it must stay elastic (std::logic_error if one
+  /// reaches its yield surface).
+  ElasticTestOutcome strained_equilibrium(const Sample &sample, const ContactParameters &contact,
+                                          const HomogeneousStrain &strain, double boundary_width,
+                                          double tolerance);
+
+  /// The same test solved as the linear elastic network it is at small
+  /// strain: the bond law linearised about the reference state (where every
+  /// action is zero, so there is no geometric stiffness), assembled over
+  /// (u_x, u_y, theta) of every particle and solved with a sparse Cholesky
+  /// factorisation (Eigen) for the free particles, the held ones displaced
+  /// affinely. Exact for the linear problem, and thousands of times faster
+  /// than relaxing the dynamics when the slowest modes span the sample.
+  /// Particles without bonds are held; a degree of freedom without stiffness
+  /// (a rotation when E_t = E_gamma = 0: diagonal below 1e-12 of the largest) is held at zero. The contacts come
+  /// back in the reference geometry, with the force on j.
+  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample,
+                                                 const ContactParameters &contact,
+                                                 const HomogeneousStrain &strain,
+                                                 double                   boundary_width);
+} // namespace swellcheck::dem

@@ -1,0 +1,152 @@
+#include "dem/static_relaxation.h"
+
+#include "dem/time_step.h"
+#include "dem/velocity_verlet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace swellcheck::dem
+{
+  namespace
+  {
+    class Relaxation
+    {
+    public:
+      Relaxation(System &system, const ContactLaw &law, const ContactParameters &contact,
+                 const RelaxationSettings &settings)
+        : system_(system)
+        , law_(law)
+        , settings_(settings)
+        , grid_(settings.skin)
+      {
+        system_.resize_work_arrays();
+        for (const std::uint32_t k : settings_.held)
+          {
+            system_.particles.vx[k] = system_.particles.vy[k] = system_.particles.omega[k] = 0.0;
+          }
+        refresh_contacts();
+        ContactParameters damped = contact;
+        damped.damping_ratio     = law.damping_ratio;
+        time_step_ = settings_.time_step_fraction * critical_time_step(system_, damped);
+        evaluate(nullptr);
+      }
+
+      RelaxationOutcome run(const std::string &stage)
+      {
+        RelaxationOutcome outcome;
+        double            ratio = std::numeric_limits<double>::infinity();
+        std::uint64_t     step  = 0;
+        std::vector<ContactRecord> records;
+        while (step < settings_.step_budget)
+          {
+            kick_and_drift(system_, time_step_);
+            refresh_contacts();
+            const bool check = (step + 1) % settings_.check_interval == 0;
+            records.clear();
+            evaluate(check ? &records : nullptr);
+            outcome.kinetic_energy = finish_kick(system_, time_step_);
+            ++step;
+            if (check)
+              {
+                ratio = unbalanced_ratio(records);
+                if (ratio < settings_.tolerance)
+                  break;
+              }
+          }
+        outcome.steps            = step;
+        outcome.time             = step * time_step_;
+        outcome.unbalanced_ratio = ratio;
+        std::ostringstream criterion;
+        criterion << "largest unbalanced force / mean contact force = " << ratio << " < "
+                  << settings_.tolerance;
+        outcome.criterion = criterion.str();
+        if (!(ratio < settings_.tolerance))
+          {
+            std::ostringstream message;
+            message << "stage '" << stage << "' did not reach equilibrium in "
+                    << settings_.step_budget
+                    << " steps: largest unbalanced force / mean contact force = " << ratio
+                    << ", needed < " << settings_.tolerance;
+            throw std::runtime_error(message.str());
+          }
+        outcome.contacts = std::move(records);
+        return outcome;
+      }
+
+    private:
+      void refresh_contacts()
+      {
+        if (!grid_.needs_rebuild(system_.particles))
+          return;
+        const std::vector<std::uint64_t> &candidates = grid_.build(system_.particles);
+        std::vector<std::uint64_t>        bonded(system_.bonds.size());
+        for (std::size_t k = 0; k < bonded.size(); ++k)
+          bonded[k] = pair_key(system_.bonds.i[k], system_.bonds.j[k]);
+        std::sort(bonded.begin(), bonded.end());
+        std::vector<std::uint64_t> frictional;
+        std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
+                            std::back_inserter(frictional));
+        system_.contacts.replace(frictional);
+      }
+
+      void evaluate(std::vector<ContactRecord> *records)
+      {
+        std::vector<BreakRecord> breaks;
+        evaluate_contacts(system_, law_, time_step_, 0.0, 0, breaks, records);
+        if (!breaks.empty())
+          throw std::logic_error("static relaxation: a bond broke");
+        Particles &p = system_.particles;
+        if (settings_.body_force != 0.0)
+          for (std::size_t k = 0; k < p.size(); ++k)
+            {
+              const double dx = p.x[k] - settings_.centre_x, dy = p.y[k] - settings_.centre_y;
+              const double r  = std::max(std::hypot(dx, dy), 0.5 * p.diameter[k]);
+              system_.loads.fx[k] -= p.mass[k] * settings_.body_force * dx / r;
+              system_.loads.fy[k] -= p.mass[k] * settings_.body_force * dy / r;
+            }
+        // Held particles take no step: no load moves them.
+        for (const std::uint32_t k : settings_.held)
+          system_.loads.fx[k] = system_.loads.fy[k] = system_.loads.torque[k] = 0.0;
+      }
+
+      double unbalanced_ratio(const std::vector<ContactRecord> &records) const
+      {
+        double      sum = 0.0;
+        std::size_t n   = 0;
+        for (const auto &c : records)
+          if (c.normal_force != 0.0)
+            {
+              sum += std::abs(c.normal_force);
+              ++n;
+            }
+        if (n == 0 || sum == 0.0)
+          return std::numeric_limits<double>::infinity();
+        double               largest = 0.0;
+        const ParticleLoads &l       = system_.loads;
+        for (std::size_t k = 0; k < l.fx.size(); ++k)
+          largest = std::max(largest, std::hypot(l.fx[k], l.fy[k]));
+        return largest / (sum / n);
+      }
+
+      System                   &system_;
+      const ContactLaw         &law_;
+      const RelaxationSettings &settings_;
+      NeighbourGrid             grid_;
+      double                    time_step_ = 0.0;
+    };
+  } // namespace
+
+  RelaxationOutcome relax_to_equilibrium(System &system, const ContactLaw &law,
+                                         const ContactParameters  &contact,
+                                         const RelaxationSettings &settings,
+                                         const std::string        &stage)
+  {
+    Relaxation relaxation(system, law, contact, settings);
+    return relaxation.run(stage);
+  }
+} // namespace swellcheck::dem
