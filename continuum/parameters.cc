@@ -1,5 +1,6 @@
 #include "continuum/parameters.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace swellcheck::continuum
@@ -48,5 +49,37 @@ namespace swellcheck::continuum
         return integrator;
     throw std::invalid_argument("unknown time integrator '" + name +
                                 "': expected arkode explicit, arkode implicit or ida");
+  }
+
+  void validate(const Parameters &p)
+  {
+    const auto require = [](const bool ok, const std::string &what) {
+      if (!ok)
+        throw std::invalid_argument("continuum parameters: " + what);
+    };
+    require(std::isfinite(p.youngs_modulus) && p.youngs_modulus > 0.0,
+            "E must be a positive number");
+    require(std::isfinite(p.poisson_ratio) && p.poisson_ratio > -1.0 && p.poisson_ratio < 0.5,
+            "Poisson ratio must lie in (-1, 0.5)");
+    require(std::isfinite(p.swelling_rate), "swelling rate alpha must be a finite number");
+    require(std::isfinite(p.initial_radius) && p.initial_radius > 0.0,
+            "R0 must be a positive number");
+    require(std::isfinite(p.end_time) && p.end_time > 0.0, "end time must be positive");
+    require(p.output_times >= 1, "output times must be at least 1");
+    require(p.element_degree >= 1 && p.element_degree <= 6, "element degree must be in 1..6");
+    require(p.refinements <= 14, "refinements must be at most 14");
+    require(std::isfinite(p.relative_tolerance) && p.relative_tolerance > 0.0,
+            "relative tolerance must be positive");
+    require(std::isfinite(p.absolute_tolerance) && p.absolute_tolerance > 0.0,
+            "absolute tolerance must be positive");
+    require(p.integrator_order <= 8, "integrator order must be in 0..8");
+    require(std::isfinite(p.fixed_step_size) && p.fixed_step_size >= 0.0,
+            "fixed step size must be >= 0");
+    require(std::isfinite(p.minimum_step_size) && p.minimum_step_size >= 0.0,
+            "minimum step size must be >= 0");
+    require(p.max_steps >= 1, "max steps must be at least 1");
+    require(p.blowup_radius_ratio > 1.0, "blow-up radius ratio must exceed 1");
+    require(p.collocation_points >= 4, "collocation points must be at least 4");
+    require(p.profile_points >= 2, "profile points must be at least 2");
   }
 } // namespace swellcheck::continuum

@@ -39,6 +39,20 @@ namespace swellcheck::continuum
     unsigned int   refinements        = 4;    ///< global refinements of the radial mesh
     TimeIntegrator integrator         = TimeIntegrator::arkode_implicit;
     double         relative_tolerance = 1e-10;
-    double         absolute_tolerance = 1e-14;
+    double         absolute_tolerance = 1e-14; ///< in units of E (stresses) and R0 (positions)
+
+    // Added for issue 5 (the lead maps these to scene keys).
+    unsigned int   integrator_order   = 0;    ///< ARKode method order; 0 = ARKode's default
+    double         fixed_step_size    = 0.0;  ///< > 0: fixed ARKode steps (no error control)
+    double         minimum_step_size  = 0.0;  ///< ARKode refuses steps below this; 0 = none
+    unsigned int   max_steps          = 100000; ///< ARKode internal steps per output interval
+    double         blowup_radius_ratio = 100.0; ///< stop (exception) once R > this * R0
+    unsigned int   collocation_points = 20;   ///< Chebyshev intervals of the rate-exact reference
+    unsigned int   profile_points     = 21;   ///< r/R samples per profile, 0 and 1 included
+    bool           cost_study         = true; ///< solve_all also runs an integrator sweep
   };
+
+  /// Throws std::invalid_argument naming the first field that is out of
+  /// range (E > 0, -1 < nu < 1/2, R0 > 0, end time > 0, finite alpha, ...).
+  void validate(const Parameters &parameters);
 } // namespace swellcheck::continuum
