@@ -10,11 +10,13 @@ function(swellcheck_target_defaults target)
     $<$<CONFIG:Release>:-O3 -DNDEBUG>)
 endfunction()
 
-# swellcheck_add_gtest(NAME n LABELS l... SOURCES s... LIBRARIES lib...)
+# swellcheck_add_gtest(NAME n LABELS l... SOURCES s... LIBRARIES lib...
+#                      [TEST_PREFIX p])
 # One GoogleTest executable; every test case in it is a ctest test carrying
-# the given labels (unit, property, convergence, regression).
+# the given labels (unit, property, convergence, regression), its name
+# prefixed by TEST_PREFIX if given (e.g. "continuum." for ctest -R continuum).
 function(swellcheck_add_gtest)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT;TEST_PREFIX" "LABELS;SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
@@ -25,6 +27,7 @@ function(swellcheck_add_gtest)
     SWELLCHECK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   swellcheck_target_defaults(${ARG_NAME})
   gtest_discover_tests(${ARG_NAME}
+    TEST_PREFIX "${ARG_TEST_PREFIX}"
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

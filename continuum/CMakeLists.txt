@@ -7,6 +7,10 @@ add_library(swellcheck_continuum STATIC
   plane_moduli.cc
   paper_solution.cc
   rate_exact_solution.cc
+  fe_snapshot.cc
+  reference_errors.cc
+  solve_all.cc
+  radial_fe_solver.cc
 )
 target_include_directories(swellcheck_continuum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_continuum PUBLIC GSL::gsl)

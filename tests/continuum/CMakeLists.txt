@@ -1,3 +1,10 @@
-swellcheck_add_gtest(NAME continuum_unit_tests LABELS unit
-  SOURCES parameters_test.cc
+swellcheck_add_gtest(NAME continuum_unit_tests LABELS unit TEST_PREFIX continuum.
+  SOURCES parameters_test.cc closed_forms_test.cc rate_exact_test.cc stability_test.cc
+          solve_all_test.cc
+  LIBRARIES swellcheck_continuum)
+swellcheck_add_gtest(NAME continuum_property_tests LABELS property TEST_PREFIX continuum.
+  SOURCES fe_property_test.cc
+  LIBRARIES swellcheck_continuum)
+swellcheck_add_gtest(NAME continuum_convergence_tests LABELS convergence TEST_PREFIX continuum.
+  SOURCES fe_convergence_test.cc
   LIBRARIES swellcheck_continuum)
