@@ -33,12 +33,14 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/sundials/arkode.h>
+#include <deal.II/sundials/ida.h>
 
 #include <arkode/arkode_arkstep.h>
 
@@ -72,6 +74,12 @@ namespace swellcheck::continuum
       void solve_velocity();
       int  evaluate_rates(double t, const dealii::Vector<double> &state,
                           dealii::Vector<double> &rates);
+      void rates_from_velocity(const dealii::Vector<double> &state,
+                               const dealii::Vector<double> &nodal_velocity,
+                               dealii::Vector<double>       &rates) const;
+      int  dae_residual(double t, const dealii::Vector<double> &y,
+                        const dealii::Vector<double> &y_dot, dealii::Vector<double> &residual);
+      void integrate_ida(const std::vector<double> &output_times, FESolution &solution);
       void integrate(const std::vector<double> &output_times, FESolution &solution);
       FESnapshot sample(double t, const dealii::Vector<double> &state) const;
 
@@ -105,7 +113,9 @@ namespace swellcheck::continuum
       std::vector<dealii::Point<1>> support_points;
 
       long        velocity_solves = 0;
+      long        residual_evaluations = 0;
       std::string failure;
+      dealii::LAPACKFullMatrix<double> dae_jacobian; // IDA: dense difference-quotient Jacobian
     };
 
     RadialFESolver::RadialFESolver(const Parameters &parameters)
@@ -296,7 +306,18 @@ namespace swellcheck::continuum
       if (!assemble_rate_system(state, nullptr))
         return fail("the mesh folded over (dr/dX <= 0 at a quadrature point)");
       solve_velocity();
+      rates_from_velocity(state, velocity, rates);
+      for (const double rate : rates)
+        if (!std::isfinite(rate))
+          return fail("the rates are not finite");
+      return 0;
+    }
 
+    void RadialFESolver::rates_from_velocity(const dealii::Vector<double> &state,
+                                             const dealii::Vector<double> &nodal_velocity,
+                                             dealii::Vector<double>       &rates) const
+    {
+      // Rate Hooke law (R1 of rate_exact.md) at the quadrature points, dx/dt = v.
       const double C = moduli.stiffness, nu = moduli.poisson;
       const double metric_gradient = parameters.swelling_rate / parameters.initial_radius;
       for (unsigned int c = 0; c < n_cells; ++c)
@@ -311,8 +332,8 @@ namespace swellcheck::continuum
                 const auto dof = cell_dofs[c * dofs_per_cell + i];
                 r += state[position_index(dof)] * phi[i];
                 r_X += state[position_index(dof)] * dphi[i];
-                v += velocity[dof] * phi[i];
-                v_X += velocity[dof] * dphi[i];
+                v += nodal_velocity[dof] * phi[i];
+                v_X += nodal_velocity[dof] * dphi[i];
               }
             const double v_r      = v_X / r_X;
             const double v_over_r = v / r;
@@ -321,11 +342,7 @@ namespace swellcheck::continuum
             rates[sigma_tt_index(point)] = -C * (v_over_r + nu * v_r) + metric;
           }
       for (dealii::types::global_dof_index dof = 0; dof < dof_handler.n_dofs(); ++dof)
-        rates[position_index(dof)] = velocity[dof];
-      for (const double rate : rates)
-        if (!std::isfinite(rate))
-          return fail("the rates are not finite");
-      return 0;
+        rates[position_index(dof)] = nodal_velocity[dof];
     }
 
     void RadialFESolver::integrate(const std::vector<double> &output_times, FESolution &solution)
@@ -448,6 +465,172 @@ namespace swellcheck::continuum
       statistics.krylov_iterations = krylov;
     }
 
+    int RadialFESolver::dae_residual(const double t, const dealii::Vector<double> &y,
+                                     const dealii::Vector<double> &y_dot,
+                                     dealii::Vector<double>       &residual)
+    {
+      // DAE form of the same problem for IDA: y = [state, nodal velocity v];
+      //   state' - rates(state, v) = 0   (differential),
+      //   K(state) v - l(state)    = 0   (algebraic: the rate equilibrium).
+      ++residual_evaluations;
+      const std::size_t      n_state = 2 * n_points + dof_handler.n_dofs();
+      dealii::Vector<double> state(n_state), v(dof_handler.n_dofs()), rates(n_state);
+      for (std::size_t k = 0; k < n_state; ++k)
+        state[k] = y[k];
+      for (std::size_t k = 0; k < v.size(); ++k)
+        v[k] = y[n_state + k];
+      const double R = state[position_index(cell_dofs[(n_cells - 1) * dofs_per_cell + 1])];
+      std::ostringstream why;
+      if (!std::isfinite(R) || R > parameters.blowup_radius_ratio * parameters.initial_radius)
+        why << "the sample radius R = " << R << " exceeds the blow-up guard "
+            << parameters.blowup_radius_ratio << " R0: R(t) blows up at a finite time for swelling";
+      else if (!assemble_rate_system(state, nullptr))
+        why << "the mesh folded over (dr/dX <= 0 at a quadrature point)";
+      if (!why.str().empty())
+        {
+          std::ostringstream message;
+          message.precision(10);
+          message << "fe: integration stopped at t = " << t
+                  << " (alpha t = " << parameters.swelling_rate * t << "): " << why.str();
+          failure = message.str();
+          return -1;
+        }
+      rates_from_velocity(state, v, rates);
+      dealii::Vector<double> equilibrium(v.size());
+      rate_matrix.vmult(equilibrium, v);
+      equilibrium -= rate_rhs;
+      for (std::size_t k = 0; k < n_state; ++k)
+        residual[k] = y_dot[k] - rates[k];
+      for (std::size_t k = 0; k < v.size(); ++k)
+        residual[n_state + k] = constraints.is_constrained(k) ? v[k] : equilibrium[k];
+      return 0;
+    }
+
+    void RadialFESolver::integrate_ida(const std::vector<double> &output_times, FESolution &solution)
+    {
+      using IDA = dealii::SUNDIALS::IDA<dealii::Vector<double>>;
+      const std::size_t n_state = 2 * n_points + dof_handler.n_dofs();
+      const std::size_t n       = n_state + dof_handler.n_dofs();
+      const double      t_end   = output_times.back();
+
+      // Consistent initial values: v from the rate problem, y' from the rates.
+      dealii::Vector<double> state = initial_state(), rates(n_state);
+      if (evaluate_rates(0.0, state, rates) != 0)
+        throw std::runtime_error(failure);
+      dealii::Vector<double> y(n), y_dot(n);
+      for (std::size_t k = 0; k < n_state; ++k)
+        {
+          y[k]     = state[k];
+          y_dot[k] = rates[k];
+        }
+      for (std::size_t k = 0; k < dof_handler.n_dofs(); ++k)
+        y[n_state + k] = velocity[k];
+
+      // Scales: stresses E, positions R0, velocities |alpha| R0.
+      const double velocity_scale = std::max(std::abs(parameters.swelling_rate), 1e-300) *
+                                    parameters.initial_radius;
+      const auto scale = [&](const std::size_t k) {
+        return k < 2 * n_points ? parameters.youngs_modulus :
+               k < n_state      ? parameters.initial_radius :
+                                  velocity_scale;
+      };
+      dealii::Vector<double> absolute_tolerances(n);
+      for (std::size_t k = 0; k < n; ++k)
+        absolute_tolerances[k] = parameters.absolute_tolerance * scale(k);
+
+      long   attempted_steps = 0;
+      double last_time       = 0.0;
+      double t_previous      = 0.0;
+      for (const double target : output_times)
+        {
+          // One IDA run per output interval (deal.II 9.4's IDA has no
+          // incremental solve); restarted from consistent y, y'.
+          IDA::AdditionalData data(t_previous, target,
+                                   parameters.fixed_step_size > 0.0 ? parameters.fixed_step_size :
+                                                                      1e-6 * t_end,
+                                   target - t_previous, parameters.minimum_step_size, 5, 10, 0.0,
+                                   parameters.absolute_tolerance, parameters.relative_tolerance,
+                                   true, IDA::AdditionalData::none, IDA::AdditionalData::none, 5);
+          IDA ida(data);
+          ida.reinit_vector = [n](dealii::Vector<double> &v) { v.reinit(n); };
+          ida.residual = [&](const double t, const dealii::Vector<double> &yy,
+                             const dealii::Vector<double> &yp, dealii::Vector<double> &res) {
+            if (t != last_time)
+              {
+                ++attempted_steps;
+                last_time = t;
+              }
+            return dae_residual(t, yy, yp, res);
+          };
+          // Dense difference-quotient Jacobian dF/dy + alpha dF/dy' and LAPACK
+          // LU: the system is small in 1D, and IDA sets it up rarely.
+          ida.setup_jacobian = [&](const double t, const dealii::Vector<double> &yy,
+                                   const dealii::Vector<double> &yp, const double alpha) {
+            dealii::Vector<double> base(n), shifted_residual(n), shifted(yy);
+            if (dae_residual(t, yy, yp, base) != 0)
+              return -1;
+            dae_jacobian.reinit(n, n);
+            for (std::size_t j = 0; j < n; ++j)
+              {
+                const double step = std::sqrt(std::numeric_limits<double>::epsilon()) *
+                                    std::max(std::abs(yy[j]), scale(j));
+                shifted[j] = yy[j] + step;
+                if (dae_residual(t, shifted, yp, shifted_residual) != 0)
+                  return -1;
+                shifted[j] = yy[j];
+                for (std::size_t i = 0; i < n; ++i)
+                  dae_jacobian(i, j) = (shifted_residual[i] - base[i]) / step;
+                if (j < n_state)
+                  dae_jacobian(j, j) += alpha;
+              }
+            dae_jacobian.compute_lu_factorization();
+            return 0;
+          };
+          ida.solve_with_jacobian = [&](const dealii::Vector<double> &rhs,
+                                        dealii::Vector<double> &dst, const double) {
+            dst = rhs;
+            dae_jacobian.solve(dst);
+            ++velocity_solves;
+            return 0;
+          };
+          ida.differential_components = [n, n_state]() {
+            dealii::IndexSet differential(n);
+            differential.add_range(0, n_state);
+            return differential;
+          };
+          ida.get_local_tolerances = [&]() -> dealii::Vector<double> & { return absolute_tolerances; };
+          ida.output_step = [](const double, const dealii::Vector<double> &,
+                               const dealii::Vector<double> &, const unsigned int) {};
+          // As for ARKode: deal.II 9.4 ignores IDASolve's status in Release
+          // and would loop; a stop short of the target becomes an exception.
+          ida.solver_should_restart = [&](const double t, dealii::Vector<double> &,
+                                          dealii::Vector<double> &) -> bool {
+            if (failure.empty() && t >= target * (1.0 - 1e-12))
+              return false;
+            std::ostringstream message;
+            message.precision(10);
+            if (!failure.empty())
+              message << failure;
+            else
+              message << "fe: IDA stopped at t = " << t
+                      << " (alpha t = " << parameters.swelling_rate * t << ") before t = " << target
+                      << ": step size collapse, Newton failure or too many steps";
+            if (parameters.swelling_rate > 0.0)
+              message << " (swelling: the paper's R(t) blows up at t* = 3/(2 alpha) = "
+                      << paper_blowup_time(parameters) << ")";
+            throw std::runtime_error(message.str());
+          };
+          ida.solve_dae(y, y_dot);
+          for (std::size_t k = 0; k < n_state; ++k)
+            state[k] = y[k];
+          solution.snapshots.push_back(sample(target, state));
+          t_previous = target;
+        }
+      auto &statistics           = solution.statistics;
+      statistics.steps           = attempted_steps;
+      statistics.rhs_evaluations = residual_evaluations;
+    }
+
     FESnapshot RadialFESolver::sample(const double t, const dealii::Vector<double> &state) const
     {
       FESnapshot snapshot;
@@ -482,14 +665,15 @@ namespace swellcheck::continuum
       for (std::size_t k = 0; k < output_times.size(); ++k)
         if (!(output_times[k] > (k == 0 ? 0.0 : output_times[k - 1])))
           throw std::invalid_argument("fe: output times must be positive and increasing");
-      if (parameters.integrator == TimeIntegrator::ida)
-        throw std::invalid_argument(
-          "fe: the time integrator 'ida' is not implemented for the radial solve; "
-          "use 'arkode explicit' or 'arkode implicit'");
+      if (parameters.integrator == TimeIntegrator::ida && parameters.fixed_step_size > 0.0)
+        throw std::invalid_argument("fe: fixed step sizes are an ARKode setting, not available with ida");
 
       const auto start = std::chrono::steady_clock::now();
       FESolution solution;
-      integrate(output_times, solution);
+      if (parameters.integrator == TimeIntegrator::ida)
+        integrate_ida(output_times, solution);
+      else
+        integrate(output_times, solution);
 
       auto &statistics              = solution.statistics;
       statistics.model              = fe_model_name;

@@ -47,8 +47,11 @@ namespace swellcheck::continuum
   /// t = 0 to each of the increasing times (> 0).
   /// Throws std::runtime_error naming the time and the reason if the sample
   /// radius passes parameters.blowup_radius_ratio * R0, if the mesh folds,
-  /// or if ARKode stops (step size collapse, too many steps, ...).
-  /// TimeIntegrator::ida is not implemented and throws std::invalid_argument.
+  /// or if ARKode / IDA stops (step size collapse, too many steps, Newton
+  /// failure). IDA takes no fixed step size (std::invalid_argument), and its
+  /// step budget is SUNDIALS' default of 500 per output interval (deal.II
+  /// 9.4 does not expose IDA's memory, so max_steps cannot be passed on);
+  /// its `steps` statistic counts attempted steps (distinct residual times).
   FESolution solve_radial_fe(const Parameters &parameters, const std::vector<double> &times);
 
   /// A manufactured test of the spatial operator of the rate-equilibrium

@@ -147,7 +147,8 @@ namespace swellcheck::continuum
     results.statistics.push_back(reference.statistics);
     add_fe_statistics(results, fe, reference);
     if (parameters.cost_study)
-      for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit})
+      for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit,
+                                      TimeIntegrator::ida})
         for (const double tolerance : {1e-4, 1e-6, 1e-8})
           {
             Parameters setting         = parameters;

@@ -17,8 +17,8 @@ namespace swellcheck::continuum
   /// Profiles at output_times() and profile_points values of r/R in [0, 1],
   /// radius rows at t = 0 and output_times(), for models paper, rate-exact
   /// and fe; findings; statistics of the rate-exact reference, the fe run
-  /// with the given parameters and (cost_study) a sweep of ARKode explicit
-  /// and implicit at relative tolerances 1e-4, 1e-6, 1e-8.
+  /// with the given parameters and (cost_study) a sweep of ARKode explicit,
+  /// ARKode implicit and IDA at relative tolerances 1e-4, 1e-6, 1e-8.
   /// Throws std::invalid_argument for bad parameters and std::runtime_error
   /// (naming the time and the reason) for swelling past the blow-up of R(t)
   /// or a failed integration.

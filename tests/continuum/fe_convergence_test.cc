@@ -149,7 +149,7 @@ namespace swellcheck::continuum
 
   TEST(FEConvergence, AdaptiveErrorBelowTolerance)
   {
-    // Adaptive ARKode: the global relative error of R at alpha t = 0.5 must
+    // Adaptive ARKode and IDA: the global relative error of R at alpha t = 0.5 must
     // not exceed the requested relative tolerance (non-stiff problem over
     // one time scale 1/alpha, errors do not grow). P3 on 32 cells: spatial
     // error of R ~1e-15, below every tolerance tried.
@@ -157,7 +157,8 @@ namespace swellcheck::continuum
     p.element_degree = 3;
     p.refinements    = 5;
     const auto reference = solve_rate_exact(p, {p.end_time}).snapshots.back();
-    for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit})
+    for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit,
+                                  TimeIntegrator::ida})
       for (const double tolerance : {1e-4, 1e-6, 1e-8, 1e-10})
         {
           p.integrator         = integrator;

@@ -48,13 +48,17 @@ namespace swellcheck::continuum
     EXPECT_EQ(find(results, "stress amplitude ratio paper / rate-exact, first order").value, 2.0);
     EXPECT_NEAR(find(results, "stress amplitude ratio paper / rate-exact at alpha t = 0.002").value,
                 2.0, 0.002);
-    // Statistics: reference, main fe run and the six-setting sweep.
-    EXPECT_EQ(results.statistics.size(), 8u);
+    // Statistics: reference, main fe run and the nine-setting sweep.
+    EXPECT_EQ(results.statistics.size(), 11u);
     for (const auto &statistics : results.statistics)
       {
         EXPECT_GT(statistics.steps, 0);
         EXPECT_GT(statistics.rhs_evaluations, 0);
-        EXPECT_GE(statistics.linear_solves, statistics.model == "fe" ? statistics.rhs_evaluations : 1);
+        // ARKode and the reference solve one velocity problem per RHS
+        // evaluation (more with difference-quotient Jacobian products); IDA
+        // counts solves with its dense Jacobian, far fewer than residuals.
+        const bool ida = statistics.setting.rfind("ida", 0) == 0;
+        EXPECT_GE(statistics.linear_solves, ida ? 1 : statistics.rhs_evaluations) << statistics.setting;
         EXPECT_GE(statistics.wall_seconds, 0.0);
       }
   }
@@ -69,13 +73,17 @@ namespace swellcheck::continuum
     for (const auto &row : results.radius)
       {
         if (row.t > 0.0)
-          EXPECT_LT(row.R, p.initial_radius) << row.model;
+          {
+            EXPECT_LT(row.R, p.initial_radius) << row.model;
+          }
       }
     // Largest tension: hoop stress at the edge, negative (compression positive).
     for (const auto &row : results.profiles)
       {
         if (row.r_over_R == 1.0)
-          EXPECT_LT(row.sigma_tt, 0.0) << row.model;
+          {
+            EXPECT_LT(row.sigma_tt, 0.0) << row.model;
+          }
       }
   }
 } // namespace swellcheck::continuum

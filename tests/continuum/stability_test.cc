@@ -31,7 +31,8 @@ namespace swellcheck::continuum
   {
     Parameters p;
     p.end_time = 1.49 / p.swelling_rate; // paper's t* is 1.5 / alpha
-    for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit})
+    for (const auto integrator : {TimeIntegrator::arkode_explicit, TimeIntegrator::arkode_implicit,
+                                  TimeIntegrator::ida})
       {
         p.integrator = integrator;
         const auto message = failure_message([&] { solve_radial_fe(p, {p.end_time}); });
@@ -80,7 +81,8 @@ namespace swellcheck::continuum
   TEST(Stability, UnsupportedOrBadInputIsRejected)
   {
     Parameters p;
-    p.integrator = TimeIntegrator::ida;
+    p.integrator      = TimeIntegrator::ida;
+    p.fixed_step_size = 1.0; // an ARKode setting
     EXPECT_THROW(solve_radial_fe(p, {1.0}), std::invalid_argument);
     p = Parameters{};
     EXPECT_THROW(solve_radial_fe(p, {}), std::invalid_argument);
