@@ -35,13 +35,15 @@ namespace
     return cache.at(alpha_t);
   }
 
-  // Arguments: integrator (0 explicit, 1 implicit), -log10(rtol), degree,
+  // Arguments: integrator (0 ARKode explicit, 1 ARKode implicit, 2 IDA), -log10(rtol), degree,
   // refinements, 1000 alpha t.
   void fe_work_precision(benchmark::State &state)
   {
     const double alpha_t = 1e-3 * double(state.range(4));
     Parameters   p       = at_alpha_t(alpha_t);
-    p.integrator = state.range(0) == 0 ? TimeIntegrator::arkode_explicit : TimeIntegrator::arkode_implicit;
+    p.integrator = state.range(0) == 0   ? TimeIntegrator::arkode_explicit :
+                   state.range(0) == 1   ? TimeIntegrator::arkode_implicit :
+                                           TimeIntegrator::ida;
     p.relative_tolerance = std::pow(10.0, -double(state.range(1)));
     p.element_degree     = static_cast<unsigned int>(state.range(2));
     p.refinements        = static_cast<unsigned int>(state.range(3));
@@ -64,7 +66,7 @@ namespace
 
   void work_precision_arguments(benchmark::internal::Benchmark *benchmark)
   {
-    for (const int integrator : {0, 1})
+    for (const int integrator : {0, 1, 2})
       for (const int digits : {6, 8, 10})
         {
           // The paper's scale, alpha t = 0.002 (end time 200).
@@ -74,7 +76,7 @@ namespace
         }
     // Large strain, alpha t = 0.5, where the time error matters (read R_err:
     // R is superconvergent in space, ~1e-15 with P3 on 32 cells).
-    for (const int integrator : {0, 1})
+    for (const int integrator : {0, 1, 2})
       for (const int digits : {4, 6, 8, 10})
         benchmark->Args({integrator, digits, 3, 5, 500});
   }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -43,6 +44,21 @@ namespace swellcheck::continuum
     // to 1e-8 (the benchmark's target accuracy; P2 on 16 cells gives ~2e-6
     // here, the spatial error of the O(alpha t) non-polynomial part).
     EXPECT_LT(find(results, "fe sigma_rr max relative error against rate-exact at end time").value, 1e-8);
+    // The fe profile rows (Lagrange interpolation of the quadrature values
+    // of the containing cell, extrapolated to r/R = 0 and 1) match the
+    // rate-exact rows to the same 1e-8 of the stress scale.
+    double scale = 0.0;
+    for (const auto &row : results.profiles)
+      scale = std::max(scale, std::abs(row.sigma_rr));
+    for (std::size_t k = 0; k + 2 < results.profiles.size(); k += 3)
+      {
+        const auto &exact = results.profiles[k + 1], &fe = results.profiles[k + 2];
+        ASSERT_EQ(exact.model, "rate-exact");
+        ASSERT_EQ(fe.model, "fe");
+        ASSERT_EQ(exact.r_over_R, fe.r_over_R);
+        EXPECT_NEAR(fe.sigma_rr, exact.sigma_rr, 1e-8 * scale) << "t " << fe.t << " r/R " << fe.r_over_R;
+        EXPECT_NEAR(fe.sigma_tt, exact.sigma_tt, 1e-8 * scale) << "t " << fe.t << " r/R " << fe.r_over_R;
+      }
     // Paper over rate-exact amplitude: 2 at first order, off by O(alpha t)
     // (0.002 here; the finite-alpha t correction coefficient is ~0.4).
     EXPECT_EQ(find(results, "stress amplitude ratio paper / rate-exact, first order").value, 2.0);
