@@ -50,11 +50,11 @@ namespace swellcheck::continuum
     double       fixed_step_size    = 0.0; ///< 0 when adaptive
     unsigned int cells              = 0;   ///< 0 for the spectral reference
     unsigned int degree             = 0;
-    long         steps              = 0;
+    long         steps              = 0; ///< IDA: attempted steps (distinct residual times)
     long         rhs_evaluations    = 0;
-    long         linear_solves      = 0; ///< velocity (rate-equilibrium) solves
-    long         newton_iterations  = 0; ///< implicit integrators only
-    long         krylov_iterations  = 0; ///< implicit integrators only
+    long         linear_solves      = 0; ///< velocity (rate-equilibrium) solves; IDA: Jacobian solves
+    long         newton_iterations  = 0; ///< ARKode implicit only (deal.II 9.4 hides IDA's memory)
+    long         krylov_iterations  = 0; ///< ARKode implicit only
     double       wall_seconds       = 0.0;
     /// max over quadrature points of |sigma_rr - reference| / max |reference|
     /// at the end time; negative if no reference was available.

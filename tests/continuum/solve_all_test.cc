@@ -102,4 +102,20 @@ namespace swellcheck::continuum
           }
       }
   }
+
+  TEST(SolveAll, PlaneStrainAmplitudeRatio)
+  {
+    // Plane strain: Eq. 8 over rate-exact is 2 (1 - nu^2) at first order;
+    // at alpha t = 0.002 it is off by O(alpha t) (coefficient ~0.4, see the
+    // plane-stress case), asserted within alpha t.
+    Parameters p;
+    p.plane      = PlaneModel::plane_strain;
+    p.cost_study = false;
+    const auto   results = solve_all(p);
+    const double nu      = p.poisson_ratio;
+    EXPECT_DOUBLE_EQ(find(results, "stress amplitude ratio paper / rate-exact, first order").value,
+                     2.0 * (1.0 - nu * nu));
+    EXPECT_NEAR(find(results, "stress amplitude ratio paper / rate-exact at alpha t = 0.002").value,
+                2.0 * (1.0 - nu * nu), 0.002);
+  }
 } // namespace swellcheck::continuum
