@@ -42,10 +42,10 @@ namespace swellcheck::continuum
     double         absolute_tolerance = 1e-14; ///< in units of E (stresses) and R0 (positions)
 
     // Added for issue 5 (the lead maps these to scene keys).
-    unsigned int   integrator_order   = 0;    ///< ARKode method order; 0 = ARKode's default
-    double         fixed_step_size    = 0.0;  ///< > 0: fixed ARKode steps (no error control)
-    double         minimum_step_size  = 0.0;  ///< ARKode refuses steps below this; 0 = none
-    unsigned int   max_steps          = 100000; ///< ARKode internal steps per output interval
+    unsigned int   integrator_order   = 0;    ///< ARKode table order; 0 = 5 (deal.II's default); not used by IDA
+    double         fixed_step_size    = 0.0;  ///< > 0: fixed ARKode steps (no error control); not with IDA
+    double         minimum_step_size  = 0.0;  ///< ARKode and IDA refuse steps below this; 0 = none
+    unsigned int   max_steps          = 100000; ///< ARKode steps per output interval (IDA: SUNDIALS' 500)
     double         blowup_radius_ratio = 100.0; ///< stop (exception) once R > this * R0
     unsigned int   collocation_points = 20;   ///< Chebyshev intervals of the rate-exact reference
     unsigned int   profile_points     = 21;   ///< r/R samples per profile, 0 and 1 included

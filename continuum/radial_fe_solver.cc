@@ -369,9 +369,11 @@ namespace swellcheck::continuum
       if (implicit)
         {
           ode.implicit_function = rates;
-          // Newton-Krylov (SUNDIALS SPGMR) with a difference-quotient
-          // Jacobian-vector product; the problem is not stiff, so no
-          // preconditioner is needed.
+          // Newton-Krylov (SUNDIALS SPGMR, the wrapper's default, 5 Krylov
+          // vectors, no preconditioner) with a difference-quotient
+          // Jacobian-vector product. Adequate for the adaptive steps of this
+          // non-stiff problem; with large fixed steps on fine meshes Newton
+          // fails to converge and the run stops with an exception.
           ode.jacobian_times_vector = [this](const dealii::Vector<double> &v,
                                              dealii::Vector<double> &Jv, const double t,
                                              const dealii::Vector<double> &y,
