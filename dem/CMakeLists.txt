@@ -19,3 +19,5 @@ add_library(swellcheck_dem STATIC
 target_include_directories(swellcheck_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_dem PUBLIC Eigen3::Eigen GSL::gsl)
 swellcheck_target_defaults(swellcheck_dem)
+# sqrt and friends need not set errno: lets the inner loop inline them.
+target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)

@@ -62,12 +62,20 @@ namespace swellcheck::dem
                                   const BondStiffness &stiffness)
   {
     BondAction a;
-    a.edge_i_x = i.radius * (i.cos_rotation * i.arm_x - i.sin_rotation * i.arm_y);
-    a.edge_i_y = i.radius * (i.sin_rotation * i.arm_x + i.cos_rotation * i.arm_y);
-    a.edge_j_x = j.radius * (j.cos_rotation * j.arm_x - j.sin_rotation * j.arm_y);
-    a.edge_j_y = j.radius * (j.sin_rotation * j.arm_x + j.cos_rotation * j.arm_y);
+    // Body-frame arms turned into the lab frame (per radius), then scaled.
+    const double turned_i_x = i.cos_rotation * i.arm_x - i.sin_rotation * i.arm_y;
+    const double turned_i_y = i.sin_rotation * i.arm_x + i.cos_rotation * i.arm_y;
+    const double turned_j_x = j.cos_rotation * j.arm_x - j.sin_rotation * j.arm_y;
+    const double turned_j_y = j.sin_rotation * j.arm_x + j.cos_rotation * j.arm_y;
+    a.edge_i_x = i.radius * turned_i_x;
+    a.edge_i_y = i.radius * turned_i_y;
+    a.edge_j_x = j.radius * turned_j_x;
+    a.edge_j_y = j.radius * turned_j_y;
     const double lx = j.x - i.x, ly = j.y - i.y;
-    const double inverse_length = 1.0 / std::sqrt(lx * lx + ly * ly);
+    // 1/L as L / L^2: the square root and the division run in parallel
+    // (a shorter dependency chain than 1 / sqrt(L^2) in the hot loop).
+    const double length_squared = lx * lx + ly * ly;
+    const double inverse_length = std::sqrt(length_squared) * (1.0 / length_squared);
     a.nx = lx * inverse_length;
     a.ny = ly * inverse_length;
     const double tx = -a.ny, ty = a.nx;
@@ -94,15 +102,15 @@ namespace swellcheck::dem
     a.contact_x = i.x + 0.5 * (lx + a.edge_i_x + a.edge_j_x);
     a.contact_y = i.y + 0.5 * (ly + a.edge_i_y + a.edge_j_y);
     a.energy = 0.5 * (a.f_n * a.d_n + a.f_t * a.d_t + a.moment * a.gamma);
-    // p_i moves with D_i as edge_i / D_i; dU/dp_j = -spring.
-    a.energy_per_diameter_i = (spring_x * a.edge_i_x + spring_y * a.edge_i_y) / (2.0 * i.radius);
-    a.energy_per_diameter_j = -(spring_x * a.edge_j_x + spring_y * a.edge_j_y) / (2.0 * j.radius);
+    // p_i moves with D_i as edge_i / D_i = turned_i / 2; dU/dp_j = -spring.
+    a.energy_per_diameter_i = 0.5 * (spring_x * turned_i_x + spring_y * turned_i_y);
+    a.energy_per_diameter_j = -0.5 * (spring_x * turned_j_x + spring_y * turned_j_y);
     return a;
   }
 
   /// zeta of a bond's action (yield_surface.h).
-  inline double bond_yield_function(const BondAction &action, const YieldStrength &strength)
+  inline double bond_yield_function(const BondAction &action, const YieldSurface &surface)
   {
-    return yield_function(action.f_n, action.f_t, action.moment, strength);
+    return surface.zeta(action.f_n, action.f_t, action.moment);
   }
 } // namespace swellcheck::dem

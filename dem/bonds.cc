@@ -39,6 +39,10 @@ namespace swellcheck::dem
     arm_j_x.push_back(ajx);
     arm_j_y.push_back(ajy);
     rotation_reference.push_back(particles.rotation[b] - particles.rotation[a]);
+    damping_normal.push_back(0.0);
+    damping_tangential.push_back(0.0);
+    damping_rotational.push_back(0.0);
+    damping_current = false;
   }
 
   void Bonds::remove(const std::size_t k)
@@ -52,6 +56,9 @@ namespace swellcheck::dem
     arm_j_x[k] = arm_j_x[last];
     arm_j_y[k] = arm_j_y[last];
     rotation_reference[k] = rotation_reference[last];
+    damping_normal[k] = damping_normal[last];
+    damping_tangential[k] = damping_tangential[last];
+    damping_rotational[k] = damping_rotational[last];
     i.pop_back();
     j.pop_back();
     arm_i_x.pop_back();
@@ -59,5 +66,8 @@ namespace swellcheck::dem
     arm_j_x.pop_back();
     arm_j_y.pop_back();
     rotation_reference.pop_back();
+    damping_normal.pop_back();
+    damping_tangential.pop_back();
+    damping_rotational.pop_back();
   }
 } // namespace swellcheck::dem

@@ -21,6 +21,12 @@ namespace swellcheck::dem
     std::vector<double> arm_i_x, arm_i_y; ///< edge point of i, body frame, / radius
     std::vector<double> arm_j_x, arm_j_y; ///< edge point of j, body frame, / radius
     std::vector<double> rotation_reference; ///< theta_j - theta_i at bonding
+    /// Viscous coefficients (contact_damping.h), a cache of a function of
+    /// the masses: refresh_bond_damping() fills it, and must be called again
+    /// when the masses have changed (the Simulation does so at every series
+    /// row and neighbour-list build).
+    std::vector<double> damping_normal, damping_tangential, damping_rotational;
+    bool damping_current = false;
 
     std::size_t size() const { return i.size(); }
 

@@ -11,7 +11,8 @@
 // Each coefficient is c = 2 z sqrt(k m_eff), with m_eff the effective mass
 // of the isolated pair's mode that the spring drives, so z is exactly the
 // damping ratio of the pair's normal, tangential (sliding-rolling) and
-// twisting modes.
+// twisting modes. The bonds' coefficients are cached (Bonds::damping_*) and
+// refreshed when the masses change (Simulation: every series interval).
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,7 @@
 #include "dem/contact_forces.h"
 
 #include "dem/contact_damping.h"
+#include "dem/series_expansions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -87,6 +88,27 @@ namespace swellcheck::dem
     }
   } // namespace
 
+  void refresh_bond_damping(System &s, const ContactLaw &law)
+  {
+    const Particles &p = s.particles;
+    Bonds &b = s.bonds;
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const std::uint32_t i = b.i[k], j = b.j[k];
+        // Edge-point arms: |arm| radii from the centres.
+        const double arm_i = 0.5 * p.diameter[i] * std::hypot(b.arm_i_x[k], b.arm_i_y[k]);
+        const double arm_j = 0.5 * p.diameter[j] * std::hypot(b.arm_j_x[k], b.arm_j_y[k]);
+        b.damping_normal[k] = viscous_coefficient(law.damping_ratio, law.stiffness.normal,
+                                                  normal_mode_mass(p.mass[i], p.mass[j]));
+        b.damping_tangential[k] =
+          viscous_coefficient(law.damping_ratio, law.stiffness.tangential,
+                              tangential_mode_mass(p.mass[i], p.mass[j], p.inertia[i], p.inertia[j], arm_i, arm_j));
+        b.damping_rotational[k] = viscous_coefficient(law.damping_ratio, law.stiffness.rotational,
+                                                      normal_mode_mass(p.inertia[i], p.inertia[j]));
+      }
+    b.damping_current = true;
+  }
+
   ContactEvaluation evaluate_contacts(System &s,
                                       const ContactLaw &law,
                                       const double time_step,
@@ -100,11 +122,10 @@ namespace swellcheck::dem
     ParticleLoads &loads = s.loads;
     const std::size_t n = p.size();
     for (std::size_t k = 0; k < n; ++k)
-      {
-        s.cos_rotation[k] = std::cos(p.rotation[k]);
-        s.sin_rotation[k] = std::sin(p.rotation[k]);
-      }
+      sincos_of_small(p.rotation[k], s.sin_rotation[k], s.cos_rotation[k]);
     loads.set_zero();
+    if (!s.bonds.damping_current)
+      refresh_bond_damping(s, law);
 
     std::vector<ContactRecord> frictional_records;
     std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
@@ -113,8 +134,14 @@ namespace swellcheck::dem
       evaluate_frictional(s, k, law, time_step, e, friction_out);
 
     const bool damped = law.damping_ratio > 0.0;
+    const YieldSurface surface(law.strength);
     std::vector<std::size_t> broken;
     Bonds &b = s.bonds;
+    // Local sums (kept in registers, not in e, which the frictional
+    // evaluation also writes).
+    double max_zeta = e.max_zeta, max_tensile = 0.0, sum_tensile = 0.0, bond_energy = 0.0;
+    double damping_power = 0.0, breaking_release = 0.0;
+    std::uint64_t tensile_bonds = 0;
     for (std::size_t k = 0; k < b.size(); ++k)
       {
         const std::uint32_t i = b.i[k], j = b.j[k];
@@ -123,25 +150,25 @@ namespace swellcheck::dem
         const BondEnd end_j{p.x[j], p.y[j], s.cos_rotation[j], s.sin_rotation[j], p.rotation[j],
                             0.5 * p.diameter[j], b.arm_j_x[k], b.arm_j_y[k]};
         const BondAction a = evaluate_bond(end_i, end_j, b.rotation_reference[k], law.stiffness);
-        const double zeta = bond_yield_function(a, law.strength);
+        const double zeta = bond_yield_function(a, surface);
         if (zeta >= 0.0)
           {
             // Irreversible rupture: recorded here, the only place bonds break.
             breaks.push_back({time, step, p.id[i], p.id[j], a.contact_x, a.contact_y, 0.0,
                               a.f_n, a.f_t, a.moment, zeta,
                               dominant_yield_term(a.f_n, a.f_t, a.moment, law.strength)});
-            e.breaking_release += a.energy;
+            breaking_release += a.energy;
             broken.push_back(k);
             continue;
           }
-        e.max_zeta = std::max(e.max_zeta, zeta);
+        max_zeta = std::max(max_zeta, zeta);
         if (a.f_n < 0.0)
           {
-            ++e.tensile_bonds;
-            e.max_tensile_force = std::max(e.max_tensile_force, -a.f_n);
-            e.sum_tensile_force -= a.f_n;
+            ++tensile_bonds;
+            max_tensile = std::max(max_tensile, -a.f_n);
+            sum_tensile -= a.f_n;
           }
-        e.elastic_bond_energy += a.energy;
+        bond_energy += a.energy;
 
         double fx = a.force_x, fy = a.force_y;
         double torque_i = a.torque_i, torque_j = a.torque_j;
@@ -158,15 +185,7 @@ namespace swellcheck::dem
             const double rate_n = rel_x * a.nx + rel_y * a.ny;
             const double rate_t = rel_x * tx + rel_y * ty;
             const double rate_rotation = s.omega_predicted[j] - s.omega_predicted[i];
-            const double arm_i = std::sqrt(a.edge_i_x * a.edge_i_x + a.edge_i_y * a.edge_i_y);
-            const double arm_j = std::sqrt(a.edge_j_x * a.edge_j_x + a.edge_j_y * a.edge_j_y);
-            const double c_n = viscous_coefficient(law.damping_ratio, law.stiffness.normal,
-                                                   normal_mode_mass(p.mass[i], p.mass[j]));
-            const double c_t = viscous_coefficient(law.damping_ratio, law.stiffness.tangential,
-                                                   tangential_mode_mass(p.mass[i], p.mass[j], p.inertia[i],
-                                                                        p.inertia[j], arm_i, arm_j));
-            const double c_r = viscous_coefficient(law.damping_ratio, law.stiffness.rotational,
-                                                   normal_mode_mass(p.inertia[i], p.inertia[j]));
+            const double c_n = b.damping_normal[k], c_t = b.damping_tangential[k], c_r = b.damping_rotational[k];
             const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
             const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
             const double damping_moment = c_r * rate_rotation; // on i; minus on j
@@ -175,7 +194,7 @@ namespace swellcheck::dem
             const double ci_x = a.contact_x - p.x[i], ci_y = a.contact_y - p.y[i];
             const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
             const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
-            e.damping_power += dfx * (s.vx_predicted[j] - s.vx_predicted[i]) +
+            damping_power += dfx * (s.vx_predicted[j] - s.vx_predicted[i]) +
                                dfy * (s.vy_predicted[j] - s.vy_predicted[i]) +
                                dtorque_j * s.omega_predicted[j] + dtorque_i * s.omega_predicted[i];
             fx += dfx;
@@ -195,6 +214,14 @@ namespace swellcheck::dem
           records->push_back({p.id[i], p.id[j], true, a.f_n, a.f_t, a.moment, zeta, fx, fy,
                               a.contact_x, a.contact_y, p.x[j] - p.x[i], p.y[j] - p.y[i]});
       }
+
+    e.max_zeta = max_zeta;
+    e.max_tensile_force = max_tensile;
+    e.sum_tensile_force = sum_tensile;
+    e.tensile_bonds = tensile_bonds;
+    e.elastic_bond_energy = bond_energy;
+    e.damping_power += damping_power;
+    e.breaking_release += breaking_release;
 
     // Broken bonds become frictional contacts, evaluated in this same pass
     // with a fresh tangential history.

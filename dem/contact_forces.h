@@ -47,6 +47,9 @@ namespace swellcheck::dem
     std::uint64_t new_breaks         = 0;
   };
 
+  /// Recomputes the bonds' viscous coefficients from the current masses.
+  void refresh_bond_damping(System &system, const ContactLaw &law);
+
   /// Evaluates all contacts of the system in its current state and fills
   /// system.loads. `time_step` is the step that led to this state: the
   /// tangential histories advance with the drift velocities (the particles'
@@ -54,7 +57,8 @@ namespace swellcheck::dem
   /// evaluation, histories unchanged). Damping uses system.*_predicted.
   /// Broken bonds are appended to `breaks` (r_over_R left for the caller);
   /// if `records` is given it receives one ContactRecord per intact bond and
-  /// touching frictional contact.
+  /// touching frictional contact. Refreshes the bond damping cache first if
+  /// it is not current.
   ContactEvaluation evaluate_contacts(System &system,
                                       const ContactLaw &law,
                                       double time_step,

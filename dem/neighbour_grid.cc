@@ -81,6 +81,13 @@ namespace swellcheck::dem
     return pairs_;
   }
 
+  std::size_t NeighbourGrid::memory_bytes() const
+  {
+    return (x_at_build_.capacity() + y_at_build_.capacity() + radius_at_build_.capacity()) * sizeof(double) +
+           (cell_start_.capacity() + cell_particles_.capacity()) * sizeof(std::uint32_t) +
+           pairs_.capacity() * sizeof(std::uint64_t);
+  }
+
   bool NeighbourGrid::needs_rebuild(const Particles &p) const
   {
     if (x_at_build_.size() != p.size())

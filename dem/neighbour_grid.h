@@ -26,6 +26,7 @@ namespace swellcheck::dem
 
     double        skin() const { return skin_; }
     std::uint64_t builds() const { return builds_; }
+    std::size_t   memory_bytes() const;
 
   private:
     double skin_;

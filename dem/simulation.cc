@@ -152,6 +152,12 @@ namespace swellcheck::dem
     update_neighbour_list();
     const ContactEvaluation previous = evaluation_;
     const std::size_t breaks_before   = result_.breaks.size();
+    // Masses that follow the diameters change the bonds' damping
+    // coefficients: refreshed at every series interval (relative mass change
+    // in between: 2 |s| dt x interval, ~1e-4 at the paper's rates).
+    if (parameters_.loading.mass_follows_diameter && parameters_.loading.swelling_rate != 0.0 &&
+        (step_ + 1) % std::max(1u, parameters_.integration.series_interval) == 0)
+      system_.bonds.damping_current = false;
     evaluation_ = evaluate_contacts(system_, law_, dt, time_ + dt, step_ + 1, result_.breaks);
 
     double work_of_swelling = 0.0;
@@ -208,6 +214,17 @@ namespace swellcheck::dem
     std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
                         std::back_inserter(frictional));
     system_.contacts.replace(frictional);
+  }
+
+  std::size_t Simulation::memory_bytes() const
+  {
+    // unordered_map: a node (key, value, next pointer, cached hash) and a
+    // bucket pointer per entry.
+    const std::size_t index_bytes =
+      local_index_.size() * (sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 * sizeof(void *)) +
+      local_index_.bucket_count() * sizeof(void *);
+    return system_.memory_bytes() + grid_.memory_bytes() + index_bytes + vector_bytes(outer_ring_) +
+           vector_bytes(previous_diameter_) + vector_bytes(previous_energy_per_diameter_);
   }
 
   void Simulation::check_stability() const

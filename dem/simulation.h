@@ -61,6 +61,10 @@ namespace swellcheck::dem
     const EnergyLedger &energy() const { return ledger_; }
     const SwellingFrame &frame() const { return frame_; }
 
+    /// Heap bytes of the run's state: particles, bonds, contacts, neighbour
+    /// grid and work arrays (not the recorded series and snapshots).
+    std::size_t memory_bytes() const;
+
   private:
     void setup_contacts();
     void choose_time_step();

@@ -1,5 +1,7 @@
 #include "dem/swelling.h"
 
+#include "dem/series_expansions.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,8 +34,10 @@ namespace swellcheck::dem
       {
         case SwellingField::gradient:
           for (std::size_t k = 0; k < p.size(); ++k)
-            rates[k] = alpha * std::hypot(p.x[k] - frame.centre_x, p.y[k] - frame.centre_y) /
-                       frame.initial_radius;
+          {
+            const double dx = p.x[k] - frame.centre_x, dy = p.y[k] - frame.centre_y;
+            rates[k] = alpha * std::sqrt(dx * dx + dy * dy) / frame.initial_radius;
+          }
           break;
         case SwellingField::uniform:
           std::fill(rates.begin(), rates.end(), alpha);
@@ -53,7 +57,7 @@ namespace swellcheck::dem
       {
         if (rates[k] == 0.0)
           continue;
-        const double factor = std::exp(rates[k] * time_step);
+        const double factor = exp_of_small(rates[k] * time_step);
         p.diameter[k] *= factor;
         if (mass_follows_diameter)
           {

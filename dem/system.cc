@@ -12,6 +12,22 @@ namespace swellcheck::dem
     set_predicted_velocities_to_current();
   }
 
+  std::size_t System::memory_bytes() const
+  {
+    const Particles &p = particles;
+    std::size_t bytes = vector_bytes(p.id);
+    for (const auto *field : {&p.x, &p.y, &p.rotation, &p.vx, &p.vy, &p.omega, &p.diameter, &p.mass, &p.inertia,
+                              &loads.fx, &loads.fy, &loads.torque, &loads.energy_per_diameter, &swelling_rate,
+                              &vx_predicted, &vy_predicted, &omega_predicted, &cos_rotation, &sin_rotation,
+                              &bonds.arm_i_x, &bonds.arm_i_y, &bonds.arm_j_x, &bonds.arm_j_y,
+                              &bonds.rotation_reference, &contacts.tangential_displacement,
+                              &contacts.reference_overlap})
+      bytes += vector_bytes(*field);
+    bytes += vector_bytes(bonds.i) + vector_bytes(bonds.j) + vector_bytes(contacts.i) + vector_bytes(contacts.j) +
+             vector_bytes(contacts.broken_bond);
+    return bytes;
+  }
+
   void System::set_predicted_velocities_to_current()
   {
     vx_predicted    = particles.vx;

@@ -27,5 +27,15 @@ namespace swellcheck::dem
     /// velocities = current velocities).
     void resize_work_arrays();
     void set_predicted_velocities_to_current();
+
+    /// Heap bytes held by all arrays (capacities), for memory budgets.
+    std::size_t memory_bytes() const;
   };
+
+  /// Heap bytes of a vector's capacity.
+  template <typename T>
+  std::size_t vector_bytes(const std::vector<T> &v)
+  {
+    return v.capacity() * sizeof(T);
+  }
 } // namespace swellcheck::dem

@@ -13,7 +13,8 @@ namespace swellcheck::dem
     double largest_squared = 0.0;
     for (std::size_t k = 0; k < p.size(); ++k)
       {
-        const double ax = l.fx[k] / p.mass[k], ay = l.fy[k] / p.mass[k];
+        const double inverse_mass = 1.0 / p.mass[k];
+        const double ax = l.fx[k] * inverse_mass, ay = l.fy[k] * inverse_mass;
         const double alpha = l.torque[k] / p.inertia[k];
         p.vx[k] += half * ax;
         p.vy[k] += half * ay;
@@ -38,8 +39,9 @@ namespace swellcheck::dem
     double twice_kinetic = 0.0;
     for (std::size_t k = 0; k < p.size(); ++k)
       {
-        p.vx[k] += half * l.fx[k] / p.mass[k];
-        p.vy[k] += half * l.fy[k] / p.mass[k];
+        const double step_per_mass = half / p.mass[k];
+        p.vx[k] += step_per_mass * l.fx[k];
+        p.vy[k] += step_per_mass * l.fy[k];
         p.omega[k] += half * l.torque[k] / p.inertia[k];
         twice_kinetic += p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
                          p.inertia[k] * p.omega[k] * p.omega[k];

@@ -32,13 +32,34 @@ namespace swellcheck::dem
 
   std::string to_string(YieldTerm term);
 
-  /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
+  /// The yield function with its strengths' reciprocals precomputed (the
+  /// contact loop evaluates it for every bond in every step).
+  class YieldSurface
+  {
+  public:
+    explicit YieldSurface(const YieldStrength &strength)
+      : inverse_normal_(1.0 / strength.normal_force)
+      , inverse_tangential_(1.0 / strength.tangential_force)
+      , inverse_moment_(1.0 / strength.moment)
+    {}
+
+    /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
+    double zeta(const double f_n, const double f_t, const double moment) const
+    {
+      const double shear   = f_t * inverse_tangential_;
+      const double bending = moment * inverse_moment_;
+      return -f_n * inverse_normal_ + shear * shear + bending * bending - 1.0;
+    }
+
+  private:
+    double inverse_normal_, inverse_tangential_, inverse_moment_;
+  };
+
+  /// zeta for one set of actions (YieldSurface::zeta).
   inline double yield_function(const double f_n, const double f_t, const double moment,
                                const YieldStrength &strength)
   {
-    const double shear   = f_t / strength.tangential_force;
-    const double bending = moment / strength.moment;
-    return -f_n / strength.normal_force + shear * shear + bending * bending - 1.0;
+    return YieldSurface(strength).zeta(f_n, f_t, moment);
   }
 
   /// The largest of the three terms of zeta + 1 (ties go to the first).
