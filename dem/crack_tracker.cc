@@ -1,17 +1,16 @@
 #include "dem/crack_tracker.h"
 
-#include <algorithm>
-#include <limits>
 #include <numeric>
+#include <utility>
 
 namespace swellcheck::dem
 {
-  CrackTracker::CrackTracker(const std::size_t particles, const double inner, const double outer)
+  CrackTracker::CrackTracker(std::vector<bool> on_edge, const double inner)
     : inner_(inner)
-    , outer_(outer)
-    , parent_(particles)
-    , min_r_(particles, std::numeric_limits<double>::infinity())
-    , max_r_(particles, -std::numeric_limits<double>::infinity())
+    , parent_(on_edge.size())
+    , on_edge_(std::move(on_edge))
+    , reaches_centre_(parent_.size(), 0)
+    , reaches_edge_(parent_.size(), 0)
   {
     std::iota(parent_.begin(), parent_.end(), std::uint32_t(0));
   }
@@ -29,16 +28,17 @@ namespace swellcheck::dem
   bool CrackTracker::add_break(const std::uint32_t i, const std::uint32_t j, const double r_over_R)
   {
     const std::uint32_t a = find(i), b = find(j);
-    const std::uint32_t root = a;
     if (a != b)
       {
         parent_[b] = a;
-        min_r_[a] = std::min(min_r_[a], min_r_[b]);
-        max_r_[a] = std::max(max_r_[a], max_r_[b]);
+        reaches_centre_[a] |= reaches_centre_[b];
+        reaches_edge_[a] |= reaches_edge_[b];
       }
-    min_r_[root] = std::min(min_r_[root], r_over_R);
-    max_r_[root] = std::max(max_r_[root], r_over_R);
-    if (min_r_[root] <= inner_ && max_r_[root] >= outer_)
+    if (r_over_R <= inner_)
+      reaches_centre_[a] = 1;
+    if (on_edge_[i] || on_edge_[j])
+      reaches_edge_[a] = 1;
+    if (reaches_centre_[a] && reaches_edge_[a])
       through_ = true;
     return through_;
   }

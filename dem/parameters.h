@@ -69,9 +69,9 @@ namespace swellcheck::dem
     double       neighbour_skin           = 0.1; ///< Verlet skin, in D_min
     unsigned int series_interval          = 100; ///< steps between series rows
     std::vector<double> snapshot_times;
-    /// crack_through: a crack joins r/R <= inner to r/R >= outer (crack_tracker.h).
-    double       crack_through_inner      = 0.1;
-    double       crack_through_outer      = 0.9;
+    /// crack_through: a crack joins a break at r/R <= this (at least
+    /// D_max/R0) to the outer ring of particles (crack_tracker.h).
+    double       crack_through_centre_radius = 0.1;
   };
 
   struct Parameters

@@ -33,8 +33,7 @@ namespace swellcheck::dem
             (sample.particles.size() ?
                *std::min_element(sample.particles.diameter.begin(), sample.particles.diameter.end()) :
                1.0))
-    , cracks_(sample.particles.size(), parameters_.integration.crack_through_inner,
-              parameters_.integration.crack_through_outer)
+    , cracks_(std::vector<bool>(sample.particles.size(), false), 0.0)
   {
     if (sample.particles.size() == 0)
       throw std::invalid_argument("DEM sample has no particles");
@@ -61,8 +60,10 @@ namespace swellcheck::dem
             swelling_particle_ = found->second;
           }
       }
-    // The outer ring measures R: disks whose edge is within D_max of R0.
+    // The outer ring measures R and marks the edge for cracks: disks whose
+    // edge is within D_max of R0.
     const double d_max = *std::max_element(p.diameter.begin(), p.diameter.end());
+    std::vector<bool> on_edge(p.size(), false);
     for (std::size_t k = 0; k < p.size(); ++k)
       {
         const double edge = std::hypot(p.x[k] - frame_.centre_x, p.y[k] - frame_.centre_y) + 0.5 * p.diameter[k];
@@ -70,8 +71,12 @@ namespace swellcheck::dem
           {
             outer_ring_.push_back(std::uint32_t(k));
             outer_ring_initial_sum_ += edge;
+            on_edge[k] = true;
           }
       }
+    // The central region is at least one D_max in radius (small samples).
+    cracks_ = CrackTracker(std::move(on_edge), std::max(parameters_.integration.crack_through_centre_radius,
+                                                        d_max / frame_.initial_radius));
     snapshot_times_ = parameters_.integration.snapshot_times;
     std::sort(snapshot_times_.begin(), snapshot_times_.end());
 
@@ -114,13 +119,8 @@ namespace swellcheck::dem
   void Simulation::setup_contacts()
   {
     update_neighbour_list();
-    std::vector<BreakRecord> breaks;
-    evaluation_ = evaluate_contacts(system_, law_, 0.0, 0.0, 0, breaks);
-    for (BreakRecord &b : breaks)
-      {
-        b.r_over_R = std::hypot(b.x - frame_.centre_x, b.y - frame_.centre_y) / current_radius();
-        result_.breaks.push_back(b);
-      }
+    evaluation_ = evaluate_contacts(system_, law_, 0.0, 0.0, 0, result_.breaks);
+    book_breaks_from(0);
     ledger_.start(kinetic_energy(system_.particles), evaluation_);
   }
 
@@ -172,19 +172,23 @@ namespace swellcheck::dem
     ledger_.book_step(kinetic, previous, evaluation_, dt, work_of_swelling, added_kinetic_step_);
     time_ += dt;
     ++step_;
-    if (result_.breaks.size() > breaks_before)
-      {
-        for (std::size_t b = breaks_before; b < result_.breaks.size(); ++b)
-          {
-            BreakRecord &record = result_.breaks[b];
-            record.r_over_R = std::hypot(record.x - frame_.centre_x, record.y - frame_.centre_y) / current_radius();
-            cracks_.add_break(local_index_.at(record.particle_i), local_index_.at(record.particle_j),
-                              record.r_over_R);
-            if (observer_.on_break)
-              observer_.on_break(record);
-          }
-      }
+    book_breaks_from(breaks_before);
     check_stability();
+  }
+
+  void Simulation::book_breaks_from(const std::size_t first)
+  {
+    if (first == result_.breaks.size())
+      return;
+    const double radius = current_radius();
+    for (std::size_t b = first; b < result_.breaks.size(); ++b)
+      {
+        BreakRecord &record = result_.breaks[b];
+        record.r_over_R = std::hypot(record.x - frame_.centre_x, record.y - frame_.centre_y) / radius;
+        cracks_.add_break(local_index_.at(record.particle_i), local_index_.at(record.particle_j), record.r_over_R);
+        if (observer_.on_break)
+          observer_.on_break(record);
+      }
   }
 
   void Simulation::swell_particles()

@@ -71,6 +71,7 @@ namespace swellcheck::dem
     void advance_one_step();
     void swell_particles();
     void update_neighbour_list();
+    void book_breaks_from(std::size_t first);
     void check_stability() const;
     void record_series();
     void record_due_snapshots();
@@ -84,14 +85,14 @@ namespace swellcheck::dem
     System        system_;
     SwellingFrame frame_;
     NeighbourGrid grid_;
+    std::vector<std::uint32_t> outer_ring_;
+    double        outer_ring_initial_sum_ = 0.0;
     CrackTracker  cracks_;
     EnergyLedger  ledger_;
     ContactEvaluation evaluation_;
 
     std::unordered_map<std::uint64_t, std::uint32_t> local_index_;
     std::size_t   swelling_particle_ = 0;
-    std::vector<std::uint32_t> outer_ring_;
-    double        outer_ring_initial_sum_ = 0.0;
     std::vector<double> previous_diameter_, previous_energy_per_diameter_;
     double        added_kinetic_step_ = 0.0;
 
