@@ -57,11 +57,11 @@ namespace swellcheck::dem
     EXPECT_EQ(result.series.back().intact_bonds + result.breaks.size(), testing::lattice(61, 1.2, 2).bonds.size());
     // The broken pair is no longer a bond in the final snapshot.
     for (const ContactRecord &c : result.final_state.contacts)
-      {
-        if (c.bonded)
+      if (c.bonded)
+        {
           EXPECT_FALSE(std::min(c.particle_i, c.particle_j) == std::min(b.particle_i, b.particle_j) &&
                        std::max(c.particle_i, c.particle_j) == std::max(b.particle_i, b.particle_j));
-      }
+        }
   }
 
   TEST(Simulation, SeriesAndSnapshotsAtTheRequestedTimes)
