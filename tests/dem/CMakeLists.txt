@@ -9,3 +9,6 @@ swellcheck_add_gtest(NAME dem_property_tests LABELS property
 swellcheck_add_gtest(NAME dem_convergence_tests LABELS convergence
   SOURCES verlet_convergence_test.cc
   LIBRARIES swellcheck_dem)
+swellcheck_add_gtest(NAME dem_regression_tests LABELS regression
+  SOURCES regression_test.cc
+  LIBRARIES swellcheck_dem)
