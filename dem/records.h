@@ -100,5 +100,6 @@ namespace swellcheck::dem
     double                   time_step;
     double                   critical_time_step;
     std::uint64_t            steps;
+    std::uint64_t            neighbour_list_builds;
   };
 } // namespace swellcheck::dem

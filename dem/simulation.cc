@@ -91,6 +91,9 @@ namespace swellcheck::dem
 
   RunResult Simulation::run()
   {
+    if (has_run_)
+      throw std::logic_error("Simulation::run() called twice: make a new Simulation");
+    has_run_ = true;
     record_series();
     record_due_snapshots();
     while (!end_condition_reached())
@@ -106,6 +109,7 @@ namespace swellcheck::dem
     result_.time_step          = time_step_;
     result_.critical_time_step = critical_time_step_;
     result_.steps              = step_;
+    result_.neighbour_list_builds = grid_.builds();
     const EndCondition end     = parameters_.integration.end_condition;
     if (end == EndCondition::first_break && !result_.breaks.empty())
       result_.stop_reason = StopReason::first_break;

@@ -51,7 +51,7 @@ namespace swellcheck::dem
 
     void set_observer(RunObserver observer);
 
-    /// Runs to the end condition and returns everything recorded.
+    /// Runs to the end condition and returns everything recorded. Once.
     RunResult run();
 
     double time_step() const { return time_step_; }
@@ -103,6 +103,7 @@ namespace swellcheck::dem
     std::size_t   next_snapshot_ = 0;
     std::vector<double> snapshot_times_;
 
+    bool        has_run_ = false;
     RunObserver observer_;
     RunResult   result_;
   };

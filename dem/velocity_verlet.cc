@@ -5,12 +5,11 @@
 
 namespace swellcheck::dem
 {
-  double kick_and_drift(System &s, const double dt)
+  void kick_and_drift(System &s, const double dt)
   {
     Particles &p = s.particles;
     const ParticleLoads &l = s.loads;
     const double half = 0.5 * dt;
-    double largest_squared = 0.0;
     for (std::size_t k = 0; k < p.size(); ++k)
       {
         const double inverse_mass = 1.0 / p.mass[k];
@@ -22,13 +21,10 @@ namespace swellcheck::dem
         s.vx_predicted[k] = p.vx[k] + half * ax;
         s.vy_predicted[k] = p.vy[k] + half * ay;
         s.omega_predicted[k] = p.omega[k] + half * alpha;
-        const double dx = dt * p.vx[k], dy = dt * p.vy[k];
-        p.x[k] += dx;
-        p.y[k] += dy;
+        p.x[k] += dt * p.vx[k];
+        p.y[k] += dt * p.vy[k];
         p.rotation[k] += dt * p.omega[k];
-        largest_squared = std::max(largest_squared, dx * dx + dy * dy);
       }
-    return std::sqrt(largest_squared);
   }
 
   double finish_kick(System &s, const double dt)

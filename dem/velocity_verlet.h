@@ -11,9 +11,8 @@
 
 namespace swellcheck::dem
 {
-  /// First half kick, velocity prediction and drift. Returns the largest
-  /// displacement of a centre in this step.
-  double kick_and_drift(System &system, double time_step);
+  /// First half kick, velocity prediction and drift.
+  void kick_and_drift(System &system, double time_step);
 
   /// Second half kick with the new loads. Returns the kinetic energy
   /// (translational + rotational) at the end of the step.
