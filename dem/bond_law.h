@@ -10,11 +10,12 @@
 // t = z x n. Forces and torques are minus its exact gradient, so the bond
 // conserves energy and angular momentum under Verlet, and its normal
 // component is exactly f_n = E_n d_n. Because n turns with the centres, the
-// gradient adds a tangential "geometric" force (1 - E_t/E_n) f_n d_t / L,
-// applied at the centres; it is second order in the displacements (below
-// 1e-3 of f_t in any intact bond of the paper's parameters) and vanishes in
-// pure shear, pure tension and pure bending. f_t reported and used in the
-// yield function is the spring's E_t d_t.
+// gradient adds a tangential "geometric" force -(E_n - E_t) d_n d_t / L,
+// applied at the centres; relative to f_t it is (1 - E_t/E_n) f_n/(E_t L),
+// second order in the displacements: below 1e-3 in tension for the default
+// parameters (|f_n| <= f_n^y = 1e-3, E_t = 0.5, L ~ 1), growing with
+// compression; it vanishes in pure shear and pure bending. f_t reported and
+// used in the yield function is the spring's E_t d_t.
 //
 // Swapping i and j flips n, t, Delta and gamma: d_n, d_t, U and the force on
 // each particle are unchanged (cf. LAMMPS issue 4945).

@@ -1,10 +1,12 @@
 #include "dem/neighbour_grid.h"
 
 #include "dem/frictional_contacts.h"
+#include "dem/numerical_instability.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace swellcheck::dem
 {
@@ -27,6 +29,9 @@ namespace swellcheck::dem
     double x_min = p.x[0], x_max = p.x[0], y_min = p.y[0], y_max = p.y[0], d_max = 0.0;
     for (std::size_t k = 0; k < n; ++k)
       {
+        if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.diameter[k]))
+          throw NumericalInstability("neighbour search: particle " + std::to_string(p.id[k]) +
+                                     " has a non-finite position or diameter");
         radius_at_build_[k] = 0.5 * p.diameter[k];
         x_min = std::min(x_min, p.x[k]);
         x_max = std::max(x_max, p.x[k]);
@@ -34,8 +39,11 @@ namespace swellcheck::dem
         y_max = std::max(y_max, p.y[k]);
         d_max = std::max(d_max, p.diameter[k]);
       }
-    // A cell is at least the largest reach, so neighbours are in the 3x3 block.
-    const double cell = d_max + skin_;
+    // A cell is at least the largest reach, so neighbours are in the 3x3
+    // block; for a scattered system it grows so that there are at most
+    // ~16 cells per particle.
+    const double area = (x_max - x_min + d_max) * (y_max - y_min + d_max);
+    const double cell = std::max(d_max + skin_, std::sqrt(area / (16.0 * double(n))));
     const std::size_t nx = std::size_t((x_max - x_min) / cell) + 1;
     const std::size_t ny = std::size_t((y_max - y_min) / cell) + 1;
     const auto cell_of = [&](const std::size_t k, std::size_t &cx, std::size_t &cy) {

@@ -16,6 +16,7 @@
 #include "dem/crack_tracker.h"
 #include "dem/energy.h"
 #include "dem/neighbour_grid.h"
+#include "dem/numerical_instability.h"
 #include "dem/parameters.h"
 #include "dem/records.h"
 #include "dem/sample.h"
@@ -29,13 +30,6 @@
 
 namespace swellcheck::dem
 {
-  /// Thrown when a run goes numerically unstable.
-  class NumericalInstability : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
   /// Optional callbacks, called as records are made (they are also returned).
   struct RunObserver
   {

@@ -1,0 +1,14 @@
+// The error a run raises when it goes numerically unstable: an unstable run
+// stops with this exception and never returns results.
+#pragma once
+
+#include <stdexcept>
+
+namespace swellcheck::dem
+{
+  class NumericalInstability : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+} // namespace swellcheck::dem
