@@ -121,8 +121,21 @@ namespace swellcheck::dem
     Particles &p = s.particles;
     ParticleLoads &loads = s.loads;
     const std::size_t n = p.size();
+    s.packed.resize(n);
+    s.packed_loads.assign(n, PackedLoad{0.0, 0.0, 0.0, 0.0});
     for (std::size_t k = 0; k < n; ++k)
-      sincos_of_small(p.rotation[k], s.sin_rotation[k], s.cos_rotation[k]);
+      {
+        PackedParticle &q = s.packed[k];
+        q.x = p.x[k];
+        q.y = p.y[k];
+        sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
+        q.rotation = p.rotation[k];
+        q.radius = 0.5 * p.diameter[k];
+        q.vx = s.vx_predicted[k];
+        q.vy = s.vy_predicted[k];
+        q.omega = s.omega_predicted[k];
+        q.swelling_rate = s.swelling_rate[k];
+      }
     loads.set_zero();
     if (!s.bonds.damping_current)
       refresh_bond_damping(s, law);
@@ -145,10 +158,11 @@ namespace swellcheck::dem
     for (std::size_t k = 0; k < b.size(); ++k)
       {
         const std::uint32_t i = b.i[k], j = b.j[k];
-        const BondEnd end_i{p.x[i], p.y[i], s.cos_rotation[i], s.sin_rotation[i], p.rotation[i],
-                            0.5 * p.diameter[i], b.arm_i_x[k], b.arm_i_y[k]};
-        const BondEnd end_j{p.x[j], p.y[j], s.cos_rotation[j], s.sin_rotation[j], p.rotation[j],
-                            0.5 * p.diameter[j], b.arm_j_x[k], b.arm_j_y[k]};
+        const PackedParticle &P_i = s.packed[i], &P_j = s.packed[j];
+        const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
+                            b.arm_i_x[k], b.arm_i_y[k]};
+        const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
+                            b.arm_j_x[k], b.arm_j_y[k]};
         const BondAction a = evaluate_bond(end_i, end_j, b.rotation_reference[k], law.stiffness);
         const double zeta = bond_yield_function(a, surface);
         if (zeta >= 0.0)
@@ -176,45 +190,54 @@ namespace swellcheck::dem
           {
             // Rate of the edge points' relative displacement, with the
             // velocities at the evaluation time and the swelling of the radii.
-            const double vpi_x = s.vx_predicted[i] - s.omega_predicted[i] * a.edge_i_y + s.swelling_rate[i] * a.edge_i_x;
-            const double vpi_y = s.vy_predicted[i] + s.omega_predicted[i] * a.edge_i_x + s.swelling_rate[i] * a.edge_i_y;
-            const double vpj_x = s.vx_predicted[j] - s.omega_predicted[j] * a.edge_j_y + s.swelling_rate[j] * a.edge_j_x;
-            const double vpj_y = s.vy_predicted[j] + s.omega_predicted[j] * a.edge_j_x + s.swelling_rate[j] * a.edge_j_y;
+            const double vpi_x = P_i.vx - P_i.omega * a.edge_i_y + P_i.swelling_rate * a.edge_i_x;
+            const double vpi_y = P_i.vy + P_i.omega * a.edge_i_x + P_i.swelling_rate * a.edge_i_y;
+            const double vpj_x = P_j.vx - P_j.omega * a.edge_j_y + P_j.swelling_rate * a.edge_j_x;
+            const double vpj_y = P_j.vy + P_j.omega * a.edge_j_x + P_j.swelling_rate * a.edge_j_y;
             const double rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
             const double tx = -a.ny, ty = a.nx;
             const double rate_n = rel_x * a.nx + rel_y * a.ny;
             const double rate_t = rel_x * tx + rel_y * ty;
-            const double rate_rotation = s.omega_predicted[j] - s.omega_predicted[i];
+            const double rate_rotation = P_j.omega - P_i.omega;
             const double c_n = b.damping_normal[k], c_t = b.damping_tangential[k], c_r = b.damping_rotational[k];
             const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
             const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
             const double damping_moment = c_r * rate_rotation; // on i; minus on j
             // Damping forces act at the contact point.
-            const double cj_x = a.contact_x - p.x[j], cj_y = a.contact_y - p.y[j];
-            const double ci_x = a.contact_x - p.x[i], ci_y = a.contact_y - p.y[i];
+            const double cj_x = a.contact_x - P_j.x, cj_y = a.contact_y - P_j.y;
+            const double ci_x = a.contact_x - P_i.x, ci_y = a.contact_y - P_i.y;
             const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
             const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
-            damping_power += dfx * (s.vx_predicted[j] - s.vx_predicted[i]) +
-                               dfy * (s.vy_predicted[j] - s.vy_predicted[i]) +
-                               dtorque_j * s.omega_predicted[j] + dtorque_i * s.omega_predicted[i];
+            damping_power += dfx * (P_j.vx - P_i.vx) +
+                               dfy * (P_j.vy - P_i.vy) +
+                               dtorque_j * P_j.omega + dtorque_i * P_i.omega;
             fx += dfx;
             fy += dfy;
             torque_i += dtorque_i;
             torque_j += dtorque_j;
           }
-        loads.fx[j] += fx;
-        loads.fy[j] += fy;
-        loads.fx[i] -= fx;
-        loads.fy[i] -= fy;
-        loads.torque[i] += torque_i;
-        loads.torque[j] += torque_j;
-        loads.energy_per_diameter[i] += a.energy_per_diameter_i;
-        loads.energy_per_diameter[j] += a.energy_per_diameter_j;
+        PackedLoad &L_i = s.packed_loads[i], &L_j = s.packed_loads[j];
+        L_j.fx += fx;
+        L_j.fy += fy;
+        L_i.fx -= fx;
+        L_i.fy -= fy;
+        L_i.torque += torque_i;
+        L_j.torque += torque_j;
+        L_i.energy_per_diameter += a.energy_per_diameter_i;
+        L_j.energy_per_diameter += a.energy_per_diameter_j;
         if (records)
           records->push_back({p.id[i], p.id[j], true, a.f_n, a.f_t, a.moment, zeta, fx, fy,
                               a.contact_x, a.contact_y, p.x[j] - p.x[i], p.y[j] - p.y[i]});
       }
 
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const PackedLoad &L = s.packed_loads[k];
+        loads.fx[k] += L.fx;
+        loads.fy[k] += L.fy;
+        loads.torque[k] += L.torque;
+        loads.energy_per_diameter[k] += L.energy_per_diameter;
+      }
     e.max_zeta = max_zeta;
     e.max_tensile_force = max_tensile;
     e.sum_tensile_force = sum_tensile;

@@ -7,8 +7,8 @@ namespace swellcheck::dem
     const std::size_t n = particles.size();
     loads.resize(n);
     swelling_rate.assign(n, 0.0);
-    cos_rotation.assign(n, 1.0);
-    sin_rotation.assign(n, 0.0);
+    packed.resize(n);
+    packed_loads.resize(n);
     set_predicted_velocities_to_current();
   }
 
@@ -18,11 +18,12 @@ namespace swellcheck::dem
     std::size_t bytes = vector_bytes(p.id);
     for (const auto *field : {&p.x, &p.y, &p.rotation, &p.vx, &p.vy, &p.omega, &p.diameter, &p.mass, &p.inertia,
                               &loads.fx, &loads.fy, &loads.torque, &loads.energy_per_diameter, &swelling_rate,
-                              &vx_predicted, &vy_predicted, &omega_predicted, &cos_rotation, &sin_rotation,
+                              &vx_predicted, &vy_predicted, &omega_predicted,
                               &bonds.arm_i_x, &bonds.arm_i_y, &bonds.arm_j_x, &bonds.arm_j_y,
                               &bonds.rotation_reference, &contacts.tangential_displacement,
                               &contacts.reference_overlap})
       bytes += vector_bytes(*field);
+    bytes += vector_bytes(packed) + vector_bytes(packed_loads);
     bytes += vector_bytes(bonds.i) + vector_bytes(bonds.j) + vector_bytes(contacts.i) + vector_bytes(contacts.j) +
              vector_bytes(contacts.broken_bond);
     return bytes;

@@ -11,6 +11,19 @@
 
 namespace swellcheck::dem
 {
+  /// What the bond loop reads of a particle, packed into one record (two
+  /// cache lines at most instead of one per field); filled per evaluation.
+  struct PackedParticle
+  {
+    double x, y, cos_rotation, sin_rotation, rotation, radius, vx, vy, omega, swelling_rate;
+  };
+
+  /// What the bond loop adds to a particle, packed likewise.
+  struct PackedLoad
+  {
+    double fx, fy, torque, energy_per_diameter;
+  };
+
   struct System
   {
     Particles          particles;
@@ -21,7 +34,8 @@ namespace swellcheck::dem
     /// Velocity estimates at the time of the force evaluation (v_n + dt a_n,
     /// second-order accurate), used by the velocity-dependent damping.
     std::vector<double> vx_predicted, vy_predicted, omega_predicted;
-    std::vector<double> cos_rotation, sin_rotation; ///< filled per evaluation
+    std::vector<PackedParticle> packed;       ///< work array of evaluate_contacts
+    std::vector<PackedLoad>     packed_loads; ///< work array of evaluate_contacts
 
     /// Sizes the loads and work arrays to the particles (zeros, predicted
     /// velocities = current velocities).
