@@ -164,13 +164,14 @@ namespace swellcheck::dem
         const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
                             b.arm_j_x[k], b.arm_j_y[k]};
         const BondAction a = evaluate_bond(end_i, end_j, b.rotation_reference[k], law.stiffness);
+        // zeta on the spring actions, not on the (numerical) damping forces.
         const double zeta = bond_yield_function(a, surface);
         if (zeta >= 0.0)
           {
             // Irreversible rupture: recorded here, the only place bonds break.
             breaks.push_back({time, step, p.id[i], p.id[j], a.contact_x, a.contact_y, 0.0,
                               a.f_n, a.f_t, a.moment, zeta,
-                              dominant_yield_term(a.f_n, a.f_t, a.moment, law.strength)});
+                              surface.dominant(a.f_n, a.f_t, a.moment)});
             breaking_release += a.energy;
             broken.push_back(k);
             continue;

@@ -32,6 +32,14 @@ namespace swellcheck::dem
 
   std::string to_string(YieldTerm term);
 
+  /// The three terms of zeta + 1.
+  struct YieldTerms
+  {
+    double normal;     ///< -f_n/f_n^y (positive in tension)
+    double tangential; ///< (f_t/f_t^y)^2
+    double rotational; ///< (M/M^y)^2
+  };
+
   /// The yield function with its strengths' reciprocals precomputed (the
   /// contact loop evaluates it for every bond in every step).
   class YieldSurface
@@ -43,12 +51,27 @@ namespace swellcheck::dem
       , inverse_moment_(1.0 / strength.moment)
     {}
 
-    /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
-    double zeta(const double f_n, const double f_t, const double moment) const
+    YieldTerms terms(const double f_n, const double f_t, const double moment) const
     {
       const double shear   = f_t * inverse_tangential_;
       const double bending = moment * inverse_moment_;
-      return -f_n * inverse_normal_ + shear * shear + bending * bending - 1.0;
+      return {-f_n * inverse_normal_, shear * shear, bending * bending};
+    }
+
+    /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
+    double zeta(const double f_n, const double f_t, const double moment) const
+    {
+      const YieldTerms t = terms(f_n, f_t, moment);
+      return t.normal + t.tangential + t.rotational - 1.0;
+    }
+
+    /// The largest of the three terms (ties go to the first).
+    YieldTerm dominant(const double f_n, const double f_t, const double moment) const
+    {
+      const YieldTerms t = terms(f_n, f_t, moment);
+      if (t.normal >= t.tangential && t.normal >= t.rotational)
+        return YieldTerm::normal;
+      return t.tangential >= t.rotational ? YieldTerm::tangential : YieldTerm::rotational;
     }
 
   private:
@@ -62,7 +85,10 @@ namespace swellcheck::dem
     return YieldSurface(strength).zeta(f_n, f_t, moment);
   }
 
-  /// The largest of the three terms of zeta + 1 (ties go to the first).
-  YieldTerm dominant_yield_term(double f_n, double f_t, double moment,
-                                const YieldStrength &strength);
+  /// The dominant term for one set of actions (YieldSurface::dominant).
+  inline YieldTerm dominant_yield_term(const double f_n, const double f_t, const double moment,
+                                       const YieldStrength &strength)
+  {
+    return YieldSurface(strength).dominant(f_n, f_t, moment);
+  }
 } // namespace swellcheck::dem
