@@ -1,5 +1,7 @@
 #include "dem/parameters.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace swellcheck::dem
@@ -52,5 +54,37 @@ namespace swellcheck::dem
         return condition;
     throw std::invalid_argument("unknown end condition '" + name +
                                 "': expected end time, first break or crack through");
+  }
+
+  void validate(const Parameters &p)
+  {
+    const auto require = [](const bool ok, const char *field, const double value, const char *expected) {
+      if (ok)
+        return;
+      std::ostringstream message;
+      message << field << " = " << value << ": expected " << expected;
+      throw std::invalid_argument(message.str());
+    };
+    const ContactParameters &c = p.contact;
+    require(c.normal_stiffness > 0.0 && std::isfinite(c.normal_stiffness), "ContactParameters::normal_stiffness",
+            c.normal_stiffness, "a finite number > 0");
+    require(c.tangential_stiffness >= 0.0 && std::isfinite(c.tangential_stiffness),
+            "ContactParameters::tangential_stiffness", c.tangential_stiffness, "a finite number >= 0");
+    require(c.rotational_stiffness >= 0.0 && std::isfinite(c.rotational_stiffness),
+            "ContactParameters::rotational_stiffness", c.rotational_stiffness, "a finite number >= 0");
+    require(c.normal_yield_force > 0.0, "ContactParameters::normal_yield_force", c.normal_yield_force, "> 0");
+    require(c.tangential_yield_force > 0.0, "ContactParameters::tangential_yield_force", c.tangential_yield_force, "> 0");
+    require(c.yield_moment > 0.0, "ContactParameters::yield_moment", c.yield_moment, "> 0");
+    require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "ContactParameters::damping_ratio", c.damping_ratio,
+            "a fraction of critical in [0, 1)");
+    require(c.friction >= 0.0 && std::isfinite(c.friction), "ContactParameters::friction", c.friction, ">= 0");
+    require(std::isfinite(p.loading.swelling_rate), "LoadingParameters::swelling_rate", p.loading.swelling_rate,
+            "a finite number");
+    require(p.integration.neighbour_skin > 0.0, "IntegrationParameters::neighbour_skin", p.integration.neighbour_skin,
+            "> 0");
+    require(std::isfinite(p.integration.end_time), "IntegrationParameters::end_time", p.integration.end_time,
+            "a finite number");
+    for (const double t : p.integration.snapshot_times)
+      require(std::isfinite(t), "IntegrationParameters::snapshot_times", t, "finite times");
   }
 } // namespace swellcheck::dem

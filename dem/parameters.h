@@ -81,4 +81,9 @@ namespace swellcheck::dem
     LoadingParameters     loading;
     IntegrationParameters integration;
   };
+
+  /// Throws std::invalid_argument naming the first field out of range
+  /// (stiffnesses and strengths > 0 except E_t, E_gamma >= 0, damping ratio
+  /// in [0, 1), friction >= 0, skin > 0, finite rate and end time).
+  void validate(const Parameters &parameters);
 } // namespace swellcheck::dem

@@ -35,6 +35,7 @@ namespace swellcheck::dem
                1.0))
     , cracks_(std::vector<bool>(sample.particles.size(), false), 0.0)
   {
+    validate(parameters_);
     if (sample.particles.size() == 0)
       throw std::invalid_argument("DEM sample has no particles");
     if (!(sample.initial_radius > 0.0))
@@ -42,26 +43,45 @@ namespace swellcheck::dem
     system_.particles = std::move(sample.particles);
     system_.bonds     = std::move(sample.bonds);
     system_.resize_work_arrays();
+    index_particles();
+    choose_swelling_particle();
+    mark_outer_ring();
+    snapshot_times_ = parameters_.integration.snapshot_times;
+    std::sort(snapshot_times_.begin(), snapshot_times_.end());
+    setup_contacts();
+    choose_time_step();
+  }
+
+  void Simulation::index_particles()
+  {
     const Particles &p = system_.particles;
     for (std::size_t k = 0; k < p.size(); ++k)
-      local_index_[p.id[k]] = std::uint32_t(k);
+      if (!local_index_.emplace(p.id[k], std::uint32_t(k)).second)
+        throw std::invalid_argument("DEM sample: particle id " + std::to_string(p.id[k]) + " appears twice");
+  }
 
+  void Simulation::choose_swelling_particle()
+  {
     const LoadingParameters &loading = parameters_.loading;
-    if (loading.field == SwellingField::single_particle)
+    if (loading.field != SwellingField::single_particle)
+      return;
+    if (loading.particle < 0)
       {
-        if (loading.particle < 0)
-          swelling_particle_ = nearest_particle(p, frame_.centre_x, frame_.centre_y);
-        else
-          {
-            const auto found = local_index_.find(std::uint64_t(loading.particle));
-            if (found == local_index_.end())
-              throw std::invalid_argument("Loading/particle: no particle with id " +
-                                          std::to_string(loading.particle));
-            swelling_particle_ = found->second;
-          }
+        swelling_particle_ = nearest_particle(system_.particles, frame_.centre_x, frame_.centre_y);
+        return;
       }
+    const auto found = local_index_.find(std::uint64_t(loading.particle));
+    if (found == local_index_.end())
+      throw std::invalid_argument("LoadingParameters::particle: no particle with id " +
+                                  std::to_string(loading.particle));
+    swelling_particle_ = found->second;
+  }
+
+  void Simulation::mark_outer_ring()
+  {
     // The outer ring measures R and marks the edge for cracks: disks whose
     // edge is within D_max of R0.
+    const Particles &p = system_.particles;
     const double d_max = *std::max_element(p.diameter.begin(), p.diameter.end());
     std::vector<bool> on_edge(p.size(), false);
     for (std::size_t k = 0; k < p.size(); ++k)
@@ -77,11 +97,6 @@ namespace swellcheck::dem
     // The central region is at least one D_max in radius (small samples).
     cracks_ = CrackTracker(std::move(on_edge), std::max(parameters_.integration.crack_through_centre_radius,
                                                         d_max / frame_.initial_radius));
-    snapshot_times_ = parameters_.integration.snapshot_times;
-    std::sort(snapshot_times_.begin(), snapshot_times_.end());
-
-    setup_contacts();
-    choose_time_step();
   }
 
   void Simulation::set_observer(RunObserver observer)

@@ -60,6 +60,9 @@ namespace swellcheck::dem
     std::size_t memory_bytes() const;
 
   private:
+    void index_particles();
+    void choose_swelling_particle();
+    void mark_outer_ring();
     void setup_contacts();
     void choose_time_step();
     void advance_one_step();
