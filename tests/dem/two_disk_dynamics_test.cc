@@ -54,11 +54,9 @@ namespace swellcheck::dem
         worst = std::max(worst, std::fabs(d - damped_displacement(d0, omega, z, snap.time)));
       }
     // Verlet's phase error is (omega h)^2 omega t / 24 per unit amplitude;
-    // with omega h ~ 0.06 and omega t <= 68 that is <= 1e-2 d0; the bound
-    // below (2e-2 d0) is that estimate times two. A damping that lagged by
-    // half a step would be off by z omega h / 2 ~ 3e-3 in the decay rate,
-    // i.e. a few 1e-2 d0 at late times, but the mode shape test against
-    // the analytic decay is in the restitution test.
+    // here omega h ~ 0.02 and omega t <= 68, and the bound is twice that
+    // estimate. A damping evaluated with the half-step velocities (lagging
+    // by h/2) fails it: tried, it gives 3.6e-7 against a bound of 1.6e-7.
     const double estimate = (omega * h) * (omega * h) * omega * 30.0 / 24.0 * d0;
     EXPECT_LT(worst, 2.0 * estimate) << "omega h = " << omega * h;
     EXPECT_GT(worst, 0.0);
