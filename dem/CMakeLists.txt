@@ -9,6 +9,7 @@ add_library(swellcheck_dem STATIC
   neighbour_grid.cc
   parameters.cc
   particles.cc
+  records.cc
   simulation.cc
   swelling.cc
   system.cc

@@ -11,20 +11,6 @@
 
 namespace swellcheck::dem
 {
-  std::string to_string(const StopReason reason)
-  {
-    switch (reason)
-      {
-        case StopReason::end_time:
-          return "end time";
-        case StopReason::first_break:
-          return "first break";
-        case StopReason::crack_through:
-          return "crack through";
-      }
-    throw std::logic_error("unhandled StopReason");
-  }
-
   Simulation::Simulation(Sample sample, Parameters parameters)
     : parameters_(std::move(parameters))
     , law_(make_contact_law(parameters_.contact))
