@@ -249,7 +249,6 @@ namespace swellcheck::dem
 
     // Broken bonds become frictional contacts, evaluated in this same pass
     // with a fresh tangential history.
-    e.new_breaks = broken.size();
     const std::size_t first_new_contact = s.contacts.size();
     for (auto k = broken.rbegin(); k != broken.rend(); ++k)
       {

@@ -44,7 +44,6 @@ namespace swellcheck::dem
     double max_tensile_force         = 0.0;
     double sum_tensile_force         = 0.0;
     std::uint64_t touching_contacts  = 0;
-    std::uint64_t new_breaks         = 0;
   };
 
   /// Recomputes the bonds' viscous coefficients from the current masses.
