@@ -7,12 +7,13 @@ add_library(swellcheck_dem STATIC
   frictional_contacts.cc
   lattice_sample.cc
   neighbour_grid.cc
-  parameters.cc
-  sample_preparation.cc
-  static_relaxation.cc
   elastic_test.cc
+  parameters.cc
   particles.cc
+  records.cc
+  sample_preparation.cc
   simulation.cc
+  static_relaxation.cc
   swelling.cc
   system.cc
   time_step.cc
@@ -22,3 +23,5 @@ add_library(swellcheck_dem STATIC
 target_include_directories(swellcheck_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_dem PUBLIC Eigen3::Eigen GSL::gsl)
 swellcheck_target_defaults(swellcheck_dem)
+# sqrt and friends need not set errno: lets the inner loop inline them.
+target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)

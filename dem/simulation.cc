@@ -11,20 +11,6 @@
 
 namespace swellcheck::dem
 {
-  std::string to_string(const StopReason reason)
-  {
-    switch (reason)
-      {
-        case StopReason::end_time:
-          return "end time";
-        case StopReason::first_break:
-          return "first break";
-        case StopReason::crack_through:
-          return "crack through";
-      }
-    throw std::logic_error("unhandled StopReason");
-  }
-
   Simulation::Simulation(Sample sample, Parameters parameters)
     : parameters_(std::move(parameters))
     , law_(make_contact_law(parameters_.contact))
@@ -33,9 +19,9 @@ namespace swellcheck::dem
             (sample.particles.size() ?
                *std::min_element(sample.particles.diameter.begin(), sample.particles.diameter.end()) :
                1.0))
-    , cracks_(sample.particles.size(), parameters_.integration.crack_through_inner,
-              parameters_.integration.crack_through_outer)
+    , cracks_(std::vector<bool>(sample.particles.size(), false), 0.0)
   {
+    validate(parameters_);
     if (sample.particles.size() == 0)
       throw std::invalid_argument("DEM sample has no particles");
     if (!(sample.initial_radius > 0.0))
@@ -43,26 +29,47 @@ namespace swellcheck::dem
     system_.particles = std::move(sample.particles);
     system_.bonds     = std::move(sample.bonds);
     system_.resize_work_arrays();
+    index_particles();
+    choose_swelling_particle();
+    mark_outer_ring();
+    snapshot_times_ = parameters_.integration.snapshot_times;
+    std::sort(snapshot_times_.begin(), snapshot_times_.end());
+    setup_contacts();
+    choose_time_step();
+  }
+
+  void Simulation::index_particles()
+  {
     const Particles &p = system_.particles;
     for (std::size_t k = 0; k < p.size(); ++k)
-      local_index_[p.id[k]] = std::uint32_t(k);
+      if (!local_index_.emplace(p.id[k], std::uint32_t(k)).second)
+        throw std::invalid_argument("DEM sample: particle id " + std::to_string(p.id[k]) + " appears twice");
+  }
 
+  void Simulation::choose_swelling_particle()
+  {
     const LoadingParameters &loading = parameters_.loading;
-    if (loading.field == SwellingField::single_particle)
+    if (loading.field != SwellingField::single_particle)
+      return;
+    if (loading.particle < 0)
       {
-        if (loading.particle < 0)
-          swelling_particle_ = nearest_particle(p, frame_.centre_x, frame_.centre_y);
-        else
-          {
-            const auto found = local_index_.find(std::uint64_t(loading.particle));
-            if (found == local_index_.end())
-              throw std::invalid_argument("Loading/particle: no particle with id " +
-                                          std::to_string(loading.particle));
-            swelling_particle_ = found->second;
-          }
+        swelling_particle_ = nearest_particle(system_.particles, frame_.centre_x, frame_.centre_y);
+        return;
       }
-    // The outer ring measures R: disks whose edge is within D_max of R0.
+    const auto found = local_index_.find(std::uint64_t(loading.particle));
+    if (found == local_index_.end())
+      throw std::invalid_argument("LoadingParameters::particle: no particle with id " +
+                                  std::to_string(loading.particle));
+    swelling_particle_ = found->second;
+  }
+
+  void Simulation::mark_outer_ring()
+  {
+    // The outer ring measures R and marks the edge for cracks: disks whose
+    // edge is within D_max of R0.
+    const Particles &p = system_.particles;
     const double d_max = *std::max_element(p.diameter.begin(), p.diameter.end());
+    std::vector<bool> on_edge(p.size(), false);
     for (std::size_t k = 0; k < p.size(); ++k)
       {
         const double edge = std::hypot(p.x[k] - frame_.centre_x, p.y[k] - frame_.centre_y) + 0.5 * p.diameter[k];
@@ -70,13 +77,12 @@ namespace swellcheck::dem
           {
             outer_ring_.push_back(std::uint32_t(k));
             outer_ring_initial_sum_ += edge;
+            on_edge[k] = true;
           }
       }
-    snapshot_times_ = parameters_.integration.snapshot_times;
-    std::sort(snapshot_times_.begin(), snapshot_times_.end());
-
-    setup_contacts();
-    choose_time_step();
+    // The central region is at least one D_max in radius (small samples).
+    cracks_ = CrackTracker(std::move(on_edge), std::max(parameters_.integration.crack_through_centre_radius,
+                                                        d_max / frame_.initial_radius));
   }
 
   void Simulation::set_observer(RunObserver observer)
@@ -86,6 +92,9 @@ namespace swellcheck::dem
 
   RunResult Simulation::run()
   {
+    if (has_run_)
+      throw std::logic_error("Simulation::run() called twice: make a new Simulation");
+    has_run_ = true;
     record_series();
     record_due_snapshots();
     while (!end_condition_reached())
@@ -101,6 +110,7 @@ namespace swellcheck::dem
     result_.time_step          = time_step_;
     result_.critical_time_step = critical_time_step_;
     result_.steps              = step_;
+    result_.neighbour_list_builds = grid_.builds();
     const EndCondition end     = parameters_.integration.end_condition;
     if (end == EndCondition::first_break && !result_.breaks.empty())
       result_.stop_reason = StopReason::first_break;
@@ -114,13 +124,8 @@ namespace swellcheck::dem
   void Simulation::setup_contacts()
   {
     update_neighbour_list();
-    std::vector<BreakRecord> breaks;
-    evaluation_ = evaluate_contacts(system_, law_, 0.0, 0.0, 0, breaks);
-    for (BreakRecord &b : breaks)
-      {
-        b.r_over_R = std::hypot(b.x - frame_.centre_x, b.y - frame_.centre_y) / current_radius();
-        result_.breaks.push_back(b);
-      }
+    evaluation_ = evaluate_contacts(system_, law_, 0.0, 0.0, 0, result_.breaks);
+    book_breaks_from(0);
     ledger_.start(kinetic_energy(system_.particles), evaluation_);
   }
 
@@ -152,6 +157,12 @@ namespace swellcheck::dem
     update_neighbour_list();
     const ContactEvaluation previous = evaluation_;
     const std::size_t breaks_before   = result_.breaks.size();
+    // Masses that follow the diameters change the bonds' damping
+    // coefficients: refreshed at every series interval (relative mass change
+    // in between: 2 |s| dt x interval, ~1e-4 at the paper's rates).
+    if (parameters_.loading.mass_follows_diameter && parameters_.loading.swelling_rate != 0.0 &&
+        (step_ + 1) % std::max(1u, parameters_.integration.series_interval) == 0)
+      system_.bonds.damping_current = false;
     evaluation_ = evaluate_contacts(system_, law_, dt, time_ + dt, step_ + 1, result_.breaks);
 
     double work_of_swelling = 0.0;
@@ -166,19 +177,23 @@ namespace swellcheck::dem
     ledger_.book_step(kinetic, previous, evaluation_, dt, work_of_swelling, added_kinetic_step_);
     time_ += dt;
     ++step_;
-    if (result_.breaks.size() > breaks_before)
-      {
-        for (std::size_t b = breaks_before; b < result_.breaks.size(); ++b)
-          {
-            BreakRecord &record = result_.breaks[b];
-            record.r_over_R = std::hypot(record.x - frame_.centre_x, record.y - frame_.centre_y) / current_radius();
-            cracks_.add_break(local_index_.at(record.particle_i), local_index_.at(record.particle_j),
-                              record.r_over_R);
-            if (observer_.on_break)
-              observer_.on_break(record);
-          }
-      }
+    book_breaks_from(breaks_before);
     check_stability();
+  }
+
+  void Simulation::book_breaks_from(const std::size_t first)
+  {
+    if (first == result_.breaks.size())
+      return;
+    const double radius = current_radius();
+    for (std::size_t b = first; b < result_.breaks.size(); ++b)
+      {
+        BreakRecord &record = result_.breaks[b];
+        record.r_over_R = std::hypot(record.x - frame_.centre_x, record.y - frame_.centre_y) / radius;
+        cracks_.add_break(local_index_.at(record.particle_i), local_index_.at(record.particle_j), record.r_over_R);
+        if (observer_.on_break)
+          observer_.on_break(record);
+      }
   }
 
   void Simulation::swell_particles()
@@ -208,6 +223,17 @@ namespace swellcheck::dem
     std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
                         std::back_inserter(frictional));
     system_.contacts.replace(frictional);
+  }
+
+  std::size_t Simulation::memory_bytes() const
+  {
+    // unordered_map: a node (key, value, next pointer, cached hash) and a
+    // bucket pointer per entry.
+    const std::size_t index_bytes =
+      local_index_.size() * (sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 * sizeof(void *)) +
+      local_index_.bucket_count() * sizeof(void *);
+    return system_.memory_bytes() + grid_.memory_bytes() + index_bytes + vector_bytes(outer_ring_) +
+           vector_bytes(previous_diameter_) + vector_bytes(previous_energy_per_diameter_);
   }
 
   void Simulation::check_stability() const

@@ -16,6 +16,7 @@
 #include "dem/crack_tracker.h"
 #include "dem/energy.h"
 #include "dem/neighbour_grid.h"
+#include "dem/numerical_instability.h"
 #include "dem/parameters.h"
 #include "dem/records.h"
 #include "dem/sample.h"
@@ -29,13 +30,6 @@
 
 namespace swellcheck::dem
 {
-  /// Thrown when a run goes numerically unstable.
-  class NumericalInstability : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
   /// Optional callbacks, called as records are made (they are also returned).
   struct RunObserver
   {
@@ -51,7 +45,7 @@ namespace swellcheck::dem
 
     void set_observer(RunObserver observer);
 
-    /// Runs to the end condition and returns everything recorded.
+    /// Runs to the end condition and returns everything recorded. Once.
     RunResult run();
 
     double time_step() const { return time_step_; }
@@ -61,12 +55,20 @@ namespace swellcheck::dem
     const EnergyLedger &energy() const { return ledger_; }
     const SwellingFrame &frame() const { return frame_; }
 
+    /// Heap bytes of the run's state: particles, bonds, contacts, neighbour
+    /// grid and work arrays (not the recorded series and snapshots).
+    std::size_t memory_bytes() const;
+
   private:
+    void index_particles();
+    void choose_swelling_particle();
+    void mark_outer_ring();
     void setup_contacts();
     void choose_time_step();
     void advance_one_step();
     void swell_particles();
     void update_neighbour_list();
+    void book_breaks_from(std::size_t first);
     void check_stability() const;
     void record_series();
     void record_due_snapshots();
@@ -80,14 +82,14 @@ namespace swellcheck::dem
     System        system_;
     SwellingFrame frame_;
     NeighbourGrid grid_;
+    std::vector<std::uint32_t> outer_ring_;
+    double        outer_ring_initial_sum_ = 0.0;
     CrackTracker  cracks_;
     EnergyLedger  ledger_;
     ContactEvaluation evaluation_;
 
     std::unordered_map<std::uint64_t, std::uint32_t> local_index_;
     std::size_t   swelling_particle_ = 0;
-    std::vector<std::uint32_t> outer_ring_;
-    double        outer_ring_initial_sum_ = 0.0;
     std::vector<double> previous_diameter_, previous_energy_per_diameter_;
     double        added_kinetic_step_ = 0.0;
 
@@ -98,6 +100,7 @@ namespace swellcheck::dem
     std::size_t   next_snapshot_ = 0;
     std::vector<double> snapshot_times_;
 
+    bool        has_run_ = false;
     RunObserver observer_;
     RunResult   result_;
   };

@@ -11,6 +11,19 @@
 
 namespace swellcheck::dem
 {
+  /// What the bond loop reads of a particle, packed into one record (two
+  /// cache lines at most instead of one per field); filled per evaluation.
+  struct PackedParticle
+  {
+    double x, y, cos_rotation, sin_rotation, rotation, radius, vx, vy, omega, swelling_rate;
+  };
+
+  /// What the bond loop adds to a particle, packed likewise.
+  struct PackedLoad
+  {
+    double fx, fy, torque, energy_per_diameter;
+  };
+
   struct System
   {
     Particles          particles;
@@ -21,11 +34,22 @@ namespace swellcheck::dem
     /// Velocity estimates at the time of the force evaluation (v_n + dt a_n,
     /// second-order accurate), used by the velocity-dependent damping.
     std::vector<double> vx_predicted, vy_predicted, omega_predicted;
-    std::vector<double> cos_rotation, sin_rotation; ///< filled per evaluation
+    std::vector<PackedParticle> packed;       ///< work array of evaluate_contacts
+    std::vector<PackedLoad>     packed_loads; ///< work array of evaluate_contacts
 
     /// Sizes the loads and work arrays to the particles (zeros, predicted
     /// velocities = current velocities).
     void resize_work_arrays();
     void set_predicted_velocities_to_current();
+
+    /// Heap bytes held by all arrays (capacities), for memory budgets.
+    std::size_t memory_bytes() const;
   };
+
+  /// Heap bytes of a vector's capacity.
+  template <typename T>
+  std::size_t vector_bytes(const std::vector<T> &v)
+  {
+    return v.capacity() * sizeof(T);
+  }
 } // namespace swellcheck::dem

@@ -2,6 +2,7 @@
 # Run it on a Release build: build/tests/bench/swellcheck-bench
 add_executable(swellcheck-bench
   continuum_bench.cc
+  dem_bench.cc
   scene_bench.cc
 )
 target_link_libraries(swellcheck-bench PRIVATE swellcheck_reports benchmark::benchmark_main)
