@@ -6,6 +6,7 @@ add_library(swellcheck_compare STATIC
   elastic_moduli.cc
   failure_analysis.cc
   modulus_fit.cc
+  scene_analysis.cc
   sample_radius.cc
 )
 target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})

@@ -32,13 +32,20 @@ namespace swellcheck::dem
     double aix, aiy, ajx, ajy;
     body_arm(a, aix, aiy);
     body_arm(b, ajx, ajy);
+    add(a, b, aix, aiy, ajx, ajy, particles.rotation[b] - particles.rotation[a]);
+  }
+
+  void Bonds::add(const std::uint32_t a, const std::uint32_t b, const double arm_a_x,
+                  const double arm_a_y, const double arm_b_x, const double arm_b_y,
+                  const double rotation_reference_ab)
+  {
     i.push_back(a);
     j.push_back(b);
-    arm_i_x.push_back(aix);
-    arm_i_y.push_back(aiy);
-    arm_j_x.push_back(ajx);
-    arm_j_y.push_back(ajy);
-    rotation_reference.push_back(particles.rotation[b] - particles.rotation[a]);
+    arm_i_x.push_back(arm_a_x);
+    arm_i_y.push_back(arm_a_y);
+    arm_j_x.push_back(arm_b_x);
+    arm_j_y.push_back(arm_b_y);
+    rotation_reference.push_back(rotation_reference_ab);
     damping_normal.push_back(0.0);
     damping_tangential.push_back(0.0);
     damping_rotational.push_back(0.0);

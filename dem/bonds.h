@@ -36,6 +36,12 @@ namespace swellcheck::dem
     /// (to round-off), whatever the overlap.
     void add(const Particles &particles, std::uint32_t a, std::uint32_t b);
 
+    /// Bonds a and b with a given reference state: body-frame edge points
+    /// per radius and theta_b - theta_a at bonding (a sample read back from
+    /// file, or a bond whose reference is the touching state).
+    void add(std::uint32_t a, std::uint32_t b, double arm_a_x, double arm_a_y, double arm_b_x,
+             double arm_b_y, double rotation_reference_ab);
+
     /// Removes bond k by moving the last bond into its place.
     void remove(std::size_t k);
   };

@@ -300,17 +300,11 @@ namespace swellcheck::dem
         if (L >= 0.5 * (p.diameter[i] + p.diameter[j]))
           continue;
         const double nx = lx / L, ny = ly / L;
-        const auto   body = [&](const std::uint32_t k, const double ux, const double uy,
-                              std::vector<double> &ax, std::vector<double> &ay) {
-          const double c = std::cos(p.rotation[k]), s = std::sin(p.rotation[k]);
-          ax.push_back(c * ux + s * uy);
-          ay.push_back(-s * ux + c * uy);
-        };
-        b.i.push_back(i);
-        b.j.push_back(j);
-        body(i, nx, ny, b.arm_i_x, b.arm_i_y);
-        body(j, -nx, -ny, b.arm_j_x, b.arm_j_y);
-        b.rotation_reference.push_back(p.rotation[j] - p.rotation[i]);
+        // The unit vectors along the normal, in each body's frame.
+        const double ci = std::cos(p.rotation[i]), si = std::sin(p.rotation[i]);
+        const double cj = std::cos(p.rotation[j]), sj = std::sin(p.rotation[j]);
+        b.add(i, j, ci * nx + si * ny, -si * nx + ci * ny, -(cj * nx + sj * ny),
+              -(-sj * nx + cj * ny), p.rotation[j] - p.rotation[i]);
       }
     body_force_ = 0.0;
   }

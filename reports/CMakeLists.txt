@@ -32,8 +32,11 @@ add_custom_command(
 add_library(swellcheck_reports STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
   command_line.cc
+  compare_stage.cc
+  continuum_stage.cc
   csv_reader.cc
   csv_writer.cc
+  dem_data.cc
   dem_files.cc
   dem_stage.cc
   dem_vtu.cc

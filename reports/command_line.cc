@@ -118,8 +118,12 @@ namespace swellcheck::reports
           run_continuum_stage(
             begin_scene_run(continuum_arguments.scene, continuum_arguments.out, err));
         else if (compare->parsed())
-          for (const auto &dir : scene_directories(compare_dir))
-            run_compare_stage(dir);
+          {
+            bool pass = true;
+            for (const auto &dir : scene_directories(compare_dir))
+              pass = run_compare_stage(dir, err) && pass;
+            return pass ? exit_status::success : exit_status::failure;
+          }
         else if (report->parsed())
           for (const auto &dir : scene_directories(report_dir))
             run_report_stage(dir);

@@ -73,6 +73,13 @@ namespace swellcheck::reports
       snapshots.push_back(&snapshot);
     snapshots.push_back(&result.final_state);
     std::vector<std::pair<double, std::string>> particle_records, contact_records;
+    directory.write("dem/snapshots.csv", [&](std::ostream &out) {
+      CsvWriter csv(out, {"index", "t", "step", "R", "particles", "contacts"});
+      for (std::size_t k = 0; k < snapshots.size(); ++k)
+        csv.row({k, snapshots[k]->time, snapshots[k]->step, snapshots[k]->radius,
+                 "snapshots/" + snapshot_file(k, "particles", "csv"),
+                 "snapshots/" + snapshot_file(k, "contacts", "csv")});
+    });
     for (std::size_t k = 0; k < snapshots.size(); ++k)
       {
         const dem::Snapshot &snapshot = *snapshots[k];

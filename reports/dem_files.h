@@ -27,8 +27,9 @@ namespace swellcheck::reports
 
   /// Everything above for one run: dem/series.csv, dem/breaks.csv,
   /// dem/snapshots/snapshot-NNNN-{particles,contacts}.csv (the requested
-  /// snapshots, then the final state), and with `vtu` the .vtu files and
-  /// dem/particles.pvd, dem/contacts.pvd.
+  /// snapshots, then the final state) listed with their times in
+  /// dem/snapshots.csv, and with `vtu` the .vtu files and dem/particles.pvd,
+  /// dem/contacts.pvd.
   void write_dem_results(const RunDirectory &directory, const dem::RunResult &result, bool vtu);
 
   /// The snapshot file names, shared by the writer and the readers.

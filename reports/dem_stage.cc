@@ -1,5 +1,6 @@
 // The DEM stage: the scene's discrete simulation on its sample, written to
 // DIR/SCENE/dem/.
+#include "reports/dem_data.h"
 #include "reports/dem_files.h"
 #include "reports/errors.h"
 #include "reports/pipeline.h"
@@ -33,6 +34,15 @@ namespace swellcheck::reports
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
 
     write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);
+
+    // The separate elastic test of the same sample (compare's E_independent).
+    const auto elastic_start = std::chrono::steady_clock::now();
+    const ElasticTest elastic = measure_sample_moduli(
+      read_run_sample(run), parameters.contact, run.scene.compare_parameters().independent_test_strain);
+    write_elastic_test(run.directory, elastic);
+    const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
+    *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson
+             << " (" << elastic_wall.count() << " s)\n";
     const double particle_steps = double(result.steps) * double(particles);
     const nlohmann::json info = {
       {"stop_reason", dem::to_string(result.stop_reason)},

@@ -2,6 +2,8 @@
 
 #include "reports/errors.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -21,15 +23,7 @@ namespace swellcheck::reports
     return SceneRun{std::move(scene), std::move(directory), &log};
   }
 
-  void run_continuum_stage(const SceneRun &)
-  {
-    throw NotBuiltYet("the continuum models are not built yet (issue 5: continuum)");
-  }
 
-  void run_compare_stage(const std::filesystem::path &)
-  {
-    throw NotBuiltYet("the comparison layer is not built yet (issue 6: compare)");
-  }
 
   void run_report_stage(const std::filesystem::path &)
   {
@@ -64,6 +58,7 @@ namespace swellcheck::reports
     for (const auto &name : scene_names)
       Scene::load(name);
 
+    bool all_checks_pass = true;
     struct Stage
     {
       std::string                            name;
@@ -75,7 +70,10 @@ namespace swellcheck::reports
       {"dem", {"sample"}, run_dem_stage},
       {"continuum", {}, run_continuum_stage},
       {"compare", {"dem", "continuum"},
-       [](const SceneRun &run) { run_compare_stage(run.directory.root()); }},
+       [&all_checks_pass](const SceneRun &run) {
+         if (!run_compare_stage(run.directory.root(), *run.log))
+           all_checks_pass = false;
+       }},
       {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
     };
 
@@ -86,10 +84,12 @@ namespace swellcheck::reports
         ++index;
         const SceneRun        run = begin_scene_run(name, out, log);
         std::set<std::string> unavailable;
+        nlohmann::json timing = nlohmann::json::object();
         for (const auto &stage : stages)
           {
-            log << "[" << index << "/" << scene_names.size() << " " << run.scene.name() << "] "
-                << stage.name << ": " << std::flush;
+            const std::string prefix = "[" + std::to_string(index) + "/" +
+                                       std::to_string(scene_names.size()) + " " +
+                                       run.scene.name() + "] " + stage.name;
             std::string missing;
             for (const auto &need : stage.needs)
               if (unavailable.count(need))
@@ -97,21 +97,25 @@ namespace swellcheck::reports
             if (!missing.empty())
               {
                 unavailable.insert(stage.name);
-                log << "skipped (needs " << missing << ")\n";
+                log << prefix << ": skipped (needs " << missing << ")\n";
                 continue;
               }
+            log << prefix << " ...\n" << std::flush;
             const auto start = std::chrono::steady_clock::now();
             try
               {
                 stage.run(run);
                 const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-                log << "done in " << wall.count() << " s\n";
+                log << prefix << ": done in " << wall.count() << " s\n";
+                timing[stage.name + "_s"] = wall.count();
+                if (stage.name != "compare" && stage.name != "report")
+                  run.directory.write_text("timing.json", timing.dump(2) + "\n");
               }
             catch (const NotBuiltYet &error)
               {
                 unavailable.insert(stage.name);
                 not_built[stage.name] = error.what();
-                log << "not built yet\n";
+                log << prefix << ": not built yet\n";
               }
           }
       }
@@ -124,6 +128,6 @@ namespace swellcheck::reports
         log << "verify: parameters written to " << out.string() << "/SCENE/used.prm\n";
         return exit_status::not_built_yet;
       }
-    return exit_status::success;
+    return all_checks_pass ? exit_status::success : exit_status::failure;
   }
 } // namespace swellcheck::reports

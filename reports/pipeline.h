@@ -5,6 +5,7 @@
 #include "reports/run_directory.h"
 #include "reports/scene.h"
 
+#include "continuum/parameters.h"
 #include "dem/sample.h"
 
 #include <filesystem>
@@ -39,7 +40,12 @@ namespace swellcheck::reports
   dem::Sample read_run_sample(const SceneRun &run);
   void run_dem_stage(const SceneRun &run);
   void run_continuum_stage(const SceneRun &run);
-  void run_compare_stage(const std::filesystem::path &scene_directory);
+  /// The continuum parameters of a run: the scene's, with the sample's R0,
+  /// E and nu when the run has them and Continuum/use sample moduli is set.
+  /// `source` (if given) says where E came from.
+  continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source);
+  /// Returns true if every check passed.
+  bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log);
   void run_report_stage(const std::filesystem::path &scene_directory);
 
   /// The scene directories a `compare` or `report` DIR stands for: DIR itself

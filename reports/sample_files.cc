@@ -162,13 +162,9 @@ namespace swellcheck::reports
                                " is not in particles.csv");
             ends[e] = found->second;
           }
-        b.i.push_back(ends[0]);
-        b.j.push_back(ends[1]);
-        b.arm_i_x.push_back(bonds.number(row, "arm_i_x"));
-        b.arm_i_y.push_back(bonds.number(row, "arm_i_y"));
-        b.arm_j_x.push_back(bonds.number(row, "arm_j_x"));
-        b.arm_j_y.push_back(bonds.number(row, "arm_j_y"));
-        b.rotation_reference.push_back(bonds.number(row, "rotation_reference"));
+        b.add(ends[0], ends[1], bonds.number(row, "arm_i_x"), bonds.number(row, "arm_i_y"),
+              bonds.number(row, "arm_j_x"), bonds.number(row, "arm_j_y"),
+              bonds.number(row, "rotation_reference"));
       }
     if (!key("R0").is_number() || !(key("R0").get<double>() > 0.0))
       throw InputError(where + "/sample.json: R0: expected a positive number");

@@ -107,6 +107,9 @@ namespace swellcheck::reports
             "Effective 2D Young's modulus (1 unless given or fitted).");
       entry("Continuum", "Poisson ratio", "0.3", Patterns::Double(-0.999, 0.499),
             "Effective Poisson ratio nu.");
+      entry("Continuum", "use sample moduli", "true", Patterns::Bool(),
+            "With a DEM run in the directory: E, nu and R0 of the sample (its elastic test) "
+            "replace Continuum/E, Poisson ratio and R0.");
       entry("Continuum", "R0", "19.6", Patterns::Double(1e-12, 1e12),
             "Initial radius of the disk, used when no sample gives one.");
       entry("Continuum", "end time", "200", Patterns::Double(1e-300, 1e12),
@@ -116,9 +119,9 @@ namespace swellcheck::reports
       entry("Continuum", "plane", "plane stress",
             Patterns::Selection("plane stress|plane strain"),
             "Two-dimensional idealisation of the disk.");
-      entry("Continuum", "element degree", "2", Patterns::Integer(1, 6),
+      entry("Continuum", "element degree", "3", Patterns::Integer(1, 6),
             "Polynomial degree of the radial finite elements.");
-      entry("Continuum", "refinements", "4", Patterns::Integer(0, 20),
+      entry("Continuum", "refinements", "3", Patterns::Integer(0, 20),
             "Global refinements of the radial mesh.");
       entry("Continuum", "time integrator", "arkode implicit",
             Patterns::Selection("arkode explicit|arkode implicit|ida"),
@@ -126,7 +129,23 @@ namespace swellcheck::reports
       entry("Continuum", "relative tolerance", "1e-10", Patterns::Double(1e-15, 1.0),
             "Relative tolerance of the time integration.");
       entry("Continuum", "absolute tolerance", "1e-14", Patterns::Double(0.0, 1.0),
-            "Absolute tolerance of the time integration.");
+            "Absolute tolerance of the time integration (in units of E and R0).");
+      entry("Continuum", "integrator order", "0", Patterns::Integer(0, 8),
+            "Order of the ARKode Butcher table; 0: deal.II's default (5). Not used by IDA.");
+      entry("Continuum", "fixed step size", "0", Patterns::Double(0.0, 1e12),
+            "Above 0: fixed ARKode steps of this size, without error control.");
+      entry("Continuum", "minimum step size", "0", Patterns::Double(0.0, 1e12),
+            "ARKode and IDA refuse steps below this (0: no limit): a collapsing step stops the run.");
+      entry("Continuum", "max steps", "100000", Patterns::Integer(1, int_max),
+            "ARKode steps allowed per output interval.");
+      entry("Continuum", "blowup radius ratio", "100", Patterns::Double(1.0, 1e12),
+            "Swelling: the integration stops with an error once R exceeds this times R0.");
+      entry("Continuum", "collocation points", "20", Patterns::Integer(4, 1000),
+            "Chebyshev intervals of the rate-exact reference solution.");
+      entry("Continuum", "profile points", "21", Patterns::Integer(2, 10000),
+            "Samples of r/R in [0, 1] per profile in continuum/profiles.csv.");
+      entry("Continuum", "cost study", "true", Patterns::Bool(),
+            "Also run the sweep of integrator settings whose cost and error are recorded.");
 
       // --- Compare: coarse graining, fits and checks.
       entry("Compare", "annulus width", "2", Patterns::Double(1e-3, 1e6),
@@ -446,6 +465,14 @@ namespace swellcheck::reports
       p.get({"Continuum"}, "time integrator"));
     out.relative_tolerance = p.get_double({"Continuum"}, "relative tolerance");
     out.absolute_tolerance = p.get_double({"Continuum"}, "absolute tolerance");
+    out.integrator_order    = p.get_integer({"Continuum"}, "integrator order");
+    out.fixed_step_size     = p.get_double({"Continuum"}, "fixed step size");
+    out.minimum_step_size   = p.get_double({"Continuum"}, "minimum step size");
+    out.max_steps           = p.get_integer({"Continuum"}, "max steps");
+    out.blowup_radius_ratio = p.get_double({"Continuum"}, "blowup radius ratio");
+    out.collocation_points  = p.get_integer({"Continuum"}, "collocation points");
+    out.profile_points      = p.get_integer({"Continuum"}, "profile points");
+    out.cost_study          = p.get_bool({"Continuum"}, "cost study");
     return out;
   }
 

@@ -1,0 +1,302 @@
+#include "compare/scene_analysis.h"
+
+#include "compare/sample_radius.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace swellcheck::compare
+{
+  namespace
+  {
+    constexpr unsigned int sectors = 8;
+
+    std::string number(const double value)
+    {
+      std::ostringstream out;
+      out << value;
+      return out.str();
+    }
+
+    // Profile points of one snapshot for a fit against `model` (E = 1). The
+    // outermost annulus is left out: the cut edge is packed more loosely
+    // than the bulk, a boundary layer no continuum model describes.
+    void add_points(const ProfileSnapshot &profile, const UnitStressModel &model,
+                    std::vector<ProfilePoint> &points)
+    {
+      for (std::size_t a = 0; a + 1 < profile.annuli.size(); ++a)
+        {
+          const auto      &annulus = profile.annuli[a];
+          const double     x       = annulus.r_mean / profile.radius;
+          const UnitStress g       = model(profile.time, x);
+          for (unsigned int s = 0; s < annulus.sector_polar.size(); ++s)
+            {
+              ProfilePoint p;
+              p.time     = profile.time;
+              p.r_over_R = x;
+              p.sector   = s;
+              p.sigma_rr = annulus.sector_polar[s].xx;
+              p.sigma_tt = annulus.sector_polar[s].yy;
+              p.model_rr = g.sigma_rr;
+              p.model_tt = g.sigma_tt;
+              points.push_back(p);
+            }
+        }
+    }
+  } // namespace
+
+  SceneAnalysis analyse_scene(const SceneInput &in)
+  {
+    if (in.swelling_rate == 0.0)
+      throw std::invalid_argument("compare: the swelling rate is zero: nothing to compare");
+    if (in.snapshots.size() < 2)
+      throw std::invalid_argument("compare: at least two DEM snapshots are needed (t = 0 and later)");
+    if (!in.rate_exact || !in.paper || !in.radius_ratio_prediction)
+      throw std::invalid_argument("compare: the continuum models are missing");
+
+    SceneAnalysis out;
+    out.swelling    = in.swelling_rate > 0.0;
+    out.independent = in.independent;
+    const Parameters &par = in.parameters;
+
+    // --- Radius and profiles of every snapshot.
+    const double R_J0 =
+      second_moment_radius(in.snapshots.front().disks, area_centroid(in.snapshots.front().disks));
+    for (const auto &snapshot : in.snapshots)
+      {
+        const Point  centre = area_centroid(snapshot.disks);
+        const double ratio  = second_moment_radius(snapshot.disks, centre) / R_J0;
+        ProfileSnapshot profile;
+        profile.time   = snapshot.time;
+        profile.radius = in.initial_radius * ratio;
+        if (snapshot.time > 0.0)
+          {
+            AnnulusGrid grid;
+            grid.centre       = centre;
+            grid.inner_radius = par.inner_radius;
+            grid.width        = par.annulus_width;
+            grid.outer_radius = profile.radius;
+            profile.annuli    = annulus_stress_profile(snapshot.contacts, grid, sectors);
+          }
+        out.profiles.push_back(std::move(profile));
+        out.radius.push_back({snapshot.time, ratio, in.radius_ratio_prediction(snapshot.time)});
+      }
+
+    // --- The first break and the snapshots before it.
+    double first_break = std::numeric_limits<double>::infinity();
+    for (const auto &b : in.breaks)
+      first_break = std::min(first_break, b.time);
+    out.failed = !in.breaks.empty();
+    std::vector<std::size_t> before;
+    for (std::size_t k = 0; k < out.profiles.size(); ++k)
+      if (out.profiles[k].time > 0.0 && out.profiles[k].time < first_break)
+        before.push_back(k);
+    if (before.empty())
+      throw std::invalid_argument("compare: no DEM snapshot between t = 0 and the first break "
+                                  "at t = " + number(first_break) +
+                                  " (lower Output/snapshot interval)");
+    const std::size_t n_fit = std::min<std::size_t>(par.fit_times, before.size());
+    out.fit_snapshots.assign(before.end() - n_fit, before.end());
+
+    // --- The fits of E against both closed forms.
+    std::vector<ProfilePoint> rate_points, paper_points;
+    for (const std::size_t k : out.fit_snapshots)
+      {
+        add_points(out.profiles[k], in.rate_exact, rate_points);
+        add_points(out.profiles[k], in.paper, paper_points);
+      }
+    out.fit_rate_exact = fit_modulus(rate_points, sectors);
+    out.fit_paper      = fit_modulus(paper_points, sectors);
+
+    // --- Where sigma_tt changes sign: sigma_tt / t against r/R, one line
+    // through the fit snapshots' annuli (the outermost left out as above).
+    {
+      std::vector<double> x, y;
+      for (const std::size_t k : out.fit_snapshots)
+        {
+          const auto &p = out.profiles[k];
+          for (std::size_t a = 0; a + 1 < p.annuli.size(); ++a)
+            {
+              x.push_back(p.annuli[a].r_mean / p.radius);
+              y.push_back(p.annuli[a].polar.yy / p.time);
+            }
+        }
+      const LinearFit line       = fit_line(x, y);
+      out.sigma_tt_zero_crossing = -line.intercept / line.slope;
+    }
+
+    // --- The largest tension against time, where the continuum puts it:
+    // the central disk on swelling, the outermost annulus of the fits on
+    // shrinkage; the model at the same radius.
+    std::vector<double> times, measured, model;
+    for (const std::size_t k : before)
+      {
+        const auto       &p       = out.profiles[k];
+        const std::size_t a       = out.swelling ? 0 : p.annuli.size() - 2;
+        const double      x       = p.annuli[a].r_mean / p.radius;
+        const UnitStress  g       = in.rate_exact(p.time, x);
+        const double      tension = out.swelling ? -p.annuli[a].polar.xx : -p.annuli[a].polar.yy;
+        const double      unit    = out.swelling ? -g.sigma_rr : -g.sigma_tt;
+        out.stress_growth.push_back({p.time, tension, unit});
+        times.push_back(p.time);
+        measured.push_back(tension);
+        model.push_back(unit);
+      }
+
+    // --- Failure.
+    const auto &last_before = in.snapshots[before.back()];
+    if (out.failed)
+      {
+        out.crack       = crack_initiation(in.breaks);
+        out.crack_front = crack_front(in.breaks, out.swelling);
+        double d_max    = 0.0;
+        for (const auto &d : last_before.disks)
+          d_max = std::max(d_max, d.diameter);
+        out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
+                                                0.0, out.profiles[before.back()].radius - d_max);
+        const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
+                                               : in.rate_exact(first_break, 1.0);
+        const double sigma_y = out.fit_rate_exact.E *
+                               (out.swelling ? -at_max.sigma_rr : -at_max.sigma_tt);
+        out.strength = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force);
+        out.strength.force_ratio =
+          in.strongest_tensile_force_at_failure / in.mean_tensile_force_at_failure;
+      }
+
+    // --- Checks, each with its justification.
+    auto &checks = out.checks;
+    {
+      // R(t): the continuum predicts R(t)/R0 without any parameter, and to
+      // first order in alpha t independently of E and nu (the integral of
+      // tr(sigma) over a traction-free body vanishes). The DEM radius (second
+      // moment of the disks) moves by the radial strain alone; 10% of the
+      // predicted strain at the last snapshot before failure allows for the
+      // discreteness of the edge and the dynamic lag.
+      double largest = 0.0;
+      for (const std::size_t k : before)
+        largest = std::max(largest, std::abs(out.radius[k].measured_ratio - out.radius[k].predicted_ratio) /
+                                      out.radius[k].predicted_ratio);
+      const double strain = out.radius[before.back()].predicted_ratio - 1.0;
+      checks.push_back(make_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain),
+                                  ToleranceKind::at_most,
+                                  "max over snapshots before the first break of |R/R(0) - 1/(1 - "
+                                  "2 alpha t/3)| / prediction; tolerance 10% of the predicted "
+                                  "radial strain at the last of them"));
+    }
+    {
+      // sigma_rt vanishes by symmetry: its mean over an annulus should be
+      // zero within the sector spread. Value: rms over annuli and fit
+      // snapshots of sigma_rt / its standard error; 1 expected for pure
+      // noise, 2 allows for standard errors estimated from 8 sectors.
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (const std::size_t k : out.fit_snapshots)
+        for (const auto &a : out.profiles[k].annuli)
+          if (a.error_rt > 0.0)
+            {
+              const double z = 0.5 * (a.polar.xy + a.polar.yx) / a.error_rt;
+              sum += z * z;
+              ++n;
+            }
+      checks.push_back(make_check("profile.sigma_rt_z_rms", n ? std::sqrt(sum / n) : NAN, 0.0, 2.0,
+                                  ToleranceKind::at_most,
+                                  "rms of sigma_rt / standard error over annuli: zero within "
+                                  "the statistical uncertainty (symmetry)"));
+    }
+    {
+      // The fitted E against the independent elastic test: the closed form
+      // that describes the sample gives an E that agrees with the sample's
+      // own modulus within the fit's 95% interval, plus 5% for what a
+      // homogeneous isotropic continuum cannot capture of a 1000-disk
+      // packing (the independent test's region choice moves it by 0.3%).
+      const double E_ind = in.independent.youngs;
+      const double half  = 0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low);
+      checks.push_back(make_check("fit.E_rate_exact_vs_independent",
+                                  (out.fit_rate_exact.E - E_ind) / E_ind, 0.0, half / E_ind + 0.05,
+                                  ToleranceKind::absolute,
+                                  "(E fitted against rate-exact - E_independent) / E_independent; "
+                                  "tolerance: the fit's 95% half-width plus 5%"));
+    }
+    {
+      // Zero crossing of sigma_tt at R/2 (paper): the continuum's linear
+      // profile crosses at exactly 1/2; 0.1 allows for the scatter of the
+      // annuli (about 10% of the profile's range in the DEM).
+      checks.push_back(make_check("profile.sigma_tt_zero_crossing_r_over_R",
+                                  out.sigma_tt_zero_crossing, 0.5, 0.1, ToleranceKind::absolute,
+                                  "r/R where a line through sigma_tt/t changes sign"));
+    }
+    if (times.size() >= 3)
+      {
+        const LinearFit measured_line = fit_line(times, measured);
+        const LinearFit model_line    = fit_line(times, model);
+        out.stress_growth_line        = measured_line;
+        // Linear in t up to failure: the elastic response is linear to
+        // O(alpha t) ~ 1e-3; the frozen disorder of the region moves every
+        // point by the same factor, so a line still fits: R^2 >= 0.95.
+        checks.push_back(make_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0,
+                                    0.05, ToleranceKind::at_least,
+                                    "R^2 of a line through the largest tension against t before "
+                                    "the first break"));
+        // Its slope against the continuum with the independent E: the
+        // region's frozen disorder gives a relative deviation of about the
+        // sector spread (its standard error times sqrt(8) over sqrt(8)
+        // sectors): three standard errors, at least 10%.
+        const auto  &region = out.profiles[before.back()].annuli[out.swelling ? 0 : out.profiles[before.back()].annuli.size() - 2];
+        const double error  = out.swelling ? region.error_rr : region.error_tt;
+        const double value  = measured.back() != 0.0 ? std::abs(error / measured.back()) : 1.0;
+        checks.push_back(make_check("sigma_max.slope_ratio",
+                                    measured_line.slope / (in.independent.youngs * model_line.slope),
+                                    1.0, std::max(0.1, 3.0 * value), ToleranceKind::absolute,
+                                    "slope of the largest tension / (E_independent x the "
+                                    "continuum's slope at E = 1)"));
+      }
+    if (out.failed)
+      {
+        // Where cracks start: the continuum's tension peaks at the centre
+        // on swelling and at the edge on shrinkage; the first bond breaks
+        // where the stress is at least 70% (swelling, r/R <= 0.3) or 40%
+        // (shrinkage, r/R >= 0.7) of that peak.
+        if (out.swelling)
+          checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.3, 0.0,
+                                      ToleranceKind::at_most, "swelling: cracks start at the centre"));
+        else
+          checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.7, 0.0,
+                                      ToleranceKind::at_least, "shrinkage: cracks start at the edge"));
+        // They run outward (swelling) or inward (shrinkage): by a fifth of
+        // the radius at least before the run ends.
+        const double advance = out.swelling
+                                 ? out.crack_front.back().r_over_R - out.crack.r_over_R
+                                 : out.crack.r_over_R - out.crack_front.back().r_over_R;
+        checks.push_back(make_check("crack.propagation_r_over_R", advance, 0.2, 0.0,
+                                    ToleranceKind::at_least,
+                                    out.swelling ? "the crack front moves outward"
+                                                 : "the crack front moves inward"));
+        // The paper's strength numbers, from one sample and a contact law
+        // whose f_t^y, M^y, E_t and E_gamma it does not give: a factor 1.5
+        // either way is the band within which we call them reproduced.
+        checks.push_back(make_check("strength.ratio", out.strength.ratio, 4.3, 0.5,
+                                    ToleranceKind::relative,
+                                    "sigma_th / sigma_y; paper about 4.3"));
+        checks.push_back(make_check("strength.force_ratio", out.strength.force_ratio, 5.0, 0.5,
+                                    ToleranceKind::relative,
+                                    "strongest / mean tensile force at failure; paper about 5"));
+      }
+
+    // --- Findings: what the numbers say about the closed forms.
+    out.findings.push_back({"E_paper_over_E_independent",
+                            out.fit_paper.E / in.independent.youngs,
+                            "E fitted against the paper's Eq. 8 over the sample's own modulus: "
+                            "about 1/2 if Eq. 8 doubles the stress of the rate equations"});
+    out.findings.push_back({"E_rate_exact_over_E_independent",
+                            out.fit_rate_exact.E / in.independent.youngs,
+                            "E fitted against the solution of the rate equations over the "
+                            "sample's own modulus: about 1 if that solution describes the DEM"});
+    out.findings.push_back({"fit_relative_rms_residual", out.fit_rate_exact.relative_rms_residual,
+                            "rms residual of the rate-exact fit over the rms model stress "
+                            "(sector resolution: the force-chain disorder)"});
+    return out;
+  }
+} // namespace swellcheck::compare

@@ -1,0 +1,104 @@
+// The comparison of one scene: the DEM's coarse-grained stress profiles,
+// radius, failure and cracks against the continuum, the fits of E, and the
+// checks that make the verdict. Reads plain data only: the reports layer
+// fills SceneInput from the run directory and the continuum module.
+#pragma once
+
+#include "compare/check.h"
+#include "compare/coarse_grained_stress.h"
+#include "compare/contact_network.h"
+#include "compare/elastic_moduli.h"
+#include "compare/failure_analysis.h"
+#include "compare/modulus_fit.h"
+#include "compare/parameters.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace swellcheck::compare
+{
+  /// sigma_rr and sigma_tt of a continuum model at E = 1.
+  struct UnitStress
+  {
+    double sigma_rr = 0.0, sigma_tt = 0.0;
+  };
+  using UnitStressModel = std::function<UnitStress(double t, double r_over_R)>;
+
+  struct DemSnapshot
+  {
+    double                    time = 0.0;
+    std::vector<Disk>         disks;
+    std::vector<ContactForce> contacts;
+  };
+
+  /// A swelling (alpha > 0) or shrinkage (alpha < 0) scene with a gradient field.
+  struct SceneInput
+  {
+    double              swelling_rate      = 0.0; ///< alpha
+    double              initial_radius     = 0.0; ///< R0 of the sample
+    Point               centre;
+    double              normal_yield_force = 0.0; ///< f_n^y
+    double              minimum_diameter   = 1.0;
+    Parameters          parameters;
+    std::vector<DemSnapshot> snapshots; ///< by time; the first at t = 0
+    std::vector<BreakEvent>  breaks;
+    /// Strongest and mean tensile normal force of the intact bonds just before
+    /// the first break (dem/series.csv).
+    double strongest_tensile_force_at_failure = 0.0;
+    double mean_tensile_force_at_failure      = 0.0;
+    UnitStressModel              rate_exact; ///< the solution of the rate equations, E = 1
+    UnitStressModel              paper;      ///< the paper's Eq. 8, E = 1
+    std::function<double(double)> radius_ratio_prediction; ///< R(t) / R0, parameter-free
+    ElasticModuli                independent; ///< from the separate elastic test
+  };
+
+  /// One DEM profile.
+  struct ProfileSnapshot
+  {
+    double                     time = 0.0;
+    double                     radius = 0.0; ///< R(t): R0 times the second-moment radius ratio
+    std::vector<AnnulusStress> annuli;
+  };
+
+  struct RadiusPoint
+  {
+    double time = 0.0, measured_ratio = 1.0, predicted_ratio = 1.0;
+  };
+
+  struct StressGrowthPoint
+  {
+    double time = 0.0, measured = 0.0, model_unit = 0.0; ///< tension at the stress maximum
+  };
+
+  struct Finding
+  {
+    std::string name;
+    double      value = 0.0;
+    std::string explanation;
+  };
+
+  struct SceneAnalysis
+  {
+    bool                            swelling = true;
+    std::vector<ProfileSnapshot>    profiles;     ///< every snapshot
+    std::vector<std::size_t>        fit_snapshots; ///< indices into profiles used by the fits
+    ModulusFit                      fit_rate_exact, fit_paper;
+    ElasticModuli                   independent;
+    std::vector<RadiusPoint>        radius;
+    std::vector<StressGrowthPoint>  stress_growth;
+    LinearFit                       stress_growth_line;
+    bool                            failed = false; ///< a bond broke
+    CrackInitiation                 crack;
+    std::vector<CrackFrontPoint>    crack_front;
+    ContactStatistics               control_volume;
+    Strength                        strength;
+    double                          sigma_tt_zero_crossing = 0.0; ///< r/R where the fitted sigma_tt changes sign
+    std::vector<Check>              checks;
+    std::vector<Finding>            findings;
+  };
+
+  /// The whole comparison. Throws std::invalid_argument if the input cannot
+  /// be compared (no snapshot before the first break, a zero rate, ...).
+  SceneAnalysis analyse_scene(const SceneInput &input);
+} // namespace swellcheck::compare
