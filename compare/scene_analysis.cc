@@ -54,6 +54,10 @@ namespace swellcheck::compare
       throw std::invalid_argument("compare: the swelling rate is zero: nothing to compare");
     if (in.snapshots.size() < 2)
       throw std::invalid_argument("compare: at least two DEM snapshots are needed (t = 0 and later)");
+    if (in.snapshots.front().time != 0.0)
+      throw std::invalid_argument("compare: the first DEM snapshot must be at t = 0 (the "
+                                  "reference of R(t)); it is at t = " +
+                                  number(in.snapshots.front().time));
     if (!in.rate_exact || !in.paper || !in.radius_ratio_prediction)
       throw std::invalid_argument("compare: the continuum models are missing");
 
@@ -63,12 +67,20 @@ namespace swellcheck::compare
     const Parameters &par = in.parameters;
 
     // --- Radius and profiles of every snapshot.
-    const double R_J0 =
-      second_moment_radius(in.snapshots.front().disks, area_centroid(in.snapshots.front().disks));
+    const auto &disks0  = in.snapshots.front().disks;
+    const Point centre0 = area_centroid(disks0);
+    const double R_J0   = second_moment_radius(disks0, centre0);
+    double d_max0       = 0.0;
+    for (const auto &d : disks0)
+      d_max0 = std::max(d_max0, d.diameter);
+    const auto   ring   = edge_ring(disks0, centre0, in.initial_radius, d_max0);
+    const double ring0  = edge_ring_radius(disks0, centre0, ring);
     for (const auto &snapshot : in.snapshots)
       {
         const Point  centre = area_centroid(snapshot.disks);
-        const double ratio  = second_moment_radius(snapshot.disks, centre) / R_J0;
+        if (snapshot.disks.size() != disks0.size())
+          throw std::invalid_argument("compare: the snapshots do not hold the same disks");
+        const double ratio  = edge_ring_radius(snapshot.disks, centre, ring) / ring0;
         ProfileSnapshot profile;
         profile.time   = snapshot.time;
         profile.radius = in.initial_radius * ratio;
@@ -82,7 +94,9 @@ namespace swellcheck::compare
             profile.annuli    = annulus_stress_profile(snapshot.contacts, grid, sectors);
           }
         out.profiles.push_back(std::move(profile));
-        out.radius.push_back({snapshot.time, ratio, in.radius_ratio_prediction(snapshot.time)});
+        out.radius.push_back({snapshot.time, ratio,
+                              second_moment_radius(snapshot.disks, centre) / R_J0,
+                              in.radius_ratio_prediction(snapshot.time)});
       }
 
     // --- The first break and the snapshots before it.
@@ -171,8 +185,8 @@ namespace swellcheck::compare
     {
       // R(t): the continuum predicts R(t)/R0 without any parameter, and to
       // first order in alpha t independently of E and nu (the integral of
-      // tr(sigma) over a traction-free body vanishes). The DEM radius (second
-      // moment of the disks) moves by the radial strain alone; 10% of the
+      // tr(sigma) over a traction-free body vanishes). The DEM radius (edge
+      // ring, compare/sample_radius.h) moves by the radial strain alone; 10% of the
       // predicted strain at the last snapshot before failure allows for the
       // discreteness of the edge and the dynamic lag.
       double largest = 0.0;

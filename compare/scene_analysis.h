@@ -63,7 +63,10 @@ namespace swellcheck::compare
 
   struct RadiusPoint
   {
-    double time = 0.0, measured_ratio = 1.0, predicted_ratio = 1.0;
+    double time = 0.0;
+    double measured_ratio = 1.0;      ///< edge ring, R(t)/R(0): the checked one
+    double second_moment_ratio = 1.0; ///< second-moment radius ratio, reported
+    double predicted_ratio = 1.0;
   };
 
   struct StressGrowthPoint

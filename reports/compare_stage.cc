@@ -64,9 +64,10 @@ namespace swellcheck::reports
           }
       });
       run.write("compare/radius.csv", [&](std::ostream &out) {
-        CsvWriter csv(out, {"t", "R_over_R0_dem", "R_over_R0_prediction"});
+        CsvWriter csv(out, {"t", "R_over_R0_dem", "R_over_R0_dem_second_moment",
+                            "R_over_R0_prediction"});
         for (const auto &r : a.radius)
-          csv.row({r.time, r.measured_ratio, r.predicted_ratio});
+          csv.row({r.time, r.measured_ratio, r.second_moment_ratio, r.predicted_ratio});
       });
       run.write("compare/stress_growth.csv", [&](std::ostream &out) {
         CsvWriter csv(out, {"t", "tension_dem", "tension_model_unit_E"});

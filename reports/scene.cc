@@ -166,7 +166,7 @@ namespace swellcheck::reports
             Patterns::List(Patterns::Double(0.0), 0, 100000, ","),
             "DEM snapshot times (comma separated), in addition to the snapshot interval.");
       entry("Output", "snapshot interval", "20", Patterns::Double(0.0, 1e12),
-            "A DEM snapshot every this much time, up to the end time; 0: none.");
+            "A DEM snapshot every this much time from t = 0 up to the end time; 0: none.");
       entry("Output", "write vtu", "true", Patterns::Bool(),
             "Write VTU + PVD snapshots for ParaView beside the CSV ones.");
     }
@@ -439,7 +439,7 @@ namespace swellcheck::reports
     out.integration.snapshot_times = times;
     const double interval = p.get_double({"Output"}, "snapshot interval");
     if (interval > 0.0)
-      for (double t = interval; t <= out.integration.end_time * (1.0 + 1e-12); t += interval)
+      for (double t = 0.0; t <= out.integration.end_time * (1.0 + 1e-12); t += interval)
         out.integration.snapshot_times.push_back(t);
     std::sort(out.integration.snapshot_times.begin(), out.integration.snapshot_times.end());
     out.integration.snapshot_times.erase(
