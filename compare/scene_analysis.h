@@ -69,9 +69,17 @@ namespace swellcheck::compare
     double predicted_ratio = 1.0;
   };
 
+  /// The largest tension sigma_max at one time: from that snapshot's own fit
+  /// of E (the paper's way, "by virtue of the fits"), and read directly in
+  /// the annulus where the continuum puts the maximum (the central disk on
+  /// swelling, the outermost fitted annulus on shrinkage).
   struct StressGrowthPoint
   {
-    double time = 0.0, measured = 0.0, model_unit = 0.0; ///< tension at the stress maximum
+    double time       = 0.0;
+    double measured   = 0.0; ///< E_t x model_unit
+    double E_t        = 0.0; ///< this snapshot's fit of E against rate-exact
+    double direct     = 0.0; ///< tension read in the annulus of the maximum
+    double model_unit = 0.0; ///< the rate-exact sigma_max at E = 1
   };
 
   struct Finding

@@ -70,9 +70,9 @@ namespace swellcheck::reports
           csv.row({r.time, r.measured_ratio, r.second_moment_ratio, r.predicted_ratio});
       });
       run.write("compare/stress_growth.csv", [&](std::ostream &out) {
-        CsvWriter csv(out, {"t", "tension_dem", "tension_model_unit_E"});
+        CsvWriter csv(out, {"t", "sigma_max_dem", "E_t", "tension_direct", "sigma_max_model_unit_E"});
         for (const auto &g : a.stress_growth)
-          csv.row({g.time, g.measured, g.model_unit});
+          csv.row({g.time, g.measured, g.E_t, g.direct, g.model_unit});
       });
       run.write("compare/crack_front.csv", [&](std::ostream &out) {
         CsvWriter csv(out, {"t", "front_r_over_R", "breaks"});

@@ -76,7 +76,7 @@ namespace swellcheck::reports
             "mu: Coulomb friction of broken bonds and unbonded contacts.");
 
       // --- Loading: the swelling kinetics.
-      entry("Loading", "swelling rate", "1e-5", Patterns::Double(-1.0, 1.0),
+      entry("Loading", "swelling rate", "2e-6", Patterns::Double(-1.0, 1.0),
             "alpha: > 0 swelling, < 0 shrinkage; s_i = dD_i/dt / D_i = alpha r_i / R0.");
       entry("Loading", "swelling field", "gradient",
             Patterns::Selection("gradient|uniform|single-particle"),
@@ -92,11 +92,14 @@ namespace swellcheck::reports
             "Time step as a fraction of the critical one (above 1 is refused unless allowed).");
       entry("Integration", "allow unstable time step", "false", Patterns::Bool(),
             "Run a step above the stability limit anyway (for stability studies).");
-      entry("Integration", "end time", "1000", Patterns::Double(0.0, 1e12),
+      entry("Integration", "end time", "2000", Patterns::Double(0.0, 1e12),
             "Latest time of the DEM run.");
       entry("Integration", "end condition", "crack through",
             Patterns::Selection("end time|first break|crack through"),
             "Stop at the end time, at the first broken bond, or once a crack runs through.");
+      entry("Integration", "crack through centre radius", "0.1", Patterns::Double(0.0, 1.0),
+            "A crack runs through once it joins a break within this r/R of the centre to the "
+            "outer ring of disks.");
       entry("Integration", "neighbour skin", "0.1", Patterns::Double(0.0, 100.0),
             "Verlet skin of the neighbour search, in D_min.");
       entry("Integration", "series interval", "100", Patterns::Integer(1, int_max),
@@ -112,7 +115,7 @@ namespace swellcheck::reports
             "replace Continuum/E, Poisson ratio and R0.");
       entry("Continuum", "R0", "19.6", Patterns::Double(1e-12, 1e12),
             "Initial radius of the disk, used when no sample gives one.");
-      entry("Continuum", "end time", "200", Patterns::Double(1e-300, 1e12),
+      entry("Continuum", "end time", "1500", Patterns::Double(1e-300, 1e12),
             "Latest time of the continuum solution.");
       entry("Continuum", "output times", "5", Patterns::Integer(1, 10000),
             "Number of evenly spaced times in (0, end time] at which profiles are written.");
@@ -165,7 +168,7 @@ namespace swellcheck::reports
       entry("Output", "snapshot times", "",
             Patterns::List(Patterns::Double(0.0), 0, 100000, ","),
             "DEM snapshot times (comma separated), in addition to the snapshot interval.");
-      entry("Output", "snapshot interval", "20", Patterns::Double(0.0, 1e12),
+      entry("Output", "snapshot interval", "100", Patterns::Double(0.0, 1e12),
             "A DEM snapshot every this much time from t = 0 up to the end time; 0: none.");
       entry("Output", "write vtu", "true", Patterns::Bool(),
             "Write VTU + PVD snapshots for ParaView beside the CSV ones.");
@@ -177,7 +180,7 @@ namespace swellcheck::reports
        ""},
       {"paper-shrinkage",
        "the paper's shrinkage test: the same sample shrinking, cracks from the edge",
-       "subsection Loading\n  set swelling rate = -1e-5\nend\n"},
+       "subsection Loading\n  set swelling rate = -2e-6\nend\n"},
       {"single-particle",
        "one particle swells (the paper's Fig. 2): compressive radial, tensile ring forces",
        "subsection Loading\n  set swelling field = single-particle\n"
@@ -187,11 +190,14 @@ namespace swellcheck::reports
       {"uniform",
        "every particle swells at one rate (a homothety): forces stay at the dynamic lag",
        "subsection Loading\n  set swelling field = uniform\nend\n"
-       "subsection Integration\n  set end condition = end time\n  set end time = 200\nend\n"},
+       "subsection Integration\n  set end condition = end time\n  set end time = 1000\nend\n"},
       {"small-swelling",
        "a few hundred disks swelling with a radial gradient: seconds, for tests",
        "subsection Sample\n  set particles = 300\nend\n"
-       "subsection Continuum\n  set R0 = 10.1\nend\n"},
+       "subsection Loading\n  set swelling rate = 1e-5\nend\n"
+       "subsection Integration\n  set end time = 600\nend\n"
+       "subsection Continuum\n  set R0 = 10.1\n  set end time = 300\nend\n"
+       "subsection Output\n  set snapshot interval = 20\nend\n"},
     };
 
     void declare_parameters(ParameterHandler &prm)
@@ -432,6 +438,8 @@ namespace swellcheck::reports
     out.integration.end_condition =
       dem::end_condition_from_string(p.get({"Integration"}, "end condition"));
     out.integration.neighbour_skin  = p.get_double({"Integration"}, "neighbour skin");
+    out.integration.crack_through_centre_radius =
+      p.get_double({"Integration"}, "crack through centre radius");
     out.integration.series_interval = p.get_integer({"Integration"}, "series interval");
 
     const auto times = dealii::Patterns::Tools::Convert<std::vector<double>>::to_value(

@@ -109,7 +109,7 @@ namespace swellcheck::reports
     const auto file     = dir.write("shrink.json", json.out);
     const auto reloaded = Scene::load(file.string());
     EXPECT_EQ(reloaded.name(), "shrink");
-    EXPECT_EQ(reloaded.get("Loading", "swelling rate"), "-1e-5");
+    EXPECT_EQ(reloaded.get("Loading", "swelling rate"), "-2e-6");
   }
 
   TEST(Scene, SceneFilesOverrideDefaults)
