@@ -165,7 +165,7 @@ namespace swellcheck::reports
     timing["wall_s"] = total;
     const bool      pass    = compare::all_pass(a.checks);
     nlohmann::json  summary = {
-      {"scene", scene.name()},
+      {"scene", dir.filename().string()},
       {"verdict", pass ? "pass" : "fail"},
       {"sample",
        {{"n_particles", sample.at("n_particles")},
