@@ -5,9 +5,10 @@ add_library(swellcheck_compare STATIC
   coarse_grained_stress.cc
   elastic_moduli.cc
   failure_analysis.cc
+  field_checks.cc
   modulus_fit.cc
-  scene_analysis.cc
   sample_radius.cc
+  scene_analysis.cc
 )
 target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swellcheck_compare PUBLIC swellcheck_dem Eigen3::Eigen GSL::gsl)

@@ -3,6 +3,7 @@
 // from dem/ snapshots; nothing here runs a simulation.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace swellcheck::compare
@@ -35,6 +36,7 @@ namespace swellcheck::compare
     double fy = 0.0;
     double normal_force = 0.0; ///< f_n, compression positive
     bool   bonded       = false;
+    std::uint64_t first = 0, second = 0; ///< the particles' global ids
   };
 
   /// A broken bond (from dem/breaks.csv).

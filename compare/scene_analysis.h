@@ -27,8 +27,9 @@ namespace swellcheck::compare
 
   struct DemSnapshot
   {
-    double                    time = 0.0;
-    std::vector<Disk>         disks;
+    double                     time = 0.0;
+    std::vector<Disk>          disks;
+    std::vector<std::uint64_t> ids; ///< the disks' global ids
     std::vector<ContactForce> contacts;
   };
 

@@ -8,6 +8,7 @@
 #include "reports/pipeline.h"
 #include "reports/sample_files.h"
 
+#include "compare/field_checks.h"
 #include "compare/scene_analysis.h"
 #include "continuum/paper_solution.h"
 #include "continuum/rate_exact_solution.h"
@@ -16,6 +17,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <ostream>
 
@@ -80,6 +83,95 @@ namespace swellcheck::reports
           csv.row({f.time, f.r_over_R, f.breaks});
       });
     }
+    nlohmann::json timing_with_compare(const std::filesystem::path            &dir,
+                                       const std::chrono::steady_clock::time_point start)
+    {
+      nlohmann::json timing = read_json_if_exists(dir / "timing.json");
+      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+      timing["compare_s"] = wall.count();
+      double total        = 0.0;
+      for (const auto &[key, value] : timing.items())
+        if (key != "wall_s" && value.is_number())
+          total += value.get<double>();
+      timing["wall_s"] = total;
+      return timing;
+    }
+
+    nlohmann::json sample_summary(const nlohmann::json &sample)
+    {
+      return {{"n_particles", sample.at("n_particles")},
+              {"solid_fraction", sample.value("solid_fraction", 0.0)},
+              {"coordination", sample.value("coordination", 0.0)},
+              {"R0", sample.at("R0")},
+              {"paper", {{"solid_fraction", 0.89}, {"coordination", 3.8}}}};
+    }
+
+    void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
+    {
+      for (const auto &c : checks)
+        log << "    " << (c.pass ? "pass" : "FAIL") << "  " << c.name << " = " << c.value
+            << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
+            << compare::to_string(c.kind) << ")\n";
+    }
+
+    // The uniform and single-particle scenes: their own checks, no fits.
+    bool compare_field_scene(const std::filesystem::path &dir, const RunDirectory &run,
+                             const dem::Parameters &dem_parameters,
+                             const nlohmann::json &sample,
+                             const std::chrono::steady_clock::time_point start, std::ostream &log)
+    {
+      const auto snapshots = read_dem_snapshots(dir / "dem");
+      std::vector<compare::Check> checks;
+      if (dem_parameters.loading.field == dem::SwellingField::uniform)
+        {
+          compare::UniformFieldInput in;
+          in.snapshots          = snapshots;
+          in.swelling_rate      = dem_parameters.loading.swelling_rate;
+          in.initial_radius     = sample.at("R0").get<double>();
+          in.density            = dem_parameters.sample.density;
+          in.solid_fraction     = sample.value("solid_fraction", 0.85);
+          in.youngs_modulus     = read_elastic_test(dir / "dem").moduli.youngs;
+          in.normal_yield_force = dem_parameters.contact.normal_yield_force;
+          checks                = compare::uniform_field_checks(in);
+        }
+      else
+        {
+          // The particle the DEM swelled: Loading/particle, or the one
+          // nearest the sample centre at t = 0 (dem/simulation.cc's rule).
+          std::uint64_t particle = 0;
+          if (dem_parameters.loading.particle >= 0)
+            particle = std::uint64_t(dem_parameters.loading.particle);
+          else
+            {
+              const auto &first = snapshots.front();
+              const double cx = sample.at("centre")[0].get<double>();
+              const double cy = sample.at("centre")[1].get<double>();
+              double       best = std::numeric_limits<double>::infinity();
+              for (std::size_t k = 0; k < first.disks.size(); ++k)
+                {
+                  const double d = std::hypot(first.disks[k].x - cx, first.disks[k].y - cy);
+                  if (d < best)
+                    best = d, particle = first.ids[k];
+                }
+            }
+          checks = compare::single_particle_checks(snapshots.back(), particle,
+                                                   dem_parameters.loading.swelling_rate);
+        }
+      nlohmann::json json_checks = nlohmann::json::array();
+      for (const auto &c : checks)
+        json_checks.push_back(check_json(c));
+      const bool pass = compare::all_pass(checks);
+      const nlohmann::json summary = {{"scene", dir.filename().string()},
+                                      {"verdict", pass ? "pass" : "fail"},
+                                      {"field", dem::to_string(dem_parameters.loading.field)},
+                                      {"sample", sample_summary(sample)},
+                                      {"checks", json_checks},
+                                      {"timing", timing_with_compare(dir, start)}};
+      run.write_text("summary.json", summary.dump(2) + "\n");
+      log << "  compare (" << dem::to_string(dem_parameters.loading.field) << " field):\n";
+      log_checks(log, checks);
+      return pass;
+    }
   } // namespace
 
   bool run_compare_stage(const std::filesystem::path &dir, std::ostream &log)
@@ -89,12 +181,10 @@ namespace swellcheck::reports
     const RunDirectory run(dir.parent_path(), dir.filename().string());
     run.invalidate_summary();
     const dem::Parameters dem_parameters = scene.dem_parameters();
-    if (dem_parameters.loading.field != dem::SwellingField::gradient)
-      throw NotBuiltYet("compare: the checks of the '" + dem::to_string(dem_parameters.loading.field) +
-                        "' field are not built yet (issue 6); only gradient scenes are compared");
-
     const nlohmann::json sample = read_sample_information(
       read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
+    if (dem_parameters.loading.field != dem::SwellingField::gradient)
+      return compare_field_scene(dir, run, dem_parameters, sample, start, log);
     compare::SceneInput in;
     in.swelling_rate      = dem_parameters.loading.swelling_rate;
     in.initial_radius     = sample.at("R0").get<double>();
@@ -155,24 +245,13 @@ namespace swellcheck::reports
     nlohmann::json findings = nlohmann::json::array();
     for (const auto &f : a.findings)
       findings.push_back({{"name", f.name}, {"value", f.value}, {"explanation", f.explanation}});
-    nlohmann::json timing = read_json_if_exists(dir / "timing.json");
-    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-    timing["compare_s"] = wall.count();
-    double total        = 0.0;
-    for (const auto &[key, value] : timing.items())
-      if (key != "wall_s" && value.is_number())
-        total += value.get<double>();
-    timing["wall_s"] = total;
+    const nlohmann::json timing = timing_with_compare(dir, start);
     const bool      pass    = compare::all_pass(a.checks);
     nlohmann::json  summary = {
       {"scene", dir.filename().string()},
       {"verdict", pass ? "pass" : "fail"},
-      {"sample",
-       {{"n_particles", sample.at("n_particles")},
-        {"solid_fraction", sample.value("solid_fraction", 0.0)},
-        {"coordination", sample.value("coordination", 0.0)},
-        {"R0", in.initial_radius},
-        {"paper", {{"solid_fraction", 0.89}, {"coordination", 3.8}}}}},
+      {"field", dem::to_string(dem_parameters.loading.field)},
+      {"sample", sample_summary(sample)},
       {"fit",
        {{"E", a.fit_rate_exact.E},
         {"E_ci95", {a.fit_rate_exact.ci95_low, a.fit_rate_exact.ci95_high}},
@@ -210,10 +289,7 @@ namespace swellcheck::reports
     log << "  compare: E = " << a.fit_rate_exact.E << " [" << a.fit_rate_exact.ci95_low << ", "
         << a.fit_rate_exact.ci95_high << "] against rate-exact, E_paper = " << a.fit_paper.E
         << ", E_independent = " << elastic.moduli.youngs << '\n';
-    for (const auto &c : a.checks)
-      log << "    " << (c.pass ? "pass" : "FAIL") << "  " << c.name << " = " << c.value
-          << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
-          << compare::to_string(c.kind) << ")\n";
+    log_checks(log, a.checks);
     return pass;
   }
 } // namespace swellcheck::reports

@@ -33,6 +33,8 @@ namespace swellcheck::reports
     f.fy           = c.force_y;
     f.normal_force = c.normal_force;
     f.bonded       = c.bonded;
+    f.first        = c.particle_i;
+    f.second       = c.particle_j;
     return f;
   }
 
@@ -46,15 +48,21 @@ namespace swellcheck::reports
         const CsvTable p = CsvTable::read(dem_directory / index.text(k, "particles"));
         p.require_columns({"x", "y", "D"});
         const CsvTable c = CsvTable::read(dem_directory / index.text(k, "contacts"));
-        c.require_columns({"bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y",
+        c.require_columns({"i", "j", "bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y",
                            "branch_x", "branch_y"});
         compare::DemSnapshot snapshot;
         snapshot.time = index.number(k, "t");
+        p.require_columns({"id"});
         for (std::size_t r = 0; r < p.rows(); ++r)
-          snapshot.disks.push_back({p.number(r, "x"), p.number(r, "y"), p.number(r, "D")});
+          {
+            snapshot.disks.push_back({p.number(r, "x"), p.number(r, "y"), p.number(r, "D")});
+            snapshot.ids.push_back(p.unsigned_integer(r, "id"));
+          }
         for (std::size_t r = 0; r < c.rows(); ++r)
           {
             dem::ContactRecord record{};
+            record.particle_i   = c.unsigned_integer(r, "i");
+            record.particle_j   = c.unsigned_integer(r, "j");
             record.bonded       = c.number(r, "bonded") != 0.0;
             record.normal_force = c.number(r, "normal_force");
             record.force_x      = c.number(r, "force_x");
