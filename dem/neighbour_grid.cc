@@ -2,8 +2,10 @@
 
 #include "dem/frictional_contacts.h"
 #include "dem/numerical_instability.h"
+#include "dem/system.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -110,5 +112,20 @@ namespace swellcheck::dem
           return true;
       }
     return false;
+  }
+  void update_frictional_contacts(System &system, NeighbourGrid &grid)
+  {
+    if (!grid.needs_rebuild(system.particles))
+      return;
+    const std::vector<std::uint64_t> &candidates = grid.build(system.particles);
+    std::vector<std::uint64_t>        bonded(system.bonds.size());
+    for (std::size_t k = 0; k < bonded.size(); ++k)
+      bonded[k] = pair_key(system.bonds.i[k], system.bonds.j[k]);
+    std::sort(bonded.begin(), bonded.end());
+    std::vector<std::uint64_t> frictional;
+    frictional.reserve(candidates.size());
+    std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
+                        std::back_inserter(frictional));
+    system.contacts.replace(frictional);
   }
 } // namespace swellcheck::dem

@@ -35,4 +35,11 @@ namespace swellcheck::dem
     std::vector<std::uint32_t> cell_start_, cell_particles_;
     std::vector<std::uint64_t> pairs_;
   };
+  struct System;
+
+  /// Rebuilds the grid if the particles moved or grew beyond its skin, and
+  /// then makes the frictional contacts of `system` the candidate pairs that
+  /// are not bonds (tangential histories of surviving contacts are kept by
+  /// FrictionalContacts::replace). Shared by every loop that steps a System.
+  void update_frictional_contacts(System &system, NeighbourGrid &grid);
 } // namespace swellcheck::dem

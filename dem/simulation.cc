@@ -211,18 +211,7 @@ namespace swellcheck::dem
 
   void Simulation::update_neighbour_list()
   {
-    if (!grid_.needs_rebuild(system_.particles))
-      return;
-    const std::vector<std::uint64_t> &candidates = grid_.build(system_.particles);
-    std::vector<std::uint64_t> bonded(system_.bonds.size());
-    for (std::size_t k = 0; k < bonded.size(); ++k)
-      bonded[k] = pair_key(system_.bonds.i[k], system_.bonds.j[k]);
-    std::sort(bonded.begin(), bonded.end());
-    std::vector<std::uint64_t> frictional;
-    frictional.reserve(candidates.size());
-    std::set_difference(candidates.begin(), candidates.end(), bonded.begin(), bonded.end(),
-                        std::back_inserter(frictional));
-    system_.contacts.replace(frictional);
+    update_frictional_contacts(system_, grid_);
   }
 
   std::size_t Simulation::memory_bytes() const
