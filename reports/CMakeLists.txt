@@ -40,12 +40,20 @@ add_library(swellcheck_reports STATIC
   dem_files.cc
   dem_stage.cc
   dem_vtu.cc
+  gnuplot_chart.cc
+  html_page.cc
   junit_report.cc
+  particle_pictures.cc
   pipeline.cc
+  report_inputs.cc
+  report_stage.cc
   run_directory.cc
+  run_index.cc
   sample_files.cc
   sample_stage.cc
   scene.cc
+  scene_report.cc
+  stress_charts.cc
   version.cc
 )
 add_dependencies(swellcheck_reports swellcheck_git_commit)

@@ -125,8 +125,7 @@ namespace swellcheck::reports
             return pass ? exit_status::success : exit_status::failure;
           }
         else if (report->parsed())
-          for (const auto &dir : scene_directories(report_dir))
-            run_report_stage(dir);
+          run_reports(report_dir);
         else if (verify->parsed())
           {
             if (verify_scenes.empty())

@@ -1,6 +1,7 @@
 #include "reports/pipeline.h"
 
 #include "reports/errors.h"
+#include "reports/run_index.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,9 +26,13 @@ namespace swellcheck::reports
 
 
 
-  void run_report_stage(const std::filesystem::path &)
+  void run_reports(const std::filesystem::path &dir)
   {
-    throw NotBuiltYet("the HTML report is not built yet (issue 7: verification report)");
+    const auto scenes = scene_directories(dir);
+    for (const auto &scene_directory : scenes)
+      run_report_stage(scene_directory);
+    if (scenes.size() != 1 || scenes.front() != dir)
+      write_run_index(dir, scenes);
   }
 
   std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir)
@@ -119,6 +124,11 @@ namespace swellcheck::reports
               }
           }
       }
+
+    // The pages over every scene of DIR, those of earlier runs included.
+    const auto all_scenes = scene_directories(out);
+    if (all_scenes.size() != 1 || all_scenes.front() != out)
+      write_run_index(out, all_scenes);
 
     if (!not_built.empty())
       {

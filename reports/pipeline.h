@@ -46,7 +46,11 @@ namespace swellcheck::reports
   continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source);
   /// Returns true if every check passed.
   bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log);
+  /// DIR/SCENE/report/index.html from a compared run (report_stage.cc).
   void run_report_stage(const std::filesystem::path &scene_directory);
+  /// `swellcheck report DIR`: the report of each scene of DIR, and, when DIR
+  /// holds scenes, DIR/index.html and DIR/checks.xml (run_index.h).
+  void run_reports(const std::filesystem::path &dir);
 
   /// The scene directories a `compare` or `report` DIR stands for: DIR itself
   /// if it holds used.prm, else each of its subdirectories that does.

@@ -1,0 +1,114 @@
+// The report stage: reads a finished run (summary.json and the tables of
+// DIR/SCENE/), draws the figures and writes DIR/SCENE/report/index.html.
+#include "reports/csv_reader.h"
+#include "reports/errors.h"
+#include "reports/particle_pictures.h"
+#include "reports/pipeline.h"
+#include "reports/report_inputs.h"
+#include "reports/scene_report.h"
+#include "reports/stress_charts.h"
+#include "reports/version.h"
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    nlohmann::json read_summary(const std::filesystem::path &scene_directory)
+    {
+      const auto path = scene_directory / "summary.json";
+      if (!std::filesystem::is_regular_file(path))
+        throw InputError(path.string() + ": missing; the report needs a compared run "
+                                         "(run `swellcheck compare " +
+                         scene_directory.string() + "` first)");
+      try
+        {
+          return nlohmann::json::parse(read_text_file(path));
+        }
+      catch (const nlohmann::json::exception &error)
+        {
+          throw InputError(path.string() + ": not valid JSON: " + error.what());
+        }
+    }
+
+    double independent_modulus(const nlohmann::json &summary, const std::filesystem::path &path)
+    {
+      const auto fit = summary.find("fit");
+      if (fit == summary.end() || !fit->is_object() || !fit->contains("E_independent") ||
+          !fit->at("E_independent").is_number())
+        throw InputError(path.string() + ": no fit.E_independent (the continuum curves are "
+                                         "drawn at it)");
+      return fit->at("E_independent").get<double>();
+    }
+
+    double first_break_time(const nlohmann::json &summary)
+    {
+      const auto crack = summary.find("crack");
+      if (crack != summary.end() && crack->is_object() && crack->contains("initiation_time") &&
+          crack->at("initiation_time").is_number())
+        return crack->at("initiation_time").get<double>();
+      return std::numeric_limits<double>::infinity();
+    }
+  } // namespace
+
+  void run_report_stage(const std::filesystem::path &given_directory)
+  {
+    // DIR/SCENE/ and ./ have a name only once made absolute and normal.
+    std::filesystem::path scene_directory = std::filesystem::absolute(given_directory).lexically_normal();
+    if (scene_directory.filename().empty())
+      scene_directory = scene_directory.parent_path();
+    SceneReport report;
+    report.scene    = scene_directory.filename().string();
+    report.summary  = read_summary(scene_directory);
+    report.used_prm = read_text_file(scene_directory / "used.prm");
+    report.version  = version_text();
+    const double E_independent = independent_modulus(report.summary, scene_directory / "summary.json");
+    const double first_break   = first_break_time(report.summary);
+
+    SceneFigures &figures = report.figures;
+    const auto    index   = read_snapshot_index(scene_directory);
+    {
+      const SnapshotPicture first = read_snapshot_picture(index.front());
+      figures.sample_time         = first.time;
+      figures.sample_svg          = sample_picture_svg(first);
+    }
+    {
+      const SnapshotPicture before = read_snapshot_picture(last_snapshot_before(index, first_break));
+      figures.forces_time          = before.time;
+      figures.largest_normal_force = largest_normal_force(before);
+      figures.forces_svg           = normal_force_picture_svg(before);
+    }
+    {
+      const SnapshotPicture final_state = read_snapshot_picture(index.back());
+      figures.crack_time                = final_state.time;
+      figures.crack_svg = crack_picture_svg(final_state, read_broken_bonds(scene_directory));
+    }
+
+    const CsvTable stress_growth = CsvTable::read(scene_directory / "compare/stress_growth.csv");
+    {
+      const ProfileChart profiles =
+        stress_profile_chart(CsvTable::read(scene_directory / "compare/profiles.csv"),
+                             CsvTable::read(scene_directory / "continuum/profiles.csv"),
+                             stress_growth, E_independent);
+      figures.profiles_continuum_time = profiles.continuum_time;
+      if (profiles.fit_times > 0)
+        figures.profiles_svg = render_chart_svg(profiles.chart);
+    }
+    figures.radius_svg =
+      render_chart_svg(radius_chart(CsvTable::read(scene_directory / "compare/radius.csv"), first_break));
+    {
+      const GrowthChart growth  = stress_growth_chart(stress_growth, E_independent);
+      figures.growth_slope      = growth.slope;
+      figures.growth_intercept  = growth.intercept;
+      figures.growth_r_squared  = growth.r_squared;
+      figures.growth_svg        = render_chart_svg(growth.chart);
+    }
+
+    const std::string html = scene_report_html(report);
+    const RunDirectory run(scene_directory.parent_path(), report.scene);
+    run.write_text("report/index.html", html);
+  }
+} // namespace swellcheck::reports

@@ -1,0 +1,330 @@
+#include "reports/scene_report.h"
+
+#include "reports/html_page.h"
+#include "reports/particle_pictures.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    using json = nlohmann::json;
+
+    constexpr double not_available = std::numeric_limits<double>::quiet_NaN();
+
+    // A number of the summary, NaN if absent (shown as a dash).
+    double number_at(const json &object, const std::string &key)
+    {
+      if (!object.is_object())
+        return not_available;
+      const auto found = object.find(key);
+      return found != object.end() && found->is_number() ? found->get<double>() : not_available;
+    }
+
+    const json &object_at(const json &object, const std::string &key)
+    {
+      static const json empty = json::object();
+      if (!object.is_object())
+        return empty;
+      const auto found = object.find(key);
+      return found != object.end() && found->is_object() ? *found : empty;
+    }
+
+    std::string text_at(const json &object, const std::string &key, const std::string &fallback = "—")
+    {
+      if (!object.is_object())
+        return fallback;
+      const auto found = object.find(key);
+      return found != object.end() && found->is_string() ? found->get<std::string>() : fallback;
+    }
+
+    std::string number_cell(const double value, const int digits = 4)
+    {
+      return "<td class=\"number\">" + format_number(value, digits) + "</td>";
+    }
+
+    std::string interval(const json &object, const std::string &key)
+    {
+      if (!object.is_object() || !object.contains(key) || !object.at(key).is_array() ||
+          object.at(key).size() != 2)
+        return "—";
+      return "[" + format_number(object.at(key)[0].get<double>()) + ", " +
+             format_number(object.at(key)[1].get<double>()) + "]";
+    }
+
+    std::string figure(const std::string &id, const std::string &svg, const std::string &caption)
+    {
+      return "<figure id=\"" + id + "\">\n" + svg_for_html(svg, id + "-") + "\n<figcaption>" +
+             caption + "</figcaption>\n</figure>\n";
+    }
+
+    std::string section(const std::string &id, const std::string &heading, const std::string &content)
+    {
+      return "<section id=\"" + id + "\">\n<h2>" + html_escape(heading) + "</h2>\n" + content +
+             "</section>\n";
+    }
+
+    std::string checks_section(const json &summary)
+    {
+      std::vector<std::vector<std::string>> rows;
+      if (summary.contains("checks") && summary.at("checks").is_array())
+        for (const auto &check : summary.at("checks"))
+          {
+            const bool pass = check.value("pass", false);
+            rows.push_back({"<code>" + html_escape(text_at(check, "name")) + "</code>",
+                            number_cell(number_at(check, "value"), 6),
+                            number_cell(number_at(check, "reference"), 6),
+                            number_cell(number_at(check, "tolerance"), 6),
+                            html_escape(text_at(check, "kind")),
+                            verdict_badge(pass, pass ? "pass" : "FAIL"),
+                            html_escape(text_at(check, "note", ""))});
+          }
+      const std::string verdict = text_at(summary, "verdict", "unknown");
+      return section(
+        "checks", "Verdict and checks",
+        "<p>Verdict: " + verdict_badge(verdict == "pass", verdict) + " (" +
+          std::to_string(rows.size()) +
+          " checks; the verdict is pass only if every check passes).</p>\n" +
+          html_table({"check", "value", "reference", "tolerance", "kind", "pass", "note"}, rows,
+                     "checks"));
+    }
+
+    std::string sample_section(const SceneReport &report)
+    {
+      const json &sample = object_at(report.summary, "sample");
+      const json &paper  = object_at(sample, "paper");
+      const std::string table = html_table(
+        {"quantity", "this sample", "paper"},
+        {{"particles", number_cell(number_at(sample, "n_particles"), 6), "<td class=\"number\">1133</td>"},
+         {"solid fraction", number_cell(number_at(sample, "solid_fraction")),
+          number_cell(number_at(paper, "solid_fraction"))},
+         {"coordination number z", number_cell(number_at(sample, "coordination")),
+          number_cell(number_at(paper, "coordination"))},
+         {"initial radius R<sub>0</sub> (D<sub>min</sub> = 1)", number_cell(number_at(sample, "R0")),
+          "<td>—</td>"}});
+      return section(
+        "sample", "The sample (paper Fig. 1a)",
+        figure("fig-sample", report.figures.sample_svg,
+               "The bonded sample at t = " + format_number(report.figures.sample_time) +
+                 ": every disk to scale (diameters in units of the smallest, D<sub>min</sub> = 1) "
+                 "and every bonded contact as a line between the two centres. Look for a dense, "
+                 "disordered packing without holes or unbonded islands: the bonds should reach "
+                 "every disk.") +
+          table);
+    }
+
+    std::string forces_section(const SceneReport &report)
+    {
+      const SceneFigures &f = report.figures;
+      return section(
+        "forces", "Normal forces before failure (paper Fig. 3)",
+        figure("fig-forces", f.forces_svg,
+               "Normal contact forces at t = " + format_number(f.forces_time) +
+                 ", the last snapshot before the first bond broke: tensile contacts "
+                 "(f<sub>n</sub> &lt; 0, compression positive) in red, compressive ones in blue, "
+                 "the line width proportional to |f<sub>n</sub>| (the widest, " +
+                 format_number(largest_force_line_width) + " px, is |f<sub>n</sub>| = " +
+                 format_number(f.largest_normal_force) +
+                 ", E<sub>n</sub> = 1). On swelling with a radial gradient look for tension "
+                 "concentrated towards the centre and compression along the edge (hoop); on "
+                 "shrinkage the reverse. The forces are carried by chains, not evenly: the "
+                 "disorder the continuum averages out."));
+    }
+
+    std::string profiles_section(const SceneReport &report)
+    {
+      const SceneFigures &f   = report.figures;
+      const json         &fit = object_at(report.summary, "fit");
+      if (f.profiles_svg.empty())
+        return section("profiles", "Stress profiles (paper Fig. 5)",
+                       "<p class=\"note\">No snapshot was used in the fit of E: nothing to draw.</p>\n");
+      return section(
+        "profiles", "Stress profiles (paper Fig. 5)",
+        figure("fig-profiles", f.profiles_svg,
+               "Radial (left) and hoop (right) stress against r/R at the snapshots used in the fit "
+               "of E, each divided by σ<sub>max</sub>, the largest tension of the rate-exact "
+               "model at the same time with the sample's independent modulus E<sub>independent</sub> = " +
+                 format_number(number_at(fit, "E_independent")) +
+                 " (compression positive, so tension is negative). DEM points are annulus "
+                 "averages with error bars of one standard error (sectors); the continuum curves "
+                 "(continuum/profiles.csv) are drawn at t = " +
+                 format_number(f.profiles_continuum_time) +
+                 " and normalised the same way (normalised, they change only at order αt in "
+                 "time). Look for the DEM points collapsing on one curve, on the rate-exact "
+                 "curve scaled by E/E<sub>independent</sub> = " +
+                 format_number(number_at(fit, "E") / number_at(fit, "E_independent"), 3) +
+                 ", σ<sub>θθ</sub> changing sign near r/R = 1/2, and the paper's Eq. 8 lying at "
+                 "twice the rate-exact amplitude."));
+    }
+
+    std::string growth_section(const SceneReport &report)
+    {
+      const SceneFigures &f = report.figures;
+      const json         &crack = object_at(report.summary, "crack");
+      return section(
+        "growth", "Radius and growth of the tension (paper Fig. 6)",
+        figure("fig-radius", f.radius_svg,
+               "The sample's radius R(t)/R<sub>0</sub>: the DEM's edge ring (the checked one) and "
+               "its second-moment radius, against the parameter-free prediction "
+               "1/(1 − 2αt/3) of the swelling field. Look for the DEM points on the line up to "
+               "the first break (dashed red line" +
+                 (std::isfinite(number_at(crack, "initiation_time"))
+                    ? ", t = " + format_number(number_at(crack, "initiation_time"))
+                    : std::string(", none here")) +
+                 "); after it the cracks open and the sample grows faster.") +
+          figure("fig-growth", f.growth_svg,
+                 "The largest tension σ<sub>max</sub>(t) before the first break: from each "
+                 "snapshot's own fit of E times the rate-exact σ<sub>max</sub> at E = 1 (filled), "
+                 "read directly in the annulus of the maximum (open), its least-squares line "
+                 "σ<sub>max</sub> = " + format_number(f.growth_intercept) + " + " +
+                 format_number(f.growth_slope) + " t (R<sup>2</sup> = " +
+                 format_number(f.growth_r_squared) +
+                 "), and the rate-exact σ<sub>max</sub> at E<sub>independent</sub> (dashed). Look "
+                 "for a straight line through the origin: the response is elastic and linear up "
+                 "to failure."));
+    }
+
+    std::string crack_section(const SceneReport &report)
+    {
+      const json       &crack = object_at(report.summary, "crack");
+      const std::string table =
+        crack.empty()
+          ? "<p class=\"note\">No bond broke in this run: no crack, no strength.</p>\n"
+          : html_table({"initiation", "r/R of the first break", "time of the first break", "breaks"},
+                       {{html_escape(text_at(crack, "initiation")),
+                         number_cell(number_at(crack, "initiation_r_over_R")),
+                         number_cell(number_at(crack, "initiation_time")),
+                         number_cell(number_at(crack, "breaks"), 6)}});
+      return section(
+        "crack", "The crack pattern (paper Fig. 4)",
+        figure("fig-crack", report.figures.crack_svg,
+               "Every broken bond (dem/breaks.csv) at its position, coloured by the time it broke, "
+               "over the disks of the final state (t = " +
+                 format_number(report.figures.crack_time) +
+                 "). On swelling look for cracks that start at the centre and run outward; on "
+                 "shrinkage for cracks that start at the edge and run inward.") +
+          table);
+    }
+
+    std::string strength_section(const json &summary)
+    {
+      const json &strength = object_at(summary, "strength");
+      if (strength.empty())
+        return section("strength", "Tensile strength (paper Eq. 10)",
+                       "<p class=\"note\">No bond broke: the tensile strength was not reached.</p>\n");
+      const json &paper = object_at(strength, "paper");
+      return section(
+        "strength", "Tensile strength (paper Eq. 10)",
+        "<p>σ<sup>y</sup>: the largest tension at the first break; σ<sub>th</sub><sup>y</sup> = "
+        "n<sub>c</sub> ⟨l⟩ f<sub>n</sub><sup>y</sup>, the theoretical strength if every bond "
+        "carried the yield force; the force ratio: the strongest over the mean tensile force at "
+        "failure. The paper finds the theoretical strength about 4.3 times the measured one and "
+        "explains it by the force ratio, about 5: failure starts in the strongest chains.</p>\n" +
+          html_table({"quantity", "this run", "paper"},
+                     {{"σ<sup>y</sup> (E<sub>n</sub> = 1)", number_cell(number_at(strength, "sigma_y")), "<td>—</td>"},
+                      {"σ<sub>th</sub><sup>y</sup> = n<sub>c</sub> ⟨l⟩ f<sub>n</sub><sup>y</sup>",
+                       number_cell(number_at(strength, "sigma_th")), "<td>—</td>"},
+                      {"n<sub>c</sub> (contacts per unit area)", number_cell(number_at(strength, "n_c")), "<td>—</td>"},
+                      {"⟨l⟩ (mean branch length)", number_cell(number_at(strength, "mean_branch_length")), "<td>—</td>"},
+                      {"ratio σ<sub>th</sub><sup>y</sup> / σ<sup>y</sup>", number_cell(number_at(strength, "ratio")),
+                       number_cell(number_at(paper, "ratio"))},
+                      {"force ratio (strongest / mean tensile)", number_cell(number_at(strength, "force_ratio")),
+                       number_cell(number_at(paper, "force_ratio"))}}));
+    }
+
+    std::string findings_rows_table(const json &findings)
+    {
+      std::vector<std::vector<std::string>> rows;
+      if (findings.is_array())
+        for (const auto &finding : findings)
+          rows.push_back({html_escape(text_at(finding, "name")),
+                          number_cell(number_at(finding, "value"), 6),
+                          html_escape(text_at(finding, "explanation", ""))});
+      return html_table({"finding", "value", "explanation"}, rows);
+    }
+
+    std::string moduli_section(const json &summary)
+    {
+      const json &fit = object_at(summary, "fit");
+      std::string fit_times;
+      if (fit.contains("fit_times") && fit.at("fit_times").is_array())
+        for (const auto &t : fit.at("fit_times"))
+          fit_times += (fit_times.empty() ? "" : ", ") + format_number(t.get<double>());
+      return section(
+        "moduli", "Elastic modulus: fitted and independent",
+        "<p>E fitted to the DEM stress profiles at the fit times (t = " + fit_times +
+          ") by least squares against the rate-exact solution and against the paper's Eq. 8, "
+          "with 95% intervals; E<sub>independent</sub> and ν from a separate elastic test of the "
+          "same sample (isotropic and pure-shear strain through its boundary).</p>\n" +
+          html_table({"modulus", "value", "95% interval"},
+                     {{"E against rate-exact", number_cell(number_at(fit, "E")), interval(fit, "E_ci95")},
+                      {"E against the paper's Eq. 8", number_cell(number_at(fit, "E_paper")),
+                       interval(fit, "E_paper_ci95")},
+                      {"E<sub>independent</sub>", number_cell(number_at(fit, "E_independent")), "—"},
+                      {"ν<sub>independent</sub>", number_cell(number_at(fit, "nu_independent")), "—"},
+                      {"relative rms residual of the rate-exact fit",
+                       number_cell(number_at(fit, "relative_rms_residual")), "—"}}) +
+          "<h3>Findings of the comparison</h3>\n" +
+          findings_rows_table(summary.contains("findings") ? summary.at("findings") : json::array()));
+    }
+
+    std::string continuum_section(const json &summary)
+    {
+      return section(
+        "continuum", "Continuum findings: Eq. 8, the rate-exact solution and FE",
+        "<p>The paper's closed form (Eq. 8) against the solution of the stated rate equations "
+        "(rate-exact, a Chebyshev reference) and the deal.II radial finite-element solve "
+        "(continuum/findings.json).</p>\n" +
+          findings_rows_table(summary.contains("continuum") ? summary.at("continuum") : json::array()));
+    }
+
+    std::string run_section(const SceneReport &report)
+    {
+      const json                           &timing = object_at(report.summary, "timing");
+      std::vector<std::vector<std::string>> rows;
+      for (const auto &[key, value] : timing.items())
+        if (value.is_number())
+          rows.push_back({"<code>" + html_escape(key) + "</code>", number_cell(value.get<double>(), 4)});
+      return section(
+        "run", "Run: timings, parameters, versions",
+        "<h3>Timings (wall-clock seconds)</h3>\n" + html_table({"stage", "seconds"}, rows) +
+          "<details>\n<summary>Parameters used (used.prm)</summary>\n<pre>" +
+          html_escape(report.used_prm) + "</pre>\n</details>\n" +
+          "<h3>Versions</h3>\n<pre>" + html_escape(report.version) + "</pre>\n");
+    }
+  } // namespace
+
+  std::string scene_report_html(const SceneReport &report)
+  {
+    const json       &summary = report.summary;
+    const std::string verdict = text_at(summary, "verdict", "unknown");
+    const std::string header =
+      "<header>\n<h1>swellcheck: " + html_escape(report.scene) + "</h1>\n<p>Verdict: " +
+      verdict_badge(verdict == "pass", verdict) +
+      ". A bonded-disk DEM sample swelling or shrinking with a radial gradient, against an "
+      "elastic continuum (El Youssoufi, Delenne &amp; Radjai, Phys. Rev. E 71, 051307, 2005).</p>\n"
+      "<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1 (smallest "
+      "diameter), particle density 1, E<sub>n</sub> = 1 (normal stiffness); compression "
+      "positive.</p>\n"
+      "<nav><ul>\n"
+      "<li><a href=\"#checks\">Verdict and checks</a></li>\n"
+      "<li><a href=\"#sample\">The sample</a></li>\n"
+      "<li><a href=\"#forces\">Normal forces before failure</a></li>\n"
+      "<li><a href=\"#profiles\">Stress profiles</a></li>\n"
+      "<li><a href=\"#growth\">Radius and growth of the tension</a></li>\n"
+      "<li><a href=\"#crack\">The crack pattern</a></li>\n"
+      "<li><a href=\"#strength\">Tensile strength</a></li>\n"
+      "<li><a href=\"#moduli\">Elastic modulus</a></li>\n"
+      "<li><a href=\"#continuum\">Continuum findings</a></li>\n"
+      "<li><a href=\"#run\">Timings, parameters, versions</a></li>\n"
+      "</ul></nav>\n</header>\n";
+    return html_page("swellcheck report: " + report.scene,
+                     header + checks_section(summary) + sample_section(report) +
+                       forces_section(report) + profiles_section(report) + growth_section(report) +
+                       crack_section(report) + strength_section(summary) + moduli_section(summary) +
+                       continuum_section(summary) + run_section(report));
+  }
+} // namespace swellcheck::reports

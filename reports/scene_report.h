@@ -1,0 +1,40 @@
+// The HTML report of one scene (DIR/SCENE/report/index.html): the verdict
+// and checks, the paper's figures drawn from the run, the strength, the
+// moduli, the continuum findings, parameters, versions and timings.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace swellcheck::reports
+{
+  /// A drawn figure (SVG as gnuplot wrote it) and the numbers its caption
+  /// quotes.
+  struct SceneFigures
+  {
+    std::string sample_svg;
+    double      sample_time = 0.0;
+    std::string forces_svg;
+    double      forces_time = 0.0, largest_normal_force = 0.0;
+    std::string crack_svg;
+    double      crack_time = 0.0;
+    std::string profiles_svg; ///< empty if no snapshot was used in the fit
+    double      profiles_continuum_time = 0.0;
+    std::string radius_svg;
+    std::string growth_svg;
+    double      growth_slope = 0.0, growth_intercept = 0.0, growth_r_squared = 0.0;
+  };
+
+  struct SceneReport
+  {
+    std::string    scene;    ///< the scene directory's name
+    nlohmann::json summary;  ///< summary.json
+    std::string    used_prm; ///< used.prm
+    std::string    version;  ///< version_text()
+    SceneFigures   figures;
+  };
+
+  /// The whole page, self-contained (figures as inline SVG).
+  std::string scene_report_html(const SceneReport &report);
+} // namespace swellcheck::reports

@@ -1,0 +1,49 @@
+// Charts of the comparison (the paper's Figs. 5 and 6) from the compare
+// and continuum tables of a run, as gnuplot charts.
+#pragma once
+
+#include "reports/csv_reader.h"
+#include "reports/gnuplot_chart.h"
+
+#include <string>
+
+namespace swellcheck::reports
+{
+  /// Normalised stresses sigma / sigma_max against r/R (Fig. 5): the DEM
+  /// annuli used in the fit (compare/profiles.csv, used_in_fit = 1) with
+  /// their standard errors, and the rate-exact and paper curves
+  /// (continuum/profiles.csv). sigma_max is the largest tension of the
+  /// rate-exact model at the same time and at the continuum's E (the
+  /// independent one): for the DEM E_independent times
+  /// compare/stress_growth.csv's sigma_max_model_unit_E. The continuum
+  /// curves are drawn at one time, `continuum_time` (set here): the
+  /// continuum time nearest the middle of the fit times.
+  struct ProfileChart
+  {
+    GnuplotChart chart;
+    double       continuum_time = 0.0;
+    std::size_t  fit_times      = 0; ///< 0: nothing to draw
+  };
+  ProfileChart stress_profile_chart(const CsvTable &dem_profiles, const CsvTable &continuum_profiles,
+                                    const CsvTable &stress_growth, double independent_E);
+
+  /// R(t)/R0 of the DEM (edge ring and second moment) against the
+  /// parameter-free prediction (compare/radius.csv); a dashed line at the
+  /// first break if `first_break` is finite (Fig. 6).
+  GnuplotChart radius_chart(const CsvTable &radius, double first_break);
+
+  /// sigma_max(t) of the DEM (per-snapshot fits, and read in the annulus of
+  /// the maximum) with its least-squares line, and the rate-exact sigma_max
+  /// at E_independent (compare/stress_growth.csv).
+  struct GrowthChart
+  {
+    GnuplotChart chart;
+    double       slope = 0.0, intercept = 0.0, r_squared = 0.0;
+  };
+  GrowthChart stress_growth_chart(const CsvTable &stress_growth, double independent_E);
+
+  /// The largest tension max(-sigma_rr, -sigma_tt, 0) of the continuum
+  /// model `model` at time `t` in continuum/profiles.csv (compression
+  /// positive).
+  double largest_tension(const CsvTable &continuum_profiles, const std::string &model, double t);
+} // namespace swellcheck::reports
