@@ -1,0 +1,179 @@
+// The pieces of the HTML report, one at a time: gnuplot as a child process
+// (its failures, a missing gnuplot), SVG made fit for inlining, the
+// normalisation of the stress profiles, the checks read back from
+// summary.json, and bad input.
+#include "reports/csv_reader.h"
+#include "reports/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "reports/particle_pictures.h"
+#include "reports/run_index.h"
+#include "reports/stress_charts.h"
+
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace swellcheck::reports
+{
+  using testing::read_file;
+  using testing::run_swellcheck;
+  using testing::ScratchDirectory;
+
+  TEST(GnuplotChart, DrawsAnSvgFromDataFiles)
+  {
+    GnuplotChart chart;
+    chart.data["line.dat"] = "0 0\n1 2\n2 4\n";
+    chart.script           = "set xlabel 'x'\nplot 'line.dat' using 1:2 with lines title 'a line'\n";
+    const std::string svg  = render_chart_svg(chart);
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("a line"), std::string::npos) << "the key names the data";
+  }
+
+  TEST(GnuplotChart, FailureCarriesGnuplotsMessage)
+  {
+    GnuplotChart chart;
+    chart.script = "plot 'no-such-file.dat' using 1:2\n";
+    try
+      {
+        render_chart_svg(chart);
+        FAIL() << "a missing data file must fail";
+      }
+    catch (const GnuplotError &error)
+      {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("exit status"), std::string::npos) << message;
+        EXPECT_NE(message.find("no-such-file.dat"), std::string::npos) << message;
+      }
+  }
+
+  TEST(GnuplotChart, MissingGnuplotSaysWhatToInstall)
+  {
+    GnuplotChart chart;
+    chart.script = "plot x\n";
+    try
+      {
+        render_chart_svg(chart, "swellcheck-no-such-gnuplot");
+        FAIL() << "a missing program must fail";
+      }
+    catch (const GnuplotError &error)
+      {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("swellcheck-no-such-gnuplot"), std::string::npos) << message;
+        EXPECT_NE(message.find("gnuplot-nox"), std::string::npos) << message;
+      }
+  }
+
+  TEST(HtmlPage, SvgForHtmlDropsThePrologAndPrefixesIds)
+  {
+    const std::string svg = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg>\n<svg viewBox=\"0 0 1 1\">"
+                            "<defs><path id='gpPt1' d='M0,0'/><clipPath id=\"c1\"/></defs>"
+                            "<use xlink:href='#gpPt1'/><use href=\"#c1\"/>"
+                            "<g clip-path=\"url(#c1)\"/></svg>";
+    const std::string out = svg_for_html(svg, "fig-a-");
+    EXPECT_EQ(out.rfind("<svg", 0), 0u) << out;
+    EXPECT_EQ(out.find("<?xml"), std::string::npos);
+    EXPECT_EQ(out.find("DOCTYPE"), std::string::npos);
+    EXPECT_NE(out.find("id='fig-a-gpPt1'"), std::string::npos) << out;
+    EXPECT_NE(out.find("id=\"fig-a-c1\""), std::string::npos) << out;
+    EXPECT_NE(out.find("xlink:href='#fig-a-gpPt1'"), std::string::npos) << out;
+    EXPECT_NE(out.find("href=\"#fig-a-c1\""), std::string::npos) << out;
+    EXPECT_NE(out.find("url(#fig-a-c1)"), std::string::npos) << out;
+    EXPECT_EQ(html_escape("a<b & \"c\""), "a&lt;b &amp; &quot;c&quot;");
+  }
+
+  TEST(StressCharts, ProfilesAreNormalisedByTheRateExactMaximum)
+  {
+    // DEM at t = 10: sigma_max = E_independent x sigma_max_model_unit_E
+    // = 2 x 0.5 = 1; the continuum's largest tension at t = 10 is 4 (the
+    // hoop stress at the edge, compression positive).
+    const CsvTable dem(
+      "t,r_over_R,sigma_rr,sigma_tt,error_rr,error_tt,used_in_fit\n"
+      "10,0.25,-0.5,-0.25,0.1,0.05,1\n"
+      "10,0.75,3,6,0.2,0.3,1\n"
+      "20,0.25,-7,-7,1,1,0\n",
+      "profiles.csv");
+    const CsvTable continuum("model,t,r_over_R,sigma_rr,sigma_tt\n"
+                             "rate-exact,10,0,-2,-2\n"
+                             "rate-exact,10,1,0,-4\n"
+                             "paper,10,0,-8,-8\n"
+                             "rate-exact,30,0,-9,-9\n",
+                             "continuum.csv");
+    const CsvTable growth("t,sigma_max_model_unit_E\n10,0.5\n20,1\n", "growth.csv");
+    const ProfileChart chart = stress_profile_chart(dem, continuum, growth, 2.0);
+    EXPECT_EQ(chart.fit_times, 1u) << "only used_in_fit rows";
+    EXPECT_EQ(chart.continuum_time, 10.0) << "the continuum time nearest the fit times";
+    EXPECT_EQ(chart.chart.data.at("dem-0.dat"), "0.25 -0.5 0.1 -0.25 0.05\n0.75 3 0.2 6 0.3\n");
+    EXPECT_EQ(chart.chart.data.at("rate-exact.dat"), "0 -0.5 -0.5\n1 0 -1\n");
+    EXPECT_EQ(chart.chart.data.at("paper.dat"), "0 -2 -2\n");
+    EXPECT_EQ(largest_tension(continuum, "rate-exact", 30.0), 9.0);
+    EXPECT_EQ(largest_tension(continuum, "paper", 30.0), 0.0) << "no rows: no tension";
+
+    const CsvTable no_growth_row("t,sigma_max_model_unit_E\n20,1\n", "growth.csv");
+    EXPECT_THROW(stress_profile_chart(dem, continuum, no_growth_row, 2.0), InputError);
+  }
+
+  TEST(ParticlePictures, DrawEveryDiskAndContactIntoOneSvg)
+  {
+    SnapshotPicture snapshot;
+    snapshot.disks    = {{0, 0, 1}, {1, 0, 1}, {0.5, 0.9, 1.2}};
+    snapshot.contacts = {{0, 0, 1, 0, -0.2, true}, {1, 0, 0.5, 0.9, 0.5, true}, {0, 0, 0.5, 0.9, 0.0, false}};
+    EXPECT_EQ(largest_normal_force(snapshot), 0.5);
+    for (const std::string &svg :
+         {sample_picture_svg(snapshot), normal_force_picture_svg(snapshot),
+          crack_picture_svg(snapshot, {{1.0, 0.5, 0.0, 0.1}, {2.0, 0.2, 0.4, 0.3}}),
+          crack_picture_svg(snapshot, {})})
+      {
+        EXPECT_EQ(svg.find("<svg"), svg.find('<', svg.find("?>") + 2)) << "an SVG document";
+        EXPECT_NE(svg.find("</svg>"), std::string::npos);
+        EXPECT_NE(svg.find("<path"), std::string::npos);
+      }
+    // The force picture: one path per colour and width class: here the
+    // tensile contact (width 4 x 0.2/0.5 = 1.6 px) and the compressive one
+    // (4 px); the contact without force is not drawn.
+    const std::string forces = normal_force_picture_svg(snapshot);
+    EXPECT_NE(forces.find("stroke-width:1.6"), std::string::npos);
+    EXPECT_NE(forces.find("stroke-width:4"), std::string::npos);
+  }
+
+  TEST(RunIndex, ChecksAreReadBackFromSummaryJson)
+  {
+    const ScratchDirectory scratch;
+    std::filesystem::create_directories(scratch / "one");
+    scratch.write("one/summary.json",
+                  R"({"verdict": "fail", "checks": [
+                       {"name": "a", "value": 1, "reference": 1, "tolerance": 0.1, "kind": "relative", "pass": true, "note": "n"},
+                       {"name": "b<&>", "value": 3, "reference": 1, "tolerance": 0.5, "kind": "at most", "pass": false, "note": ""}]})");
+    const SceneChecks checks = read_scene_checks(scratch / "one");
+    EXPECT_EQ(checks.first, "one");
+    ASSERT_EQ(checks.second.size(), 2u);
+    EXPECT_EQ(checks.second[1].kind, compare::ToleranceKind::at_most);
+    EXPECT_FALSE(checks.second[1].pass);
+
+    write_run_index(scratch.path(), {scratch / "one"});
+    const std::string xml = read_file(scratch / "checks.xml");
+    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"2\" failures=\"1\">"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("name=\"b&lt;&amp;&gt;\""), std::string::npos) << xml;
+    const std::string html = read_file(scratch / "index.html");
+    EXPECT_NE(html.find(">fail<"), std::string::npos) << html;
+    EXPECT_EQ(html.find("one/report/index.html"), std::string::npos) << "no report, no link";
+
+    scratch.write("one/summary.json", R"({"checks": [{"name": "a"}]})");
+    EXPECT_THROW(read_scene_checks(scratch / "one"), InputError);
+  }
+
+  TEST(ReportCommand, RunWithoutSummaryIsBadInputNamingTheFile)
+  {
+    const ScratchDirectory scratch;
+    std::filesystem::create_directories(scratch / "scene");
+    scratch.write("scene/used.prm", "");
+    const auto result = run_swellcheck({"report", (scratch / "scene").string()});
+    EXPECT_EQ(result.status, exit_status::bad_input) << result.err;
+    EXPECT_NE(result.err.find((scratch / "scene" / "summary.json").string()), std::string::npos)
+      << result.err;
+    EXPECT_NE(result.err.find("missing"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(scratch / "scene" / "report" / "index.html"));
+  }
+} // namespace swellcheck::reports
