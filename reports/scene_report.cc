@@ -123,7 +123,10 @@ namespace swellcheck::reports
         "forces", "Normal forces before failure (paper Fig. 3)",
         figure("fig-forces", f.forces_svg,
                "Normal contact forces at t = " + format_number(f.forces_time) +
-                 ", the last snapshot before the first bond broke: tensile contacts "
+                 (object_at(report.summary, "crack").empty()
+                    ? std::string(", the final state (no bond broke)")
+                    : std::string(", the last snapshot before the first bond broke")) +
+                 ": tensile contacts "
                  "(f<sub>n</sub> &lt; 0, compression positive) in red, compressive ones in blue, "
                  "the line width proportional to |f<sub>n</sub>| (the widest, " +
                  format_number(largest_force_line_width) + " px, is |f<sub>n</sub>| = " +
