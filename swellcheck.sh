@@ -14,7 +14,7 @@ packages=(
   cmake g++ make pkg-config git
   libdeal.ii-dev libsundials-dev libgsl-dev libeigen3-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  libcairo2-dev gnuplot-nox
+  libcairo2-dev gnuplot-nox chromium
 )
 
 say() { printf 'swellcheck.sh: %s\n' "$*" >&2; }
