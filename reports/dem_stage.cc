@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 #include <optional>
 #include <ostream>
 
@@ -29,8 +31,28 @@ namespace swellcheck::reports
       {
         throw InputError(run.scene.source() + ": " + error.what());
       }
-    const auto           start  = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
+    if (run.progress_bar)
+      {
+        // Fraction of the end time simulated, and the time left at the rate so far.
+        const double end_time = parameters.integration.end_time;
+        simulation->set_observer({[&run, start, end_time](const dem::SeriesRow &row) {
+                                    const double fraction = std::min(1.0, row.time / end_time);
+                                    const std::chrono::duration<double> wall =
+                                      std::chrono::steady_clock::now() - start;
+                                    const int filled = int(30 * fraction);
+                                    *run.log << "\r  dem [" << std::string(filled, '#')
+                                             << std::string(30 - filled, '.') << "] "
+                                             << int(100 * fraction) << "%, t = " << int(row.time)
+                                             << ", about "
+                                             << (fraction > 0 ? int(wall.count() * (1 - fraction) / fraction) : 0)
+                                             << " s left   " << std::flush;
+                                  },
+                                  {}, {}});
+      }
     const dem::RunResult result = simulation->run(); // NumericalInstability: nothing is written
+    if (run.progress_bar)
+      *run.log << '\r' << std::string(72, ' ') << '\r';
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
 
     write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);

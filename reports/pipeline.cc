@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <iostream>
+
+#include <unistd.h>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -21,7 +24,9 @@ namespace swellcheck::reports
     RunDirectory directory(out, scene.name());
     directory.invalidate_summary();
     directory.write_text("used.prm", scene.used_prm());
-    return SceneRun{std::move(scene), std::move(directory), &log};
+    // A progress bar only where a person watches: standard error on a terminal.
+    const bool terminal = &log == &std::cerr && ::isatty(STDERR_FILENO) == 1;
+    return SceneRun{std::move(scene), std::move(directory), &log, terminal};
   }
 
 

@@ -21,6 +21,7 @@ namespace swellcheck::reports
     Scene         scene;
     RunDirectory  directory;
     std::ostream *log; ///< progress and statistics
+    bool progress_bar = false; ///< the log is a terminal: long stages draw a progress bar
   };
 
   /// Loads the scene, and readies DIR/SCENE for a stage that changes its
