@@ -164,12 +164,17 @@ namespace swellcheck::reports
     const std::filesystem::path chromium = "/usr/bin/chromium";
     if (!std::filesystem::exists(chromium))
       GTEST_SKIP() << chromium << " is not installed: the report is not opened in a browser";
+    // The run and its screenshot are kept (in the build tree) for a person
+    // to look at: build/tests/reports/report-in-chromium/.
     const ScratchDirectory scratch;
-    const auto result = run_swellcheck({"verify", "small-swelling", "--out", scratch.path().string()});
+    const std::filesystem::path kept =
+      std::filesystem::path(SWELLCHECK_BINARY_DIR) / "tests/reports/report-in-chromium";
+    std::filesystem::remove_all(kept);
+    const auto result = run_swellcheck({"verify", "small-swelling", "--out", kept.string()});
     ASSERT_TRUE(result.status == exit_status::success || result.status == exit_status::failure)
       << result.err;
-    const auto page = scratch / "small-swelling" / "report" / "index.html";
-    const auto png  = scratch / "report.png";
+    const auto page = kept / "small-swelling" / "report" / "index.html";
+    const auto png  = kept / "small-swelling" / "report" / "screenshot.png";
     // The flags Debian's chromium needs headless as root, offline.
     const std::string command =
       chromium.string() + " --headless --no-sandbox --disable-gpu --no-first-run "
