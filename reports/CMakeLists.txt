@@ -54,6 +54,7 @@ add_library(swellcheck_reports STATIC
   scene.cc
   scene_report.cc
   stress_charts.cc
+  study_work_precision.cc
   version.cc
 )
 add_dependencies(swellcheck_reports swellcheck_git_commit)

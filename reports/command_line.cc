@@ -3,6 +3,7 @@
 #include "reports/errors.h"
 #include "reports/pipeline.h"
 #include "reports/scene.h"
+#include "reports/studies.h"
 #include "reports/version.h"
 
 #include <CLI/CLI.hpp>
@@ -133,8 +134,11 @@ namespace swellcheck::reports
             return run_verify(verify_scenes, verify_out, err);
           }
         else if (study->parsed())
-          throw NotBuiltYet("study " + study_name +
-                            " is not built yet (issue 8: studies)");
+          {
+            if (study_name == "work-precision")
+              return run_work_precision_study(study_out, err);
+            throw NotBuiltYet("study " + study_name + " is not built yet (issue 8: studies)");
+          }
         return exit_status::success;
       }
     catch (const InputError &error)
