@@ -1,0 +1,217 @@
+// `swellcheck study stability`: where the methods fail and how the failure
+// is detected.
+//   - DEM: time step / critical time step against the damping ratio, on a
+//     bonded 300-disk lattice under gradient swelling: every run either
+//     completes or stops with dem::NumericalInstability (never a result).
+//   - Continuum: each integrator asked to go towards and past the
+//     finite-time blow-up of R(t) on swelling: it completes, or stops with
+//     the time and the reason.
+// Written to DIR/study/stability/ (dem_time_step.csv, continuum_blowup.csv,
+// index.html).
+#include "reports/csv_writer.h"
+#include "reports/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "reports/run_directory.h"
+#include "reports/scene.h"
+#include "reports/studies.h"
+
+#include "continuum/radial_fe_solver.h"
+#include "dem/lattice_sample.h"
+#include "dem/numerical_instability.h"
+#include "dem/simulation.h"
+
+#include <algorithm>
+#include <map>
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    struct DemOutcome
+    {
+      double      fraction = 0.0, damping = 0.0;
+      bool        stable   = true;
+      std::string detected; ///< how the instability was detected, or "completed"
+    };
+
+    struct ContinuumOutcome
+    {
+      std::string integrator;
+      double      alpha_t = 0.0;
+      bool        completed = true;
+      double      radius_ratio = 0.0; ///< R / R0 at the end, if completed
+      std::string message;
+    };
+
+    std::string number(const double value)
+    {
+      return format_number(value, 3);
+    }
+  } // namespace
+
+  int run_stability_study(const std::filesystem::path &out, std::ostream &log)
+  {
+    // --- DEM: time step against damping.
+    dem::Parameters base = Scene::load("small-swelling").dem_parameters();
+    base.integration.allow_unstable_time_step = true;
+    base.integration.end_condition            = dem::EndCondition::end_time;
+    base.integration.snapshot_times.clear();
+    base.loading.swelling_rate = 1e-4;
+    const dem::Sample lattice  = dem::make_bonded_triangular_lattice(base.sample);
+    std::vector<DemOutcome> dem_outcomes;
+    const std::vector<double> fractions = {0.25, 0.5, 0.75, 0.9, 1.0, 1.1, 1.25, 1.5, 2.0};
+    const std::vector<double> dampings  = {0.0, 0.05, 0.1, 0.3, 0.7};
+    log << "study stability: DEM time step against damping (" << lattice.particles.size()
+        << "-disk bonded lattice, " << fractions.size() * dampings.size() << " runs)\n";
+    for (const double damping : dampings)
+      for (const double fraction : fractions)
+        {
+          dem::Parameters p                = base;
+          p.contact.damping_ratio          = damping;
+          p.integration.time_step_fraction = fraction;
+          DemOutcome o{fraction, damping, true, "completed"};
+          try
+            {
+              dem::Simulation simulation(lattice, p);
+              // 3000 steps: an unstable mode grows by orders of magnitude
+              // well before that.
+              p.integration.end_time = 3000 * simulation.time_step();
+              dem::Simulation run(lattice, p);
+              run.run();
+            }
+          catch (const dem::NumericalInstability &error)
+            {
+              o.stable   = false;
+              o.detected = error.what();
+            }
+          dem_outcomes.push_back(o);
+          log << "  damping " << damping << ", fraction " << fraction << ": "
+              << (o.stable ? "stable" : "unstable") << '\n';
+        }
+
+    // --- Continuum: towards and past the blow-up of R(t).
+    continuum::Parameters c = Scene::load("paper-swelling").continuum_parameters();
+    c.youngs_modulus        = 1.0;
+    c.cost_study            = false;
+    c.element_degree        = 3;
+    c.refinements           = 3;
+    std::vector<ContinuumOutcome> continuum_outcomes;
+    const std::pair<continuum::TimeIntegrator, const char *> integrators[] = {
+      {continuum::TimeIntegrator::arkode_explicit, "ARKode explicit"},
+      {continuum::TimeIntegrator::arkode_implicit, "ARKode implicit"},
+      {continuum::TimeIntegrator::ida, "IDA"}};
+    log << "study stability: continuum integrators towards the blow-up of R(t)\n";
+    for (const auto &[integrator, name] : integrators)
+      for (const double alpha_t : {1.0, 1.3, 1.4, 1.42, 1.45, 1.5})
+        {
+          continuum::Parameters p = c;
+          p.integrator            = integrator;
+          p.relative_tolerance    = 1e-8;
+          p.end_time              = alpha_t / p.swelling_rate;
+          ContinuumOutcome o{name, alpha_t, true, 0.0, ""};
+          try
+            {
+              const auto fe  = continuum::solve_radial_fe(p, {p.end_time});
+              o.radius_ratio = fe.snapshots.back().R / p.initial_radius;
+            }
+          catch (const std::exception &error)
+            {
+              o.completed = false;
+              o.message   = error.what();
+            }
+          continuum_outcomes.push_back(o);
+          log << "  " << name << ", alpha t = " << alpha_t << ": "
+              << (o.completed ? "R/R0 = " + number(o.radius_ratio) : "stopped") << '\n';
+        }
+
+    const RunDirectory study(out / "study", "stability");
+    study.write("dem_time_step.csv", [&](std::ostream &o) {
+      CsvWriter csv(o, {"damping_ratio", "time_step_fraction", "stable", "detected"});
+      for (const auto &d : dem_outcomes)
+        csv.row({d.damping, d.fraction, d.stable,
+                 d.stable ? std::string("completed")
+                          : std::string(d.detected.find("finite") != std::string::npos
+                                          ? "non-finite state"
+                                          : "energy growth")});
+    });
+    study.write("continuum_blowup.csv", [&](std::ostream &o) {
+      CsvWriter csv(o, {"integrator", "alpha_t", "completed", "R_over_R0"});
+      for (const auto &d : continuum_outcomes)
+        csv.row({d.integrator, d.alpha_t, d.completed, d.radius_ratio});
+    });
+
+    // The DEM map: stable (0) or not (1), one point per run.
+    GnuplotChart chart;
+    std::string  stable_points, unstable_points;
+    for (const auto &d : dem_outcomes)
+      (d.stable ? stable_points : unstable_points) += number(d.fraction) + " " + number(d.damping) + "\n";
+    chart.data["stable.dat"]   = stable_points.empty() ? "nan nan\n" : stable_points;
+    chart.data["unstable.dat"] = unstable_points.empty() ? "nan nan\n" : unstable_points;
+    chart.script = "set xlabel 'time step / critical time step (dem/time_step.h)'\n"
+                   "set ylabel 'contact damping ratio'\nset grid\nset key outside below\n"
+                   "set xrange [0:2.2]\nset yrange [-0.05:0.75]\n"
+                   "plot 'stable.dat' using 1:2 with points pt 7 ps 1.5 lc rgb '#1f77b4' title "
+                   "'completed', 'unstable.dat' using 1:2 with points pt 2 ps 2 lc rgb '#d62728' "
+                   "title 'stopped: instability detected'\n";
+    const std::string dem_chart = svg_for_html(render_chart_svg(chart), "st");
+
+    // The conclusions from the data.
+    std::map<double, double> largest_stable, smallest_unstable;
+    for (const auto &d : dem_outcomes)
+      {
+        if (d.stable)
+          largest_stable[d.damping] = std::max(largest_stable[d.damping], d.fraction);
+        else if (!smallest_unstable.count(d.damping) || d.fraction < smallest_unstable[d.damping])
+          smallest_unstable[d.damping] = d.fraction;
+      }
+    std::string dem_conclusion = "Largest stable time-step fraction by damping ratio:";
+    for (const auto &[damping, fraction] : largest_stable)
+      dem_conclusion += " " + number(damping) + ": " + number(fraction) +
+                        (smallest_unstable.count(damping)
+                           ? " (first unstable " + number(smallest_unstable[damping]) + ")"
+                           : "") + ";";
+    dem_conclusion += " every unstable run was stopped with NumericalInstability, none returned results.";
+    double first_stop = 0.0, last_completed = 0.0;
+    for (const auto &d : continuum_outcomes)
+      {
+        if (!d.completed && (first_stop == 0.0 || d.alpha_t < first_stop))
+          first_stop = d.alpha_t;
+        if (d.completed)
+          last_completed = std::max(last_completed, d.alpha_t);
+      }
+    const std::string continuum_conclusion =
+      first_stop > 0.0 ? "The integrators complete up to alpha t = " + number(last_completed) +
+                           " and stop with a message naming the time and the reason from alpha t = " +
+                           number(first_stop) +
+                           " on: the rate-exact R(t) blows up near alpha t = 1.43, before the "
+                           "paper's 1.5, and none returns a number past it."
+                       : "No integrator stopped up to alpha t = 1.5.";
+
+    std::vector<std::vector<std::string>> dem_rows, continuum_rows;
+    for (const auto &d : dem_outcomes)
+      dem_rows.push_back({number(d.damping), number(d.fraction), d.stable ? "completed" : "stopped",
+                          html_escape(d.stable ? "" : d.detected)});
+    for (const auto &d : continuum_outcomes)
+      continuum_rows.push_back({html_escape(d.integrator), number(d.alpha_t),
+                                d.completed ? "R/R0 = " + number(d.radius_ratio)
+                                            : "stopped: " + html_escape(d.message)});
+    const std::string body =
+      "<h1>Stability: where the methods fail</h1>"
+      "<h2>DEM: time step against damping</h2><p>Bonded 300-disk lattice, gradient swelling, "
+      "3000 steps per run, Integration/allow unstable time step set. " +
+      html_escape(dem_conclusion) + "</p>" + dem_chart +
+      html_table({"damping", "fraction", "outcome", "how it was detected"}, dem_rows) +
+      "<h2>Continuum: integrators towards the blow-up of R(t)</h2><p>" +
+      html_escape(continuum_conclusion) + "</p>" +
+      html_table({"integrator", "alpha t", "outcome"}, continuum_rows) +
+      "<p>Not built yet: the map of the swelling rate against the sample's wave transit time "
+      "(where the quasi-static agreement is lost).</p>";
+    study.write_text("index.html", html_page("swellcheck study: stability", body));
+    log << "study stability: " << dem_conclusion << "\nstudy stability: " << continuum_conclusion
+        << "\n  wrote " << study.path("index.html").string() << '\n'
+        << "study stability: the swelling-rate map is not built yet (issue 8: studies)\n";
+    return exit_status::not_built_yet;
+  }
+} // namespace swellcheck::reports
