@@ -257,14 +257,19 @@ namespace swellcheck::compare
                                     0.05, ToleranceKind::at_least,
                                     "R^2 of a line through sigma_max(t) (snapshot fits) before "
                                     "the first break"));
-        // Its slope against the continuum with the independent E: within
-        // three standard errors of the fitted slope (the scatter of the
-        // snapshots' E_t), plus the 5% allowed the continuum as in the fit
-        // of E.
+        // Its slope against the continuum with the independent E. Two
+        // uncertainties: the scatter of the snapshots' E_t in time (three
+        // standard errors of the fitted slope), and the sample's frozen
+        // disorder, which moves every E_t alike and which the time scatter
+        // cannot see: the fit of E's sector-ensemble half-width, relative.
+        // Plus the 5% allowed the continuum, as in the fit of E.
         const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
+        const double frozen =
+          0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
         checks.push_back(make_check(
           "sigma_max.slope_ratio", slope_ratio, 1.0,
-          3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) + 0.05,
+          3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +
+            frozen + 0.05,
           ToleranceKind::absolute,
           "slope of sigma_max(t) / (E_independent x the rate-exact slope at E = 1)"));
       }

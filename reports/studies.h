@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <vector>
 
 namespace swellcheck::reports
 {
@@ -16,4 +17,11 @@ namespace swellcheck::reports
   /// DIR/study/stability/; returns exit_status::not_built_yet while its
   /// swelling-rate map is not built.
   int run_stability_study(const std::filesystem::path &out, std::ostream &log);
+
+  /// ensemble (reports/study_ensemble.cc): seeds and sizes of the paper's
+  /// swelling scene; writes DIR/study/ensemble/. The default size (4 seeds
+  /// of 300 and of 1133 disks) runs in about 90 s.
+  int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
+                         const std::vector<unsigned> &sizes = {300, 1133},
+                         const std::vector<unsigned> &seeds = {1, 2, 3, 4});
 } // namespace swellcheck::reports

@@ -4,5 +4,5 @@ swellcheck_add_gtest(NAME reports_unit_tests LABELS unit
   LIBRARIES swellcheck_reports nlohmann_json::nlohmann_json)
 # A whole small run (small-swelling, a few seconds each).
 swellcheck_add_gtest(NAME reports_regression_tests LABELS regression
-  SOURCES pipeline_test.cc report_test.cc study_test.cc study_stability_test.cc
+  SOURCES pipeline_test.cc report_test.cc studies_test.cc
   LIBRARIES swellcheck_reports nlohmann_json::nlohmann_json)

@@ -1,0 +1,175 @@
+// `swellcheck study ensemble`: independent samples (seeds) of two sizes for
+// the strength ratio, the force ratio and the fitted E, with mean and 95%
+// interval, and how they depend on the sample size (the size effect on the
+// tensile strength). Each member is a full run (prepare, dem, compare) of
+// the paper's swelling scene with another seed and size, in
+// DIR/study/ensemble/runs/; the table and page in DIR/study/ensemble/.
+#include "reports/csv_reader.h"
+#include "reports/csv_writer.h"
+#include "reports/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "reports/pipeline.h"
+#include "reports/run_directory.h"
+#include "reports/studies.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include <cmath>
+#include <map>
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    struct Member
+    {
+      unsigned particles = 0, seed = 0;
+      double   ratio = NAN, force_ratio = NAN, E = NAN, E_independent = NAN;
+      bool     pass = false;
+    };
+
+    struct Statistic
+    {
+      double mean = NAN, low = NAN, high = NAN;
+    };
+
+    // Mean and Student-t 95% interval of independent samples.
+    Statistic statistic(const std::vector<double> &values)
+    {
+      Statistic s;
+      const std::size_t n = values.size();
+      if (n == 0)
+        return s;
+      s.mean = gsl_stats_mean(values.data(), 1, n);
+      if (n < 2)
+        return s;
+      const double half = gsl_cdf_tdist_Pinv(0.975, double(n - 1)) *
+                          gsl_stats_sd_m(values.data(), 1, n, s.mean) / std::sqrt(double(n));
+      s.low  = s.mean - half;
+      s.high = s.mean + half;
+      return s;
+    }
+
+    std::string number(const double value)
+    {
+      return format_number(value, 3);
+    }
+  } // namespace
+
+  int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
+                         const std::vector<unsigned> &sizes, const std::vector<unsigned> &seeds)
+  {
+    const auto                  runs  = out / "study" / "ensemble" / "runs";
+    std::vector<Member>         members;
+    log << "study ensemble: " << sizes.size() * seeds.size()
+        << " samples (prepare, dem, compare each; the paper's swelling scene)\n";
+    std::size_t index = 0;
+    for (const unsigned particles : sizes)
+      for (const unsigned seed : seeds)
+        {
+          ++index;
+          Member m;
+          m.particles = particles;
+          m.seed      = seed;
+          const std::string name = "swelling-" + std::to_string(particles) + "-seed-" + std::to_string(seed);
+          // A scene file: the paper's swelling scene with another sample.
+          const auto scene = runs / (name + ".prm");
+          write_file_atomically(scene, [&](std::ostream &o) {
+            o << "subsection Sample\n  set particles = " << particles << "\n  set seed = " << seed
+              << "\nend\nsubsection Output\n  set write vtu = false\nend\n";
+          });
+          std::ostringstream quiet;
+          const SceneRun     run = begin_scene_run(scene.string(), runs, quiet);
+          run_dem_stage(run); // prepares the sample (none is embedded for these)
+          m.pass = run_compare_stage(run.directory.root(), quiet);
+          const auto summary = nlohmann::json::parse(read_text_file(run.directory.path("summary.json")));
+          if (summary.contains("strength"))
+            {
+              m.ratio       = summary["strength"]["ratio"].get<double>();
+              m.force_ratio = summary["strength"]["force_ratio"].get<double>();
+            }
+          m.E             = summary["fit"]["E"].get<double>();
+          m.E_independent = summary["fit"]["E_independent"].get<double>();
+          members.push_back(m);
+          log << "  [" << index << "/" << sizes.size() * seeds.size() << "] " << particles
+              << " disks, seed " << seed << ": strength ratio " << number(m.ratio)
+              << ", force ratio " << number(m.force_ratio) << ", E " << number(m.E) << " (own "
+              << number(m.E_independent) << "), checks " << (m.pass ? "pass" : "FAIL") << '\n';
+        }
+
+    const RunDirectory study(out / "study", "ensemble");
+    study.write("ensemble.csv", [&](std::ostream &o) {
+      CsvWriter csv(o, {"particles", "seed", "strength_ratio", "force_ratio", "E", "E_independent",
+                        "checks_pass"});
+      for (const auto &m : members)
+        csv.row({m.particles, m.seed, m.ratio, m.force_ratio, m.E, m.E_independent, m.pass});
+    });
+
+    // Statistics per size.
+    struct SizeStatistics
+    {
+      Statistic ratio, force_ratio, E_over_independent;
+    };
+    std::map<unsigned, SizeStatistics> by_size;
+    for (const unsigned particles : sizes)
+      {
+        std::vector<double> ratio, force, E;
+        for (const auto &m : members)
+          if (m.particles == particles)
+            {
+              if (std::isfinite(m.ratio))
+                ratio.push_back(m.ratio), force.push_back(m.force_ratio);
+              E.push_back(m.E / m.E_independent);
+            }
+        by_size[particles] = {statistic(ratio), statistic(force), statistic(E)};
+      }
+
+    GnuplotChart chart;
+    std::string  ratio_data, force_data;
+    for (const auto &[particles, s] : by_size)
+      {
+        ratio_data += std::to_string(particles) + " " + number(s.ratio.mean) + " " +
+                      number(s.ratio.low) + " " + number(s.ratio.high) + "\n";
+        force_data += std::to_string(particles) + " " + number(s.force_ratio.mean) + " " +
+                      number(s.force_ratio.low) + " " + number(s.force_ratio.high) + "\n";
+      }
+    chart.data["ratio.dat"] = ratio_data;
+    chart.data["force.dat"] = force_data;
+    chart.script = "set logscale x\nset xrange [200:2000]\nset yrange [0:*]\nset grid\n"
+                   "set xlabel 'number of disks'\nset ylabel 'ratio (dimensionless)'\n"
+                   "set key outside below\n"
+                   "plot 'ratio.dat' using 1:2:3:4 with yerrorlines title 'sigma_th / sigma_y (mean, 95%)', "
+                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force', "
+                   "4.3 with lines dt 2 title 'paper: 4.3', 5 with lines dt 3 title 'paper: 5'\n";
+    const std::string svg = svg_for_html(render_chart_svg(chart), "en");
+
+    std::string conclusion;
+    for (const auto &[particles, s] : by_size)
+      conclusion += std::to_string(particles) + " disks: strength ratio " + number(s.ratio.mean) +
+                    " [" + number(s.ratio.low) + ", " + number(s.ratio.high) + "], force ratio " +
+                    number(s.force_ratio.mean) + " [" + number(s.force_ratio.low) + ", " +
+                    number(s.force_ratio.high) + "], E / E_independent " +
+                    number(s.E_over_independent.mean) + " [" + number(s.E_over_independent.low) +
+                    ", " + number(s.E_over_independent.high) + "]. ";
+    std::vector<std::vector<std::string>> rows;
+    for (const auto &m : members)
+      rows.push_back({std::to_string(m.particles), std::to_string(m.seed), number(m.ratio),
+                      number(m.force_ratio), number(m.E), number(m.E_independent),
+                      m.pass ? "pass" : "FAIL"});
+    const std::string body =
+      "<h1>Ensemble: independent samples and the size effect</h1><p>The paper's swelling scene on " +
+      std::to_string(seeds.size()) +
+      " samples (seeds) of each size; mean and Student-t 95% interval. " + html_escape(conclusion) +
+      "</p>" + svg +
+      html_table({"disks", "seed", "sigma_th/sigma_y", "force ratio", "E (fit)", "E (own)", "checks"},
+                 rows);
+    study.write_text("index.html", html_page("swellcheck study: ensemble", body));
+    log << "study ensemble: " << conclusion << "\n  wrote " << study.path("index.html").string() << '\n';
+    return exit_status::success;
+  }
+} // namespace swellcheck::reports
