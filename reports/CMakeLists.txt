@@ -54,6 +54,7 @@ add_library(swellcheck_reports STATIC
   scene.cc
   scene_report.cc
   stress_charts.cc
+  study_adequacy.cc
   study_ensemble.cc
   study_stability.cc
   study_work_precision.cc

@@ -141,6 +141,8 @@ namespace swellcheck::reports
               return run_stability_study(study_out, err);
             if (study_name == "ensemble")
               return run_ensemble_study(study_out, err);
+            if (study_name == "adequacy")
+              return run_adequacy_study(study_out, err);
             throw NotBuiltYet("study " + study_name + " is not built yet (issue 8: studies)");
           }
         return exit_status::success;

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace swellcheck::reports
@@ -24,4 +25,10 @@ namespace swellcheck::reports
   int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
                          const std::vector<unsigned> &sizes = {300, 1133},
                          const std::vector<unsigned> &seeds = {1, 2, 3, 4});
+
+  /// adequacy (reports/study_adequacy.cc): the scene with each part of the
+  /// model the paper calls irrelevant switched off or varied; writes
+  /// DIR/study/adequacy/. About a minute on paper-swelling.
+  int run_adequacy_study(const std::filesystem::path &out, std::ostream &log,
+                         const std::string &scene = "paper-swelling");
 } // namespace swellcheck::reports

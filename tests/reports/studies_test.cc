@@ -129,3 +129,27 @@ namespace swellcheck::reports
     EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("<svg"), std::string::npos);
   }
 } // namespace swellcheck::reports
+
+namespace swellcheck::reports
+{
+  TEST(Study, AdequacyOnTheSmallScene)
+  {
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    EXPECT_EQ(run_adequacy_study(dir.path(), log, "small-swelling"), exit_status::success) << log.str();
+    const auto table = CsvTable::read(dir / "study/adequacy/adequacy.csv");
+    ASSERT_GT(table.rows(), 5u * 8u); // five variants, every check and fit.E
+    std::size_t fixed_mass = 0;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      if (table.text(r, "variant") == "fixed-mass" && table.number(r, "tolerance") > 0.0)
+        {
+          ++fixed_mass;
+          // Whether mass follows the diameter is invisible quasi-statically
+          // (the DEM's own test: 3e-7 of the largest force): no check moves
+          // by half its tolerance.
+          EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
+        }
+    EXPECT_GE(fixed_mass, 8u);
+    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("does not matter"), std::string::npos);
+  }
+} // namespace swellcheck::reports
