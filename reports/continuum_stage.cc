@@ -2,6 +2,7 @@
 // DIR/SCENE/continuum/ (profiles.csv, radius.csv, findings.json).
 #include "reports/csv_reader.h"
 #include "reports/csv_writer.h"
+#include "reports/dem_data.h"
 #include "reports/errors.h"
 #include "reports/pipeline.h"
 #include "reports/sample_files.h"
@@ -67,9 +68,9 @@ namespace swellcheck::reports
         read_sample_information(read_text_file(sample), sample.string()).at("R0").get<double>();
     if (std::filesystem::exists(elastic))
       {
-        const auto json = nlohmann::json::parse(read_text_file(elastic));
-        parameters.youngs_modulus = json.at("youngs").get<double>();
-        parameters.poisson_ratio  = json.at("poisson").get<double>();
+        const ElasticTest test    = read_elastic_test(run.directory.path("dem"));
+        parameters.youngs_modulus = test.moduli.youngs;
+        parameters.poisson_ratio  = test.moduli.poisson;
         if (source)
           *source = "the sample's elastic test (dem/elastic_test.json)";
       }
