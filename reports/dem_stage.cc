@@ -19,13 +19,13 @@ namespace swellcheck::reports
 {
   void run_dem_stage(const SceneRun &run)
   {
-    dem::Sample           sample     = read_run_sample(run);
+    const dem::Sample     sample     = read_run_sample(run); // read and checked once
     const dem::Parameters parameters = run.scene.dem_parameters();
     const std::size_t     particles  = sample.particles.size();
     std::optional<dem::Simulation> simulation;
     try
       {
-        simulation.emplace(std::move(sample), parameters);
+        simulation.emplace(sample, parameters);
       }
     catch (const std::invalid_argument &error)
       {
@@ -60,7 +60,7 @@ namespace swellcheck::reports
     // The separate elastic test of the same sample (compare's E_independent).
     const auto elastic_start = std::chrono::steady_clock::now();
     const ElasticTest elastic = measure_sample_moduli(
-      read_run_sample(run), parameters.contact, run.scene.compare_parameters().independent_test_strain);
+      sample, parameters.contact, run.scene.compare_parameters().independent_test_strain);
     write_elastic_test(run.directory, elastic);
     const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
     *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson

@@ -85,10 +85,10 @@ namespace swellcheck::reports
     std::string                 origin;
     if (!directory.empty())
       {
-        read_sample_directory(directory, wanted); // refuses a bad or mismatched sample
         texts  = {read_text_file(std::filesystem::path(directory) / "particles.csv"),
                   read_text_file(std::filesystem::path(directory) / "bonds.csv"),
                   read_text_file(std::filesystem::path(directory) / "sample.json")};
+        read_sample(texts, directory, wanted); // refuses a bad or mismatched sample
         origin = directory;
       }
     else
