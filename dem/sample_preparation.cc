@@ -30,8 +30,10 @@ namespace swellcheck::dem
     // round-off.
     constexpr double compaction_overlap = 1e-3;
     // Time step as a fraction of the critical one (dem/time_step.h): the
-    // relaxations need only be stable, not accurate.
-    constexpr double time_step_fraction = 0.3;
+    // relaxations need only be stable, not accurate. (0.45 of the scheme's
+    // exact limit at damping 0.7 is 0.29 / w_max, close to the 0.31 / w_max
+    // this was with the former, too large, critical step.)
+    constexpr double time_step_fraction = 0.45;
     // Contact damping during preparation: its dynamics are not the physics
     // under study, only their end state, so they are damped hard.
     constexpr double preparation_damping_ratio = 0.7;

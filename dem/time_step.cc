@@ -2,8 +2,11 @@
 
 #include "dem/system.h"
 
+#include <gsl/gsl_poly.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace swellcheck::dem
@@ -59,9 +62,63 @@ namespace swellcheck::dem
     return highest;
   }
 
+  namespace
+  {
+    // Spectral radius of one step on x'' = -x - 2 z x' (w = 1) with step h:
+    //   v+ = v + h/2 a, x' = x + h v+, v* = v+ + h/2 a (the predicted
+    //   velocity), a' = -x' - 2 z v*, v' = v+ + h/2 a'.
+    double amplification_radius(const double h, const double z)
+    {
+      double m[3][3]; // m[row][column], state (x, v, a)
+      for (int column = 0; column < 3; ++column)
+        {
+          const double x = column == 0, v = column == 1, a = column == 2;
+          const double half = v + 0.5 * h * a, x1 = x + h * half;
+          const double predicted = half + 0.5 * h * a;
+          const double a1 = -x1 - 2.0 * z * predicted;
+          m[0][column] = x1;
+          m[1][column] = half + 0.5 * h * a1;
+          m[2][column] = a1;
+        }
+      const double trace = m[0][0] + m[1][1] + m[2][2];
+      const double minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] -
+                            m[0][2] * m[2][0] + m[1][1] * m[2][2] - m[1][2] * m[2][1];
+      const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+      // lambda^3 - trace lambda^2 + minors lambda - det = 0
+      const double coefficients[4] = {-det, minors, -trace, 1.0};
+      double       roots[6];
+      gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(4);
+      gsl_poly_complex_solve(coefficients, 4, w, roots);
+      gsl_poly_complex_workspace_free(w);
+      double radius = 0.0;
+      for (int k = 0; k < 3; ++k)
+        radius = std::max(radius, std::hypot(roots[2 * k], roots[2 * k + 1]));
+      return radius;
+    }
+  } // namespace
+
+  double stable_step_frequency_product(const double z)
+  {
+    if (!(z >= 0.0))
+      throw std::invalid_argument("stable_step_frequency_product: the damping ratio must be >= 0");
+    if (z == 0.0)
+      return 2.0; // undamped velocity-Verlet
+    // Stable below, unstable above: bisection between 0 (stable) and 2
+    // (unstable for any z > 0), to 1e-12.
+    double stable = 0.0, unstable = 2.0;
+    while (unstable - stable > 1e-12)
+      {
+        const double h = 0.5 * (stable + unstable);
+        (amplification_radius(h, z) <= 1.0 + 1e-12 ? stable : unstable) = h;
+      }
+    return stable;
+  }
+
   double critical_time_step(const System &s, const ContactParameters &c)
   {
-    const double z = c.damping_ratio;
-    return 2.0 * (std::sqrt(1.0 + z * z) - z) / std::sqrt(highest_frequency_squared_bound(s, c));
+    return stable_step_frequency_product(c.damping_ratio) /
+           std::sqrt(highest_frequency_squared_bound(s, c));
   }
 } // namespace swellcheck::dem

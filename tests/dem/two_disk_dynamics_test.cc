@@ -96,8 +96,8 @@ namespace swellcheck::dem
                             c.tangential_stiffness * (2.0 / m + 2.0 * arm * arm / inertia) +
                             c.rotational_stiffness * 2.0 / inertia;
     EXPECT_NEAR(highest_frequency_squared_bound(s, c), expected, 1e-14 * expected);
-    const double z = c.damping_ratio;
-    EXPECT_NEAR(critical_time_step(s, c), 2.0 * (std::sqrt(1 + z * z) - z) / std::sqrt(expected), 1e-15);
+    EXPECT_NEAR(critical_time_step(s, c),
+                stable_step_frequency_product(c.damping_ratio) / std::sqrt(expected), 1e-15);
   }
 
   TEST(CriticalTimeStep, IsExactForTheNormalModeAndInstabilityIsDetected)
@@ -130,6 +130,36 @@ namespace swellcheck::dem
         EXPECT_NE(std::string(error.what()).find("numerical instability"), std::string::npos) << error.what();
         EXPECT_NE(std::string(error.what()).find("time step fraction"), std::string::npos) << error.what();
       }
+  }
+
+  TEST(CriticalTimeStep, IsExactForTheDampedNormalModeToo)
+  {
+    // The same pair with damping: the critical step h*(z)/w of the scheme
+    // (damping on the predicted velocity) is the limit, just below it the
+    // run is stable and just above it diverges. (The textbook limit
+    // 2 (sqrt(1 + z^2) - z) / w is 31% too large at z = 0.3.)
+    for (const double z : {0.1, 0.3, 0.7})
+      {
+        SCOPED_TRACE("damping ratio " + std::to_string(z));
+        Parameters p = testing::quiet_parameters();
+        p.contact.tangential_stiffness = 0.0;
+        p.contact.rotational_stiffness = 0.0;
+        p.contact.damping_ratio = z;
+        p.contact.normal_yield_force = 1e9;
+        p.loading.swelling_rate = 0.0;
+        p.integration.allow_unstable_time_step = true;
+        p.integration.end_time = 2000.0;
+        p.integration.time_step_fraction = 0.98;
+        {
+          Simulation stable(compressed_pair(1e-4), p);
+          EXPECT_NO_THROW(stable.run());
+        }
+        p.integration.time_step_fraction = 1.02;
+        Simulation unstable(compressed_pair(1e-4), p);
+        EXPECT_THROW(unstable.run(), NumericalInstability);
+      }
+    EXPECT_EQ(stable_step_frequency_product(0.0), 2.0);
+    EXPECT_LT(stable_step_frequency_product(0.3), 2.0 * (std::sqrt(1.09) - 0.3));
   }
 
   TEST(CriticalTimeStep, FractionAboveOneIsRefusedUnlessForced)
