@@ -30,13 +30,13 @@ namespace swellcheck::dem
     // round-off.
     constexpr double compaction_overlap = 1e-3;
     // Time step as a fraction of the critical one (dem/time_step.h): the
-    // relaxations need only be stable, not accurate. (0.45 of the scheme's
-    // exact limit at damping 0.7 is 0.29 / w_max, close to the 0.31 / w_max
-    // this was with the former, too large, critical step.)
-    constexpr double time_step_fraction = 0.45;
+    // relaxations need only be stable, not accurate.
+    constexpr double time_step_fraction = 0.9;
     // Contact damping during preparation: its dynamics are not the physics
-    // under study, only their end state, so they are damped hard.
-    constexpr double preparation_damping_ratio = 0.7;
+    // under study, only their end state. The critical step shrinks fast with
+    // the damping (at 0.7 it is a third of the one at 0.3), and 0.3 relaxes
+    // the 1133 disks in less wall time (13 s against 16 s, same statistics).
+    constexpr double preparation_damping_ratio = 0.3;
     // Unbalanced-force criterion of the compaction (the relaxation uses
     // Sample/equilibrium tolerance).
     constexpr double compaction_tolerance = 1e-3;

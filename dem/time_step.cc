@@ -2,8 +2,6 @@
 
 #include "dem/system.h"
 
-#include <gsl/gsl_poly.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,112 +11,101 @@ namespace swellcheck::dem
 {
   namespace
   {
-    double pair_frequency_squared(const Particles &p, const std::size_t i, const std::size_t j,
-                                  const double arm_i, const double arm_j, const bool bonded,
-                                  const ContactParameters &c)
+    // The isolated pair's squared eigenfrequencies of the three springs.
+    struct PairFrequencies
+    {
+      double normal, tangential, twisting;
+    };
+
+    PairFrequencies pair_frequencies_squared(const Particles &p, const std::size_t i,
+                                             const std::size_t j, const double arm_i,
+                                             const double arm_j, const bool bonded,
+                                             const ContactParameters &c)
     {
       const double translation = 1.0 / p.mass[i] + 1.0 / p.mass[j];
-      const double normal      = c.normal_stiffness * translation;
-      const double tangential  = c.tangential_stiffness *
-                                (translation + arm_i * arm_i / p.inertia[i] + arm_j * arm_j / p.inertia[j]);
-      const double twisting =
-        bonded ? c.rotational_stiffness * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]) : 0.0;
-      return normal + tangential + twisting;
+      return {c.normal_stiffness * translation,
+              c.tangential_stiffness *
+                (translation + arm_i * arm_i / p.inertia[i] + arm_j * arm_j / p.inertia[j]),
+              bonded ? c.rotational_stiffness * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]) : 0.0};
+    }
+
+    // One contact's share of the two row sums: sum of w^2, and of the
+    // damping rates 2 z w of the damped springs (a bond damps all three; a
+    // frictional contact its normal spring only, dem/contact_forces.cc).
+    FrequencyBounds contact_share(const PairFrequencies &w2, const bool bonded, const double z)
+    {
+      const double damped = bonded ? std::sqrt(w2.normal) + std::sqrt(w2.tangential) +
+                                       std::sqrt(w2.twisting)
+                                   : std::sqrt(w2.normal);
+      return {w2.normal + w2.tangential + w2.twisting, 2.0 * z * damped};
     }
   } // namespace
 
-  double highest_frequency_squared_bound(const System &s, const ContactParameters &c)
+  FrequencyBounds frequency_bounds(const System &s, const ContactParameters &c)
   {
     const Particles &p = s.particles;
-    std::vector<double> sum(p.size(), 0.0);
+    const double     z = c.damping_ratio;
+    std::vector<FrequencyBounds> sum(p.size(), FrequencyBounds{0.0, 0.0});
     std::vector<unsigned> count(p.size(), 0);
+    const auto add = [&](const std::size_t i, const std::size_t j, const FrequencyBounds &share) {
+      for (const std::size_t k : {i, j})
+        {
+          sum[k].stiffness += share.stiffness;
+          sum[k].damping += share.damping;
+          ++count[k];
+        }
+    };
     for (std::size_t k = 0; k < s.bonds.size(); ++k)
       {
         const std::size_t i = s.bonds.i[k], j = s.bonds.j[k];
         const double arm_i = 0.5 * p.diameter[i] * std::hypot(s.bonds.arm_i_x[k], s.bonds.arm_i_y[k]);
         const double arm_j = 0.5 * p.diameter[j] * std::hypot(s.bonds.arm_j_x[k], s.bonds.arm_j_y[k]);
-        const double w2 = pair_frequency_squared(p, i, j, arm_i, arm_j, true, c);
-        sum[i] += w2;
-        sum[j] += w2;
-        ++count[i];
-        ++count[j];
+        add(i, j, contact_share(pair_frequencies_squared(p, i, j, arm_i, arm_j, true, c), true, z));
       }
     for (std::size_t k = 0; k < s.contacts.size(); ++k)
       {
         const std::size_t i = s.contacts.i[k], j = s.contacts.j[k];
-        const double w2 = pair_frequency_squared(p, i, j, 0.5 * p.diameter[i], 0.5 * p.diameter[j], false, c);
-        sum[i] += w2;
-        sum[j] += w2;
-        ++count[i];
-        ++count[j];
+        add(i, j,
+            contact_share(pair_frequencies_squared(p, i, j, 0.5 * p.diameter[i], 0.5 * p.diameter[j],
+                                                   false, c),
+                          false, z));
       }
-    double highest = 0.0;
+    FrequencyBounds highest{0.0, 0.0};
     for (std::size_t i = 0; i < p.size(); ++i)
       {
         if (count[i] == 0)
-          sum[i] = pair_frequency_squared(p, i, i, 0.5 * p.diameter[i], 0.5 * p.diameter[i], true, c);
-        highest = std::max(highest, sum[i]);
+          sum[i] = contact_share(pair_frequencies_squared(p, i, i, 0.5 * p.diameter[i],
+                                                          0.5 * p.diameter[i], true, c),
+                                 true, z);
+        highest.stiffness = std::max(highest.stiffness, sum[i].stiffness);
+        highest.damping   = std::max(highest.damping, sum[i].damping);
       }
     return highest;
   }
 
-  namespace
+  double highest_frequency_squared_bound(const System &s, const ContactParameters &c)
   {
-    // Spectral radius of one step on x'' = -x - 2 z x' (w = 1) with step h:
-    //   v+ = v + h/2 a, x' = x + h v+, v* = v+ + h/2 a (the predicted
-    //   velocity), a' = -x' - 2 z v*, v' = v+ + h/2 a'.
-    double amplification_radius(const double h, const double z)
-    {
-      double m[3][3]; // m[row][column], state (x, v, a)
-      for (int column = 0; column < 3; ++column)
-        {
-          const double x = column == 0, v = column == 1, a = column == 2;
-          const double half = v + 0.5 * h * a, x1 = x + h * half;
-          const double predicted = half + 0.5 * h * a;
-          const double a1 = -x1 - 2.0 * z * predicted;
-          m[0][column] = x1;
-          m[1][column] = half + 0.5 * h * a1;
-          m[2][column] = a1;
-        }
-      const double trace = m[0][0] + m[1][1] + m[2][2];
-      const double minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] -
-                            m[0][2] * m[2][0] + m[1][1] * m[2][2] - m[1][2] * m[2][1];
-      const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-      // lambda^3 - trace lambda^2 + minors lambda - det = 0
-      const double coefficients[4] = {-det, minors, -trace, 1.0};
-      double       roots[6];
-      gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(4);
-      gsl_poly_complex_solve(coefficients, 4, w, roots);
-      gsl_poly_complex_workspace_free(w);
-      double radius = 0.0;
-      for (int k = 0; k < 3; ++k)
-        radius = std::max(radius, std::hypot(roots[2 * k], roots[2 * k + 1]));
-      return radius;
-    }
-  } // namespace
+    return frequency_bounds(s, c).stiffness;
+  }
+
+  double stable_time_step(const double frequency_squared, const double damping_rate)
+  {
+    if (!(frequency_squared > 0.0) || !(damping_rate >= 0.0))
+      throw std::invalid_argument("stable_time_step: need w^2 > 0 and a damping rate >= 0");
+    // The root of (w dt / 2)^2 + gamma dt = 1, written without cancellation.
+    return 2.0 / (damping_rate + std::sqrt(damping_rate * damping_rate + frequency_squared));
+  }
 
   double stable_step_frequency_product(const double z)
   {
     if (!(z >= 0.0))
       throw std::invalid_argument("stable_step_frequency_product: the damping ratio must be >= 0");
-    if (z == 0.0)
-      return 2.0; // undamped velocity-Verlet
-    // Stable below, unstable above: bisection between 0 (stable) and 2
-    // (unstable for any z > 0), to 1e-12.
-    double stable = 0.0, unstable = 2.0;
-    while (unstable - stable > 1e-12)
-      {
-        const double h = 0.5 * (stable + unstable);
-        (amplification_radius(h, z) <= 1.0 + 1e-12 ? stable : unstable) = h;
-      }
-    return stable;
+    return stable_time_step(1.0, 2.0 * z);
   }
 
   double critical_time_step(const System &s, const ContactParameters &c)
   {
-    return stable_step_frequency_product(c.damping_ratio) /
-           std::sqrt(highest_frequency_squared_bound(s, c));
+    const FrequencyBounds b = frequency_bounds(s, c);
+    return stable_time_step(b.stiffness, b.damping);
   }
 } // namespace swellcheck::dem

@@ -10,23 +10,31 @@
 // coordinates, so the highest frequency obeys
 //   w_max^2 <= max over particles p of sum over contacts c of p of
 //              (w_n^2 + w_t^2 + w_g^2),
-// a bound that is never below the truth. The integrator evaluates the
-// viscous damping (ratio z) on the predicted velocity v_n + dt a_n; on a
-// damped oscillator this scheme is stable for w dt <= h*(z), the largest
-// step whose amplification matrix (3x3, state x, v, a) has spectral radius
-// at most 1: h*(0) = 2, h*(0.1) = 1.64, h*(0.3) = 1.13, h*(0.7) = 0.64 (the
-// textbook 2 (sqrt(1 + z^2) - z) is for another scheme and overestimates
-// it: `swellcheck study stability` found runs at z = 0.3 unstable below it).
-// So
-//   dt_critical = h*(z) / w_max_bound.
-// Known limit: in a network the damping matrix is not proportional to the
-// stiffness of the pair modes; the network's stiffest modes oscillate faster
-// than one pair and so carry a damping ratio up to about 2 z. Where the
-// Gershgorin bound on w is tight and z is large this can put the true limit
-// below dt_critical: `swellcheck study stability` finds fraction 1 unstable
-// at z = 0.7 (0.9 stable) on the 300-disk sample, stable at z <= 0.3 up to
-// fraction 1.25. Such a run is stopped by the instability detection
-// (simulation.h), never written out.
+// a bound that is never below the truth. The damping matrix has the same
+// structure with c = 2 z sqrt(k m_eff) (contact_damping.h) in place of k,
+// and c / m_eff = 2 z w, so the largest damping rate gamma of any mode
+// (x.Cx / x.Mx) obeys
+//   gamma_max <= max over p of sum over c of p of 2 z (w_n + w_t + w_g)
+// (a frictional contact damps its normal spring only).
+//
+// The integrator evaluates the damping on the predicted velocity
+// v_n + dt a_n. On one mode x'' = -w^2 x - gamma x' the scheme's 3x3
+// amplification matrix (state x, v, a) has spectral radius <= 1 exactly when
+//   (w dt / 2)^2 + gamma dt <= 1
+// (tests/dem/two_disk_dynamics_test.cc checks this against the matrix); at
+// damping ratio z (gamma = 2 z w) that is w dt <= 2 (sqrt(1 + 4 z^2) - 2 z):
+// 2, 1.64, 1.13, 0.64 at z = 0, 0.1, 0.3, 0.7. (The textbook
+// 2 (sqrt(1 + z^2) - z) is for damping on the half-step velocity; here it
+// would be 31% too large at z = 0.3.) The condition grows with w and with
+// gamma, so the two bounds above together give a step at which every mode
+// of the undamped network, with its damping rate x.Cx / x.Mx, is stable
+// (modes that a non-proportional damping couples are outside this argument;
+// `swellcheck study stability` and tests/dem test it on samples):
+//   dt_critical = 2 / (gamma_b + sqrt(gamma_b^2 + w_b^2)).
+// For one pair it is the exact limit. In a network it is safe where the
+// pair's own limit h(z) / w_b is not: the network's stiffest modes carry a
+// larger damping ratio than one pair (`swellcheck study stability`: with
+// h(z) / w_b, fraction 1 was unstable at z = 0.5 and 0.7 on 300 disks).
 // A particle without contacts counts as touching a copy of itself, so that
 // a first impact is resolved. The estimate ignores the geometric stiffness
 // of the bond law (relative size below f_n/(E_n L) ~ 1e-3).
@@ -42,9 +50,19 @@ namespace swellcheck::dem
   /// (bonds and touching or candidate frictional contacts).
   double highest_frequency_squared_bound(const System &system, const ContactParameters &contact);
 
-  /// h*(z): the largest w dt for which the scheme is stable on a damped
-  /// oscillator of damping ratio z >= 0 (see above), by bisection on the
-  /// spectral radius of its amplification matrix (GSL's polynomial roots).
+  /// The bounds w_b^2 (on the squared frequencies) and gamma_b (on the
+  /// damping rates) above.
+  struct FrequencyBounds
+  {
+    double stiffness; ///< w_b^2
+    double damping;   ///< gamma_b
+  };
+  FrequencyBounds frequency_bounds(const System &system, const ContactParameters &contact);
+
+  /// The largest dt with (w dt / 2)^2 + gamma dt <= 1.
+  double stable_time_step(double frequency_squared, double damping_rate);
+
+  /// h(z) = 2 (sqrt(1 + 4 z^2) - 2 z): the largest w dt at damping ratio z.
   double stable_step_frequency_product(double damping_ratio);
 
   /// dt_critical as above.

@@ -55,9 +55,12 @@ add_library(swellcheck_reports STATIC
   scene_report.cc
   stress_charts.cc
   study_adequacy.cc
+  study_dem_sweeps.cc
+  study_runs.cc
   study_ensemble.cc
   study_stability.cc
   study_work_precision.cc
+  study_work_precision_dem.cc
   version.cc
 )
 add_dependencies(swellcheck_reports swellcheck_git_commit)

@@ -93,6 +93,12 @@ namespace swellcheck::reports
                                               "model adequacy, ensembles");
     study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names));
     study->add_option("--out", study_out, "Run directory")->capture_default_str();
+    std::vector<unsigned> study_sizes;
+    study->add_option("--sizes", study_sizes,
+                      "Sample sizes (disks) of work-precision's and ensemble's size sweeps "
+                      "(defaults 300,1133,4000 and 300,1133)")
+      ->delimiter(',')
+      ->check(CLI::Range(2u, 10000000u));
 
     try
       {
@@ -136,11 +142,13 @@ namespace swellcheck::reports
         else if (study->parsed())
           {
             if (study_name == "work-precision")
-              return run_work_precision_study(study_out, err);
+              return study_sizes.empty() ? run_work_precision_study(study_out, err)
+                                         : run_work_precision_study(study_out, err, study_sizes);
             if (study_name == "stability")
               return run_stability_study(study_out, err);
             if (study_name == "ensemble")
-              return run_ensemble_study(study_out, err);
+              return study_sizes.empty() ? run_ensemble_study(study_out, err)
+                                         : run_ensemble_study(study_out, err, study_sizes);
             if (study_name == "adequacy")
               return run_adequacy_study(study_out, err);
             throw NotBuiltYet("study " + study_name + " is not built yet (issue 8: studies)");

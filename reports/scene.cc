@@ -88,8 +88,9 @@ namespace swellcheck::reports
             "Whether a disk's mass and inertia follow its diameter as it swells.");
 
       // --- Integration: the DEM time stepping.
-      entry("Integration", "time step fraction", "0.1", Patterns::Double(1e-9, 100.0),
-            "Time step as a fraction of the critical one (above 1 is refused unless allowed).");
+      entry("Integration", "time step fraction", "0.5", Patterns::Double(1e-9, 100.0),
+            "Time step as a fraction of the critical one (above 1 is refused unless allowed). "
+            "0.5: its error on E and R(t) is below 1e-4, `swellcheck study work-precision`.");
       entry("Integration", "allow unstable time step", "false", Patterns::Bool(),
             "Run a step above the stability limit anyway (for stability studies).");
       entry("Integration", "end time", "2000", Patterns::Double(0.0, 1e12),

@@ -8,10 +8,12 @@
 
 namespace swellcheck::reports
 {
-  /// work-precision, continuum part (reports/study_work_precision.cc):
-  /// writes DIR/study/work-precision/; returns exit_status::not_built_yet
-  /// while its DEM part is not built.
-  int run_work_precision_study(const std::filesystem::path &out, std::ostream &log);
+  /// work-precision (reports/study_work_precision.cc, its DEM part in
+  /// study_work_precision_dem.cc): the continuum integrators and meshes, and
+  /// the DEM time step, swelling rate and sample `sizes`; writes
+  /// DIR/study/work-precision/.
+  int run_work_precision_study(const std::filesystem::path &out, std::ostream &log,
+                               const std::vector<unsigned> &sizes = {300, 1133, 4000});
 
   /// stability (reports/study_stability.cc): the DEM time-step/damping map
   /// and the continuum integrators towards the blow-up of R(t); writes
@@ -26,9 +28,10 @@ namespace swellcheck::reports
                          const std::vector<unsigned> &sizes = {300, 1133},
                          const std::vector<unsigned> &seeds = {1, 2, 3, 4});
 
-  /// adequacy (reports/study_adequacy.cc): the scene with each part of the
+  /// adequacy (reports/study_adequacy.cc): each scene with each part of the
   /// model the paper calls irrelevant switched off or varied; writes
-  /// DIR/study/adequacy/. About a minute on paper-swelling.
+  /// DIR/study/adequacy/. About a minute per paper scene.
   int run_adequacy_study(const std::filesystem::path &out, std::ostream &log,
-                         const std::string &scene = "paper-swelling");
+                         const std::vector<std::string> &scenes = {"paper-swelling",
+                                                                   "paper-shrinkage"});
 } // namespace swellcheck::reports

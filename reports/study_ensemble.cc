@@ -12,6 +12,7 @@
 #include "reports/pipeline.h"
 #include "reports/run_directory.h"
 #include "reports/studies.h"
+#include "reports/study_runs.h"
 
 #include <nlohmann/json.hpp>
 
@@ -68,6 +69,8 @@ namespace swellcheck::reports
     std::vector<Member>         members;
     log << "study ensemble: " << sizes.size() * seeds.size()
         << " samples (prepare, dem, compare each; the paper's swelling scene)\n";
+    const auto base = out / "study" / "ensemble" / "base.prm";
+    write_study_base(base, "paper-swelling", "subsection Output\n  set write vtu = false\nend\n");
     std::size_t index = 0;
     for (const unsigned particles : sizes)
       for (const unsigned seed : seeds)
@@ -77,17 +80,16 @@ namespace swellcheck::reports
           m.particles = particles;
           m.seed      = seed;
           const std::string name = "swelling-" + std::to_string(particles) + "-seed-" + std::to_string(seed);
-          // A scene file: the paper's swelling scene with another sample.
-          const auto scene = runs / (name + ".prm");
-          write_file_atomically(scene, [&](std::ostream &o) {
-            o << "subsection Sample\n  set particles = " << particles << "\n  set seed = " << seed
-              << "\nend\nsubsection Output\n  set write vtu = false\nend\n";
-          });
-          std::ostringstream quiet;
-          const SceneRun     run = begin_scene_run(scene.string(), runs, quiet);
-          run_dem_stage(run); // prepares the sample (none is embedded for these)
-          m.pass = run_compare_stage(run.directory.root(), quiet);
-          const auto summary = nlohmann::json::parse(read_text_file(run.directory.path("summary.json")));
+          // The paper's swelling scene with another sample (prepared by the
+          // sample stage; none is embedded for these).
+          const StudyMember run = run_study_member(
+            base, "subsection Sample\n  set particles = " + std::to_string(particles) +
+                    "\n  set seed = " + std::to_string(seed) + "\nend\n",
+            runs, name);
+          if (!run.failure.empty())
+            throw std::runtime_error("study ensemble: " + name + ": " + run.failure);
+          m.pass = run.pass;
+          const auto &summary = run.summary;
           if (summary.contains("strength"))
             {
               m.ratio       = summary["strength"]["ratio"].get<double>();
@@ -156,6 +158,22 @@ namespace swellcheck::reports
                     number(s.force_ratio.high) + "], E / E_independent " +
                     number(s.E_over_independent.mean) + " [" + number(s.E_over_independent.low) +
                     ", " + number(s.E_over_independent.high) + "]. ";
+    // The size effect in one sentence, from the smallest and largest size.
+    std::string size_effect = "One size only: no size effect measured.";
+    if (by_size.size() >= 2)
+      {
+        const auto &[n0, s0] = *by_size.begin();
+        const auto &[n1, s1] = *by_size.rbegin();
+        const auto  trend    = [](const double a, const double b) {
+          return std::string(b > a ? "rises" : "falls") + " from " + format_number(a, 3) + " to " +
+                 format_number(b, 3);
+        };
+        size_effect = "From " + std::to_string(n0) + " to " + std::to_string(n1) +
+                      " disks the strength ratio sigma_th / sigma_y " + trend(s0.ratio.mean, s1.ratio.mean) +
+                      " and the force ratio " + trend(s0.force_ratio.mean, s1.force_ratio.mean) +
+                      ": the measured tensile strength depends on the sample size, as the strongest "
+                      "force's excess over the mean does (paper at 1133 disks: 4.3 and 5).";
+      }
     std::vector<std::vector<std::string>> rows;
     for (const auto &m : members)
       rows.push_back({std::to_string(m.particles), std::to_string(m.seed), number(m.ratio),
@@ -165,7 +183,8 @@ namespace swellcheck::reports
       "<h1>Ensemble: independent samples and the size effect</h1><p>The paper's swelling scene on " +
       std::to_string(seeds.size()) +
       " samples (seeds) of each size; mean and Student-t 95% interval. " + html_escape(conclusion) +
-      "</p>" + svg +
+      "</p><figure>" + svg + "<figcaption>" + html_escape(size_effect) +
+      "</figcaption></figure>" +
       html_table({"disks", "seed", "sigma_th/sigma_y", "force ratio", "E (fit)", "E (own)", "checks"},
                  rows);
     study.write_text("index.html", html_page("swellcheck study: ensemble", body));

@@ -3,11 +3,15 @@
 //   - DEM: time step / critical time step against the damping ratio, on a
 //     bonded 300-disk lattice under gradient swelling: every run either
 //     completes or stops with dem::NumericalInstability (never a result).
+//   - DEM: the swelling rate against the sample's elastic wave transit
+//     time, on 300 and 1133 disks (study_dem_sweeps.h): where the
+//     quasi-static agreement with the continuum is lost, detected by the
+//     scene's checks.
 //   - Continuum: each integrator asked to go towards and past the
 //     finite-time blow-up of R(t) on swelling: it completes, or stops with
 //     the time and the reason.
-// Written to DIR/study/stability/ (dem_time_step.csv, continuum_blowup.csv,
-// index.html).
+// Written to DIR/study/stability/ (dem_time_step.csv, swelling_rate.csv,
+// continuum_blowup.csv, index.html).
 #include "reports/csv_writer.h"
 #include "reports/errors.h"
 #include "reports/gnuplot_chart.h"
@@ -15,6 +19,7 @@
 #include "reports/run_directory.h"
 #include "reports/scene.h"
 #include "reports/studies.h"
+#include "reports/study_dem_sweeps.h"
 
 #include "continuum/radial_fe_solver.h"
 #include "dem/lattice_sample.h"
@@ -49,6 +54,99 @@ namespace swellcheck::reports
     {
       return format_number(value, 3);
     }
+
+    // The names of the checks a member failed.
+    std::string failed_checks(const StudyMember &m)
+    {
+      if (!m.failure.empty())
+        return "stopped: " + m.failure;
+      std::string names;
+      if (m.summary.contains("checks"))
+        for (const auto &c : m.summary.at("checks"))
+          if (!c.at("pass").get<bool>())
+            names += (names.empty() ? "" : ", ") + c.at("name").get<std::string>();
+      return names;
+    }
+
+    struct RateMap
+    {
+      std::vector<SweepPoint> points;
+      std::string             chart, conclusion;
+    };
+
+    // The swelling rate against the elastic wave transit time R0 / c.
+    RateMap swelling_rate_map(const std::filesystem::path &dir, std::ostream &log)
+    {
+      RateMap map;
+      log << "study stability: swelling rate against the wave transit time (to alpha t = 0.006)\n";
+      for (const auto &[particles, rates] :
+           std::vector<std::pair<unsigned, std::vector<double>>>{
+             {300, {1e-4, 3e-5, 1e-5, 3e-6, 1e-6}}, {1133, {1e-4, 3e-5, 1e-5, 3e-6}}})
+        {
+          auto points = swelling_rate_sweep(dir, particles, rates, log);
+          map.points.insert(map.points.end(), points.begin(), points.end());
+        }
+      GnuplotChart chart;
+      std::map<unsigned, std::string> R_lines, E_lines;
+      std::string                     failed;
+      for (const auto &p : map.points)
+        {
+          if (!p.member.failure.empty())
+            continue;
+          const std::string x = number(std::abs(p.value) * p.transit_time);
+          R_lines[p.particles] += x + " " + number(p.R_error) + "\n";
+          E_lines[p.particles] += x + " " + number(p.E_error) + "\n";
+          if (!p.member.pass)
+            failed += x + " " + number(std::max(p.R_error, p.E_error)) + "\n";
+        }
+      std::string plot;
+      for (const auto &[particles, data] : R_lines)
+        {
+          const std::string n = std::to_string(particles);
+          chart.data["R" + n + ".dat"] = data;
+          chart.data["E" + n + ".dat"] = E_lines[particles];
+          plot += (plot.empty() ? "plot " : ", ") + gnuplot_quote("R" + n + ".dat") +
+                  " using 1:2 with linespoints title " + gnuplot_quote("R(t) error, " + n + " disks") +
+                  ", " + gnuplot_quote("E" + n + ".dat") + " using 1:2 with linespoints dt 2 title " +
+                  gnuplot_quote("E error, " + n + " disks");
+        }
+      chart.data["failed.dat"] = failed.empty() ? "nan nan\n" : failed;
+      plot += ", 'failed.dat' using 1:2 with points pt 2 ps 2.5 lc rgb '#d62728' title 'a check failed'";
+      chart.script = "set logscale xy\nset format y '10^{%L}'\n"
+                     "set xlabel 'alpha R_0 / c (swelling rate x elastic wave transit time)'\n"
+                     "set ylabel 'error against the continuum'\nset grid\nset key outside below\n" +
+                     plot + "\n";
+      // Per size: the largest alpha T with every check passing, the smallest
+      // with one failing, and which.
+      std::string conclusion = "Quasi-static agreement by sample size:";
+      for (const unsigned particles : {300u, 1133u})
+        {
+          double            passing = 0.0;
+          const SweepPoint *failing = nullptr;
+          for (const auto &p : map.points)
+            {
+              if (p.particles != particles)
+                continue;
+              const double aT = std::abs(p.value) * p.transit_time;
+              if (p.member.pass)
+                passing = std::max(passing, aT);
+              else if (!failing || aT < std::abs(failing->value) * failing->transit_time)
+                failing = &p;
+            }
+          conclusion += " " + std::to_string(particles) + " disks pass up to alpha R0/c = " +
+                        number(passing) +
+                        (failing ? ", fail from " + number(std::abs(failing->value) * failing->transit_time) +
+                                     " (alpha = " + number(failing->value) + ": " +
+                                     failed_checks(failing->member) + ")"
+                                 : ", never fail") +
+                        ";";
+        }
+      conclusion.back() = '.';
+      map.conclusion = conclusion;
+      map.chart      = "<figure>" + svg_for_html(render_chart_svg(chart), "sr") + "<figcaption>" +
+                  html_escape(conclusion) + "</figcaption></figure>";
+      return map;
+    }
   } // namespace
 
   int run_stability_study(const std::filesystem::path &out, std::ostream &log)
@@ -61,7 +159,7 @@ namespace swellcheck::reports
     base.loading.swelling_rate = 1e-4;
     const dem::Sample lattice  = dem::make_bonded_triangular_lattice(base.sample);
     std::vector<DemOutcome> dem_outcomes;
-    const std::vector<double> fractions = {0.25, 0.5, 0.75, 0.9, 1.0, 1.1, 1.25, 1.5, 2.0};
+    const std::vector<double> fractions = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0};
     const std::vector<double> dampings  = {0.0, 0.05, 0.1, 0.3, 0.7};
     log << "study stability: DEM time step against damping (" << lattice.particles.size()
         << "-disk bonded lattice, " << fractions.size() * dampings.size() << " runs)\n";
@@ -151,7 +249,7 @@ namespace swellcheck::reports
     chart.data["unstable.dat"] = unstable_points.empty() ? "nan nan\n" : unstable_points;
     chart.script = "set xlabel 'time step / critical time step (dem/time_step.h)'\n"
                    "set ylabel 'contact damping ratio'\nset grid\nset key outside below\n"
-                   "set xrange [0:2.2]\nset yrange [-0.05:0.75]\n"
+                   "set xrange [0:6.5]\nset yrange [-0.05:0.75]\n"
                    "plot 'stable.dat' using 1:2 with points pt 7 ps 1.5 lc rgb '#1f77b4' title "
                    "'completed', 'unstable.dat' using 1:2 with points pt 2 ps 2 lc rgb '#d62728' "
                    "title 'stopped: instability detected'\n";
@@ -189,6 +287,14 @@ namespace swellcheck::reports
                            "paper's 1.5, and none returns a number past it."
                        : "No integrator stopped up to alpha t = 1.5.";
 
+    const RateMap rate_map = swelling_rate_map(out / "study" / "stability", log);
+    study.write("swelling_rate.csv", [&](std::ostream &o) { write_sweep_csv(o, rate_map.points); });
+    std::vector<std::vector<std::string>> rate_rows;
+    for (const auto &p : rate_map.points)
+      rate_rows.push_back({std::to_string(p.particles), number(p.value), number(p.transit_time),
+                           number(std::abs(p.value) * p.transit_time), number(p.E_error),
+                           number(p.R_error), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
+
     std::vector<std::vector<std::string>> dem_rows, continuum_rows;
     for (const auto &d : dem_outcomes)
       dem_rows.push_back({number(d.damping), number(d.fraction), d.stable ? "completed" : "stopped",
@@ -201,17 +307,20 @@ namespace swellcheck::reports
       "<h1>Stability: where the methods fail</h1>"
       "<h2>DEM: time step against damping</h2><p>Bonded 300-disk lattice, gradient swelling, "
       "3000 steps per run, Integration/allow unstable time step set. " +
-      html_escape(dem_conclusion) + "</p>" + dem_chart +
+      html_escape(dem_conclusion) + "</p><figure>" + dem_chart + "<figcaption>" +
+      html_escape(dem_conclusion) + "</figcaption></figure>" +
       html_table({"damping", "fraction", "outcome", "how it was detected"}, dem_rows) +
       "<h2>Continuum: integrators towards the blow-up of R(t)</h2><p>" +
       html_escape(continuum_conclusion) + "</p>" +
       html_table({"integrator", "alpha t", "outcome"}, continuum_rows) +
-      "<p>Not built yet: the map of the swelling rate against the sample's wave transit time "
-      "(where the quasi-static agreement is lost).</p>";
+      "<h2>DEM: swelling rate against the wave transit time</h2><p>The paper's swelling scene to "
+      "alpha t = 0.006 at several rates on 300 and 1133 disks; c = sqrt(E / (phi rho)) with the "
+      "sample's own E. " + html_escape(rate_map.conclusion) + "</p>" + rate_map.chart +
+      html_table({"disks", "alpha", "R0/c", "alpha R0/c", "E error", "R error", "checks"}, rate_rows);
     study.write_text("index.html", html_page("swellcheck study: stability", body));
     log << "study stability: " << dem_conclusion << "\nstudy stability: " << continuum_conclusion
-        << "\n  wrote " << study.path("index.html").string() << '\n'
-        << "study stability: the swelling-rate map is not built yet (issue 8: studies)\n";
-    return exit_status::not_built_yet;
+        << "\nstudy stability: " << rate_map.conclusion << "\n  wrote "
+        << study.path("index.html").string() << '\n';
+    return exit_status::success;
   }
 } // namespace swellcheck::reports

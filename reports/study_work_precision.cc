@@ -10,6 +10,7 @@
 #include "reports/run_directory.h"
 #include "reports/scene.h"
 #include "reports/studies.h"
+#include "reports/study_dem_sweeps.h"
 
 #include "continuum/radial_fe_solver.h"
 #include "continuum/rate_exact_solution.h"
@@ -48,7 +49,8 @@ namespace swellcheck::reports
     }
   } // namespace
 
-  int run_work_precision_study(const std::filesystem::path &out, std::ostream &log)
+  int run_work_precision_study(const std::filesystem::path &out, std::ostream &log,
+                                const std::vector<unsigned> &sizes)
   {
     // The paper's swelling scene at alpha t = 0.5: far enough into the
     // finite-strain regime that time integration, not only the mesh, counts.
@@ -183,18 +185,25 @@ namespace swellcheck::reports
                       std::to_string(o.degree),
                       o.failure.empty() ? number(o.sigma_rr_error) : "failed: " + html_escape(o.failure),
                       number(o.radius_error), number(1e3 * o.wall_s), std::to_string(o.rhs)});
-    const std::string body =
-      "<h1>Work-precision: the continuum's finite-element solve</h1>"
+    const std::string continuum_section =
+      "<h2>Continuum: the finite-element solve</h2>"
       "<p>Errors at the final time (alpha t = 0.5, the paper's swelling scene, E = 1) against "
       "the Chebyshev reference, against wall time; one line per method. " +
-      html_escape(conclusion) + "</p><h2>sigma_rr</h2>" + sigma_chart + "<h2>R</h2>" + radius_chart +
-      "<p>The DEM part of this study (error of E and R(t) against the time step, the rate and the "
-      "sample size) is not built yet.</p>" +
+      html_escape(conclusion) + "</p><h3>sigma_rr</h3><figure>" + sigma_chart +
+      "<figcaption>" + html_escape(cheapest(false, 1e-6)) + " The mesh bounds sigma_rr: the "
+      "tolerance sweeps on 32 cells flatten at the spatial error.</figcaption></figure><h3>R</h3>"
+      "<figure>" + radius_chart + "<figcaption>" + html_escape(cheapest(true, 1e-10)) +
+      " R (the outer node) shows the time integration.</figcaption></figure>" +
       html_table({"method", "rtol", "cells", "P", "sigma_rr error", "R error", "wall (ms)", "RHS"}, rows);
+    log << "study work-precision: " << conclusion << '\n';
+
+    const DemWorkPrecision dem = dem_work_precision(out / "study" / "work-precision", sizes, log);
+    study.write("dem.csv", [&](std::ostream &o) { write_sweep_csv(o, dem.points); });
+    const std::string body = "<h1>Work-precision: accuracy against cost</h1>" + continuum_section +
+                             dem.section;
     study.write_text("index.html", html_page("swellcheck study: work-precision", body));
-    log << "study work-precision: " << conclusion << "\n  wrote "
-        << study.path("index.html").string() << "\n"
-        << "study work-precision: the DEM part is not built yet (issue 8: studies)\n";
-    return exit_status::not_built_yet;
+    log << "study work-precision: " << dem.conclusion << "\n  wrote "
+        << study.path("index.html").string() << '\n';
+    return exit_status::success;
   }
 } // namespace swellcheck::reports

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <gsl/gsl_poly.h>
+
 #include <cmath>
 #include <string>
 
@@ -96,8 +98,64 @@ namespace swellcheck::dem
                             c.tangential_stiffness * (2.0 / m + 2.0 * arm * arm / inertia) +
                             c.rotational_stiffness * 2.0 / inertia;
     EXPECT_NEAR(highest_frequency_squared_bound(s, c), expected, 1e-14 * expected);
-    EXPECT_NEAR(critical_time_step(s, c),
-                stable_step_frequency_product(c.damping_ratio) / std::sqrt(expected), 1e-15);
+    // The damping rate bound: 2 z times the sum of the three frequencies.
+    const double gamma = 2.0 * c.damping_ratio *
+                         (std::sqrt(c.normal_stiffness * 2.0 / m) +
+                          std::sqrt(c.tangential_stiffness * (2.0 / m + 2.0 * arm * arm / inertia)) +
+                          std::sqrt(c.rotational_stiffness * 2.0 / inertia));
+    EXPECT_NEAR(frequency_bounds(s, c).damping, gamma, 1e-14 * gamma);
+    // The root of (w dt / 2)^2 + gamma dt = 1.
+    const double dt = critical_time_step(s, c);
+    EXPECT_NEAR(0.25 * expected * dt * dt + gamma * dt, 1.0, 1e-14);
+  }
+
+  namespace
+  {
+    // Spectral radius of one step of the integrator on x'' = -x - 2 z x'
+    // (w = 1) with step h, written out independently of dem/: half kick,
+    // drift, the damping on the predicted velocity v+ + h/2 a, half kick.
+    double amplification_radius(const double h, const double z)
+    {
+      double m[3][3]; // m[row][column], state (x, v, a)
+      for (int column = 0; column < 3; ++column)
+        {
+          const double x = column == 0, v = column == 1, a = column == 2;
+          const double half = v + 0.5 * h * a, x1 = x + h * half;
+          const double a1 = -x1 - 2.0 * z * (half + 0.5 * h * a);
+          m[0][column] = x1;
+          m[1][column] = half + 0.5 * h * a1;
+          m[2][column] = a1;
+        }
+      // lambda^3 - trace lambda^2 + minors lambda - det = 0
+      const double trace  = m[0][0] + m[1][1] + m[2][2];
+      const double minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] -
+                            m[0][2] * m[2][0] + m[1][1] * m[2][2] - m[1][2] * m[2][1];
+      const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+      const double coefficients[4] = {-det, minors, -trace, 1.0};
+      double       roots[6];
+      gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(4);
+      gsl_poly_complex_solve(coefficients, 4, w, roots);
+      gsl_poly_complex_workspace_free(w);
+      double radius = 0.0;
+      for (int k = 0; k < 3; ++k)
+        radius = std::max(radius, std::hypot(roots[2 * k], roots[2 * k + 1]));
+      return radius;
+    }
+  } // namespace
+
+  TEST(CriticalTimeStep, ClosedFormIsTheAmplificationMatrixLimit)
+  {
+    // h(z) = 2 (sqrt(1 + 4 z^2) - 2 z) is where the spectral radius of the
+    // scheme's amplification matrix crosses 1.
+    for (const double z : {0.0, 0.05, 0.1, 0.3, 0.5, 0.7, 0.9})
+      {
+        const double h = stable_step_frequency_product(z);
+        EXPECT_NEAR(h, 2.0 * (std::sqrt(1.0 + 4.0 * z * z) - 2.0 * z), 1e-14) << z;
+        EXPECT_LE(amplification_radius(0.999 * h, z), 1.0 + 1e-9) << z;
+        EXPECT_GT(amplification_radius(1.001 * h, z), 1.0 + 1e-6) << z;
+      }
   }
 
   TEST(CriticalTimeStep, IsExactForTheNormalModeAndInstabilityIsDetected)
@@ -134,7 +192,7 @@ namespace swellcheck::dem
 
   TEST(CriticalTimeStep, IsExactForTheDampedNormalModeToo)
   {
-    // The same pair with damping: the critical step h*(z)/w of the scheme
+    // The same pair with damping: the critical step h(z)/w of the scheme
     // (damping on the predicted velocity) is the limit, just below it the
     // run is stable and just above it diverges. (The textbook limit
     // 2 (sqrt(1 + z^2) - z) / w is 31% too large at z = 0.3.)
@@ -192,7 +250,9 @@ namespace swellcheck::dem
     p.integration.allow_unstable_time_step = true;
     p.integration.time_step_fraction = 5.0;
     p.integration.end_time = 1e4;
-    p.integration.end_condition = EndCondition::first_break;
+    // Not the first break: a diverging run breaks bonds within a few steps
+    // and would end there; the instability must be caught all the same.
+    p.integration.end_condition = EndCondition::end_time;
     Simulation simulation(sample, p);
     EXPECT_THROW(simulation.run(), NumericalInstability);
   }

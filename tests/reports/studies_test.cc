@@ -1,7 +1,8 @@
-// The studies: work-precision (its continuum part), stability, ensemble.
-// `swellcheck study work-precision` (its continuum part): every setting
-// runs, the adaptive ones keep their error within their tolerance, and the
-// page holds its two charts.
+// The studies: work-precision, stability, ensemble, adequacy.
+// `swellcheck study work-precision`: every continuum setting runs, the
+// adaptive ones keep their error within their tolerance; the DEM time step
+// converges and its error is far below the model's, the fastest swelling
+// rate loses the agreement; every chart has a caption.
 #include "reports/csv_reader.h"
 #include "reports/errors.h"
 
@@ -9,19 +10,20 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace swellcheck::reports
 {
   using testing::read_file;
   using testing::run_swellcheck;
   using testing::ScratchDirectory;
 
-  TEST(Study, WorkPrecisionContinuumPart)
+  TEST(Study, WorkPrecision)
   {
     const ScratchDirectory dir;
-    const auto result = run_swellcheck({"study", "work-precision", "--out", dir.path().string()});
-    // The DEM part is not built yet: the study says so with status 3.
-    EXPECT_EQ(result.status, exit_status::not_built_yet) << result.err;
-    EXPECT_NE(result.err.find("DEM part is not built yet"), std::string::npos) << result.err;
+    const auto result = run_swellcheck(
+      {"study", "work-precision", "--sizes", "300", "--out", dir.path().string()});
+    EXPECT_EQ(result.status, exit_status::success) << result.err;
     const auto table = CsvTable::read(dir / "study/work-precision/continuum.csv");
     ASSERT_EQ(table.rows(), 20u);
     std::size_t adaptive = 0;
@@ -38,18 +40,50 @@ namespace swellcheck::reports
           << table.text(r, "method") << " rtol " << table.number(r, "rtol");
       }
     EXPECT_EQ(adaptive, 12u);
+
+    // The DEM part: 5 time steps, 5 swelling rates, 1 size.
+    const auto dem = CsvTable::read(dir / "study/work-precision/dem.csv");
+    ASSERT_EQ(dem.rows(), 11u);
+    for (std::size_t r = 0; r < 5; ++r)
+      {
+        ASSERT_EQ(dem.text(r, "sweep"), "time step");
+        // The time step's own error stays far below the tolerances (0.1 of
+        // the strain for R): the scenes' default fraction is not what limits
+        // the agreement.
+        EXPECT_LT(dem.number(r, "E_error_vs_reference"), 1e-3) << dem.number(r, "value");
+        EXPECT_LT(dem.number(r, "R_error_vs_reference"), 1e-3) << dem.number(r, "value");
+        EXPECT_EQ(dem.number(r, "checks_pass"), 1.0) << dem.number(r, "value");
+      }
+    // Convergence: the smallest step (row 4, 0.05) is closer to the
+    // reference than the largest (row 0, 0.8).
+    EXPECT_LT(dem.number(4, "R_error_vs_reference"), dem.number(0, "R_error_vs_reference"));
+    EXPECT_LT(dem.number(4, "E_error_vs_reference"), dem.number(0, "E_error_vs_reference"));
+    // The swelling rate (rows 5..9, 1e-4 down to 1e-6): the fastest loses
+    // the quasi-static agreement (a check fails, R drifts), the slowest
+    // keeps it.
+    ASSERT_EQ(dem.text(5, "sweep"), "swelling rate");
+    EXPECT_EQ(dem.number(5, "checks_pass"), 0.0);
+    EXPECT_EQ(dem.number(9, "checks_pass"), 1.0);
+    EXPECT_GT(dem.number(5, "R_error_over_strain"), 2.0 * dem.number(9, "R_error_over_strain"));
+    EXPECT_EQ(dem.text(10, "sweep"), "sample size");
+
     const std::string html = read_file(dir / "study/work-precision/index.html");
-    std::size_t       svgs = 0;
+    std::size_t       svgs = 0, captions = 0;
     for (auto at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
       ++svgs;
-    EXPECT_EQ(svgs, 2u);
+    for (auto at = html.find("<figcaption>"); at != std::string::npos; at = html.find("<figcaption>", at + 1))
+      ++captions;
+    EXPECT_EQ(svgs, 5u);
+    EXPECT_EQ(captions, 5u) << "every chart has its caption";
     EXPECT_NE(html.find("The cheapest setting reaching"), std::string::npos);
+    EXPECT_NE(html.find("observed order"), std::string::npos);
   }
 } // namespace swellcheck::reports
 // `swellcheck study stability`: every DEM run either completes or is
-// stopped by the instability detection; small steps are stable, twice the
-// critical step with damping is not; the continuum integrators stop at the
-// blow-up of R(t).
+// stopped by the instability detection; up to the critical step every run
+// is stable, and each damping finds its limit above it; the swelling rate
+// map loses the quasi-static agreement at the fast end; the continuum
+// integrators stop at the blow-up of R(t).
 #include "reports/csv_reader.h"
 #include "reports/errors.h"
 
@@ -67,23 +101,40 @@ namespace swellcheck::reports
   {
     const ScratchDirectory dir;
     const auto result = run_swellcheck({"study", "stability", "--out", dir.path().string()});
-    EXPECT_EQ(result.status, exit_status::not_built_yet) << result.err;
+    EXPECT_EQ(result.status, exit_status::success) << result.err;
     const auto dem = CsvTable::read(dir / "study/stability/dem_time_step.csv");
-    ASSERT_EQ(dem.rows(), 45u);
+    ASSERT_EQ(dem.rows(), 55u);
+    std::map<double, bool> diverged; // damping ratio -> some fraction was unstable
     for (std::size_t r = 0; r < dem.rows(); ++r)
       {
         const double fraction = dem.number(r, "time_step_fraction");
+        const double damping  = dem.number(r, "damping_ratio");
         const bool   stable   = dem.number(r, "stable") != 0.0;
-        // Half the critical step is stable at every damping; twice it is
-        // unstable once damping acts (the bound is exact for the undamped
-        // normal mode only, and loose by up to 2x in dt elsewhere).
-        if (fraction <= 0.5)
-          EXPECT_TRUE(stable) << "fraction " << fraction << ", damping " << dem.number(r, "damping_ratio");
-        if (fraction >= 2.0 && dem.number(r, "damping_ratio") >= 0.1)
-          EXPECT_FALSE(stable) << "fraction " << fraction;
+        // The critical step is a bound (dem/time_step.h): every fraction up
+        // to 1 is stable at every damping; above it, every damping finds its
+        // limit within the map, and the instability is detected.
+        if (fraction <= 1.0)
+          {
+            EXPECT_TRUE(stable) << "fraction " << fraction << ", damping " << damping;
+          }
         if (!stable)
-          EXPECT_NE(dem.text(r, "detected"), "completed");
+          {
+            diverged[damping] = true;
+            EXPECT_NE(dem.text(r, "detected"), "completed");
+          }
       }
+    EXPECT_EQ(diverged.size(), 5u) << "every damping ratio has an unstable fraction in the map";
+    // The swelling rate map: 5 rates on 300 disks, 4 on 1133; for each size
+    // the slowest rate keeps the quasi-static agreement and the fastest
+    // loses it.
+    const auto rates = CsvTable::read(dir / "study/stability/swelling_rate.csv");
+    ASSERT_EQ(rates.rows(), 9u);
+    EXPECT_EQ(rates.number(0, "checks_pass"), 0.0);
+    EXPECT_EQ(rates.number(4, "checks_pass"), 1.0);
+    EXPECT_EQ(rates.number(5, "checks_pass"), 0.0);
+    EXPECT_EQ(rates.number(8, "checks_pass"), 1.0);
+    // The larger sample has the longer wave transit time.
+    EXPECT_GT(rates.number(5, "transit_time"), 1.5 * rates.number(0, "transit_time"));
     const auto continuum = CsvTable::read(dir / "study/stability/continuum_blowup.csv");
     ASSERT_EQ(continuum.rows(), 18u);
     for (std::size_t r = 0; r < continuum.rows(); ++r)
@@ -94,9 +145,13 @@ namespace swellcheck::reports
         // (continuum/rate_exact.md): below 1.4 every integrator completes,
         // at the paper's 1.5 every one stops.
         if (alpha_t <= 1.4)
-          EXPECT_TRUE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          {
+            EXPECT_TRUE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          }
         if (alpha_t >= 1.5)
-          EXPECT_FALSE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          {
+            EXPECT_FALSE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          }
       }
     EXPECT_NE(read_file(dir / "study/stability/index.html").find("<svg"), std::string::npos);
   }
@@ -136,7 +191,7 @@ namespace swellcheck::reports
   {
     const ScratchDirectory dir;
     std::ostringstream     log;
-    EXPECT_EQ(run_adequacy_study(dir.path(), log, "small-swelling"), exit_status::success) << log.str();
+    EXPECT_EQ(run_adequacy_study(dir.path(), log, {"small-swelling"}), exit_status::success) << log.str();
     const auto table = CsvTable::read(dir / "study/adequacy/adequacy.csv");
     ASSERT_GT(table.rows(), 5u * 8u); // five variants, every check and fit.E
     std::size_t fixed_mass = 0;
@@ -150,6 +205,6 @@ namespace swellcheck::reports
           EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
         }
     EXPECT_GE(fixed_mass, 8u);
-    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("does not matter"), std::string::npos);
+    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need: "), std::string::npos);
   }
 } // namespace swellcheck::reports

@@ -1,0 +1,45 @@
+// The members of a study: variants of one base scene, each run through the
+// sample, dem and compare stages in its own directory RUNS/NAME/, with the
+// DEM wall time measured. Shared by the studies (studies.h), so that a
+// variant is written, run and read one way.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace swellcheck::reports
+{
+  struct StudyMember
+  {
+    std::string           name;
+    std::filesystem::path directory; ///< RUNS/NAME
+    bool                  pass       = false; ///< every check passed
+    double                dem_wall_s = 0.0;   ///< wall time of the dem stage (s)
+    nlohmann::json        summary;            ///< summary.json, when compared
+    std::string           failure;            ///< why the run stopped; empty if it ran
+  };
+
+  /// Writes BASE: the scene's used.prm (every parameter, so that later
+  /// changes of the built-in defaults do not move a study's base silently)
+  /// with `extra` PRM text after it.
+  void write_study_base(const std::filesystem::path &base, const std::string &scene,
+                        const std::string &extra = "");
+
+  /// Writes RUNS/NAME.prm ("include BASE" and `overrides`, PRM text) and runs
+  /// it: sample, dem (timed), compare. A run that stops with an error (an
+  /// instability, a stage that throws) is a member with `failure` set, not
+  /// an exception: in a sweep a failure is data.
+  StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
+                               const std::filesystem::path &runs, const std::string &name);
+
+  /// The largest deviation of the DEM radius from the continuum's
+  /// parameter-free prediction, over the predicted strain: 0.1 x the value
+  /// of the check radius.max_relative_error over its tolerance (the check
+  /// counts the snapshots before failure, compare/scene_analysis.cc).
+  double radius_error_over_strain(const StudyMember &member);
+
+  /// |E fitted (rate-exact) / E of the sample's own elastic test - 1|.
+  double modulus_error(const StudyMember &member);
+} // namespace swellcheck::reports

@@ -1,0 +1,178 @@
+// `swellcheck study work-precision`, the DEM part: the error of the fitted E
+// and of R(t) against the DEM wall time across the time step, the swelling
+// rate and the sample size (study_dem_sweeps.h), and the time step's
+// observed order of convergence against the finest step.
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "reports/study_dem_sweeps.h"
+
+#include <gsl/gsl_fit.h>
+
+#include <cmath>
+#include <map>
+#include <ostream>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    std::string number(const double value)
+    {
+      return format_number(value, 3);
+    }
+
+    // A log-log chart: one line per key of `lines` (x y pairs).
+    std::string log_log_chart(const std::map<std::string, std::string> &lines,
+                              const std::string &xlabel, const std::string &ylabel,
+                              const std::string &id)
+    {
+      GnuplotChart chart;
+      std::string  plot;
+      int          index = 0;
+      for (const auto &[title, data] : lines)
+        {
+          if (data.empty())
+            continue;
+          const std::string file = "line" + std::to_string(index++) + ".dat";
+          chart.data[file]       = data;
+          plot += (plot.empty() ? "plot " : ", ") + gnuplot_quote(file) +
+                  " using 1:2 with linespoints title " + gnuplot_quote(title);
+        }
+      chart.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel " +
+                     gnuplot_quote(xlabel) + "\nset ylabel " + gnuplot_quote(ylabel) +
+                     "\nset key outside below\nset grid\n" + plot + "\n";
+      return svg_for_html(render_chart_svg(chart), id);
+    }
+
+    // Slope of log(error) against log(fraction): the observed order.
+    double observed_order(const std::vector<SweepPoint> &points, const bool radius)
+    {
+      std::vector<double> x, y;
+      for (const auto &p : points)
+        {
+          const double e = radius ? p.R_self_error : p.E_self_error;
+          if (p.sweep == "time step" && std::isfinite(e) && e > 0.0)
+            x.push_back(std::log(p.value)), y.push_back(std::log(e));
+        }
+      if (x.size() < 2)
+        return NAN;
+      double c0, c1, cov00, cov01, cov11, sumsq;
+      gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+      return c1;
+    }
+
+    const SweepPoint *cheapest_below(const std::vector<SweepPoint> &points, const double E_target,
+                                     const double R_target)
+    {
+      const SweepPoint *best = nullptr;
+      for (const auto &p : points)
+        if (p.member.failure.empty() && p.E_error <= E_target && p.R_error <= R_target &&
+            (!best || p.member.dem_wall_s < best->member.dem_wall_s))
+          best = &p;
+      return best;
+    }
+  } // namespace
+
+  DemWorkPrecision dem_work_precision(const std::filesystem::path &dir,
+                                      const std::vector<unsigned> &sizes, std::ostream &log)
+  {
+    DemWorkPrecision out;
+    log << "study work-precision: DEM time step (300 disks, alpha = 1e-5 to alpha t = 0.006)\n";
+    auto steps = time_step_sweep(dir, 300, {0.8, 0.4, 0.2, 0.1, 0.05}, log);
+    log << "study work-precision: DEM swelling rate (300 disks, to alpha t = 0.006)\n";
+    auto rates = swelling_rate_sweep(dir, 300, {1e-4, 3e-5, 1e-5, 3e-6, 1e-6}, log);
+    log << "study work-precision: DEM sample size (the paper's swelling scene)\n";
+    auto size_points = sample_size_sweep(dir, sizes, log);
+    for (auto *sweep : {&steps, &rates, &size_points})
+      out.points.insert(out.points.end(), sweep->begin(), sweep->end());
+
+    // Error against the continuum against cost, one line per sweep.
+    std::map<std::string, std::string> E_lines, R_lines, self_E, self_R;
+    for (const auto &p : out.points)
+      {
+        if (!p.member.failure.empty())
+          continue;
+        const std::string title = p.sweep == "time step"     ? "time step (300 disks)" :
+                                  p.sweep == "swelling rate" ? "swelling rate (300 disks)" :
+                                                               "sample size (alpha = 2e-6)";
+        const std::string wall = number(p.member.dem_wall_s);
+        if (p.E_error > 0.0)
+          E_lines[title] += wall + " " + number(p.E_error) + "\n";
+        if (p.R_error > 0.0)
+          R_lines[title] += wall + " " + number(p.R_error) + "\n";
+        if (p.sweep == "time step")
+          {
+            if (p.E_self_error > 0.0)
+              self_E["E"] += number(p.value) + " " + number(p.E_self_error) + "\n";
+            if (p.R_self_error > 0.0)
+              self_R["R(t)"] += number(p.value) + " " + number(p.R_self_error) + "\n";
+          }
+      }
+    std::map<std::string, std::string> self_lines;
+    for (auto *m : {&self_E, &self_R})
+      for (const auto &[k, v] : *m)
+        self_lines[k] = v;
+    const std::string E_chart =
+      log_log_chart(E_lines, "DEM wall time (s)", "|E_{fit} / E_{own} - 1|", "wpdE");
+    const std::string R_chart = log_log_chart(
+      R_lines, "DEM wall time (s)", "max |R_{DEM} - R_{pred}| / (R_{pred} - R_0)", "wpdR");
+    const std::string self_chart =
+      log_log_chart(self_lines, "time step / critical time step",
+                    "error against the run at 1/2 the smallest step", "wpdS");
+
+    // Conclusions from the data.
+    const double order_E = observed_order(steps, false), order_R = observed_order(steps, true);
+    const SweepPoint &at_default = steps[3]; // fraction 0.1, the scenes' default
+    std::string  conclusion =
+      "Time step: against the run at half the smallest step, E converges with observed order " +
+      number(order_E) + " and R(t) with order " + number(order_R) +
+      " in the time step; at the default fraction 0.1 the time step's error (E " +
+      number(at_default.E_self_error) + ", R " + number(at_default.R_self_error) +
+      ") is far below the model's error against the continuum (E " + number(at_default.E_error) +
+      ", R " + number(at_default.R_error) + "). ";
+    // The swelling rate: where the agreement with the continuum is lost.
+    std::string rate_text = "Swelling rate: the E error is";
+    for (const auto &p : rates)
+      rate_text += " " + number(p.E_error) + " at " + number(p.value) + ",";
+    rate_text += " the R error";
+    for (const auto &p : rates)
+      rate_text += " " + number(p.R_error) + ",";
+    rate_text.back() = ';';
+    rate_text += " the cost grows as 1/alpha (" + number(rates.front().member.dem_wall_s) + " s to " +
+                 number(rates.back().member.dem_wall_s) + " s). ";
+    conclusion += rate_text;
+    std::string size_text = "Sample size:";
+    for (const auto &p : size_points)
+      size_text += " " + std::to_string(p.particles) + " disks E error " + number(p.E_error) +
+                   ", R error " + number(p.R_error) + ", " + number(p.member.dem_wall_s) + " s;";
+    size_text.back() = '.';
+    conclusion += size_text;
+    if (const SweepPoint *best = cheapest_below(out.points, 0.1, 0.1))
+      conclusion += " The cheapest run with both errors below 0.1 is the " + best->sweep + " point " +
+                    number(best->value) + " (" + std::to_string(best->particles) + " disks, " +
+                    number(best->member.dem_wall_s) + " s).";
+    out.conclusion = conclusion;
+
+    std::vector<std::vector<std::string>> rows;
+    for (const auto &p : out.points)
+      rows.push_back({html_escape(p.sweep), number(p.value), std::to_string(p.particles),
+                      p.member.failure.empty() ? number(p.E_error) : "stopped: " + html_escape(p.member.failure),
+                      number(p.R_error), number(p.E_self_error), number(p.R_self_error),
+                      number(p.member.dem_wall_s), p.member.pass ? "pass" : "FAIL"});
+    out.section =
+      "<h2>DEM: time step, swelling rate, sample size</h2><p>" + html_escape(conclusion) +
+      "</p><h3>E against cost</h3><figure>" + E_chart +
+      "<figcaption>The fitted E against the sample's own (linear network solve): its error falls "
+      "with the swelling rate and the sample size, not with the time step, whose line is flat at "
+      "the model's error.</figcaption></figure><h3>R(t) against cost</h3><figure>" +
+      R_chart +
+      "<figcaption>The DEM radius against the continuum's parameter-free R(t), over the "
+      "predicted strain, before failure.</figcaption></figure><h3>Time step convergence</h3><figure>" +
+      self_chart + "<figcaption>E and R(t) against the run at half the smallest time step: observed "
+      "order " + number(order_E) + " (E) and " + number(order_R) + " (R).</figcaption></figure>" +
+      html_table({"sweep", "value", "disks", "E error", "R error", "E vs finest", "R vs finest",
+                  "dem (s)", "checks"},
+                 rows);
+    return out;
+  }
+} // namespace swellcheck::reports
