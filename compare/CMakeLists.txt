@@ -6,6 +6,7 @@ add_library(swellcheck_compare STATIC
   elastic_moduli.cc
   failure_analysis.cc
   field_checks.cc
+  sample_checks.cc
   modulus_fit.cc
   sample_radius.cc
   scene_analysis.cc

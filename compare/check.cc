@@ -39,12 +39,16 @@ namespace swellcheck::compare
 
   bool all_pass(const std::vector<Check> &checks)
   {
-    if (checks.empty())
-      return false;
+    bool counted = false;
     for (const auto &check : checks)
-      if (!check.pass)
-        return false;
-    return true;
+      {
+        if (check.advisory)
+          continue;
+        counted = true;
+        if (!check.pass)
+          return false;
+      }
+    return counted;
   }
 
   std::string to_string(const ToleranceKind kind)

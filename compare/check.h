@@ -25,6 +25,10 @@ namespace swellcheck::compare
     ToleranceKind kind      = ToleranceKind::absolute;
     bool          pass      = false;
     std::string   note; ///< why this reference and tolerance
+    /// Evaluated and reported like any check, but not part of the verdict:
+    /// a claim of the paper that the model cannot meet for a stated reason
+    /// (the note gives it). It still shows pass or FAIL.
+    bool advisory = false;
   };
 
   /// Builds a check and decides it. A value or reference that is not finite
@@ -36,7 +40,8 @@ namespace swellcheck::compare
                    ToleranceKind      kind,
                    const std::string &note);
 
-  /// True only if there is at least one check and every check passes.
+  /// True only if there is at least one check that is not advisory and
+  /// every such check passes.
   bool all_pass(const std::vector<Check> &checks);
 
   std::string to_string(ToleranceKind kind);

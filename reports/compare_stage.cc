@@ -8,6 +8,7 @@
 #include "reports/pipeline.h"
 #include "reports/sample_files.h"
 
+#include "compare/sample_checks.h"
 #include "compare/field_checks.h"
 #include "compare/scene_analysis.h"
 #include "continuum/paper_solution.h"
@@ -31,7 +32,7 @@ namespace swellcheck::reports
       return {{"name", check.name},           {"value", check.value},
               {"reference", check.reference}, {"tolerance", check.tolerance},
               {"kind", compare::to_string(check.kind)}, {"pass", check.pass},
-              {"note", check.note}};
+              {"advisory", check.advisory}, {"note", check.note}};
     }
 
     nlohmann::json read_json_if_exists(const std::filesystem::path &path)
@@ -103,13 +104,16 @@ namespace swellcheck::reports
               {"solid_fraction", sample.value("solid_fraction", 0.0)},
               {"coordination", sample.value("coordination", 0.0)},
               {"R0", sample.at("R0")},
-              {"paper", {{"solid_fraction", 0.89}, {"coordination", 3.8}}}};
+              {"paper",
+               {{"solid_fraction", compare::paper_solid_fraction},
+                {"coordination", compare::paper_coordination}}}};
     }
 
     void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
     {
       for (const auto &c : checks)
-        log << "    " << (c.pass ? "pass" : "FAIL") << "  " << c.name << " = " << c.value
+        log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
+            << c.name << " = " << c.value
             << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
             << compare::to_string(c.kind) << ")\n";
     }
@@ -235,8 +239,13 @@ namespace swellcheck::reports
       std::tie(in.strongest_tensile_force_at_failure, in.mean_tensile_force_at_failure) =
         tensile_forces_before(dir / "dem", first_break);
 
-    const compare::SceneAnalysis a = compare::analyse_scene(in);
+    compare::SceneAnalysis a = compare::analyse_scene(in);
     write_analysis_tables(run, a);
+    // The paper's sample statistics: checked where the paper's figures are
+    // reproduced (the gradient scenes).
+    for (const auto &c : compare::sample_checks(sample.value("solid_fraction", NAN),
+                                                sample.value("coordination", NAN)))
+      a.checks.push_back(c);
 
     // summary.json, last.
     nlohmann::json checks = nlohmann::json::array();

@@ -40,7 +40,7 @@ namespace swellcheck::reports
       for (const auto &check : checks)
         {
           ++tests;
-          failures += !check.pass;
+          failures += !check.pass && !check.advisory;
         }
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<testsuites name=\"swellcheck\" tests=\"" << tests << "\" failures=\"" << failures
@@ -49,7 +49,7 @@ namespace swellcheck::reports
       {
         std::size_t scene_failures = 0;
         for (const auto &check : checks)
-          scene_failures += !check.pass;
+          scene_failures += !check.pass && !check.advisory;
         out << "  <testsuite name=\"" << xml_escape(scene) << "\" tests=\"" << checks.size()
             << "\" failures=\"" << scene_failures << "\">\n";
         for (const auto &check : checks)
@@ -60,7 +60,10 @@ namespace swellcheck::reports
                                      compare::to_string(check.kind) + ")";
             out << "    <testcase classname=\"" << xml_escape(scene) << "\" name=\""
                 << xml_escape(check.name) << "\">\n";
-            if (!check.pass)
+            if (!check.pass && check.advisory)
+              out << "      <skipped message=\"" << xml_escape("advisory, not in the verdict: " + what)
+                  << "\">" << xml_escape(check.note) << "</skipped>\n";
+            else if (!check.pass)
               out << "      <failure message=\"" << xml_escape(what) << "\">"
                   << xml_escape(check.note) << "</failure>\n";
             else

@@ -51,6 +51,7 @@ namespace swellcheck::reports
             check.kind      = tolerance_kind(c.at("kind").get<std::string>(), path.string());
             check.pass      = c.at("pass").get<bool>();
             check.note      = c.value("note", "");
+            check.advisory  = c.value("advisory", false);
             result.second.push_back(check);
           }
       }
@@ -104,7 +105,7 @@ namespace swellcheck::reports
             nlohmann::json::parse(read_text_file(scene_directory / "summary.json")).value("verdict", "unknown");
         entry.checks = checks.second.size();
         for (const auto &c : checks.second)
-          entry.failed_checks += !c.pass;
+          entry.failed_checks += !c.pass && !c.advisory;
         entry.has_report = std::filesystem::is_regular_file(scene_directory / "report/index.html");
         entries.push_back(entry);
         all_checks.push_back(std::move(checks));

@@ -73,13 +73,15 @@ namespace swellcheck::reports
       if (summary.contains("checks") && summary.at("checks").is_array())
         for (const auto &check : summary.at("checks"))
           {
-            const bool pass = check.value("pass", false);
+            const bool pass     = check.value("pass", false);
+            const bool advisory = check.value("advisory", false);
             rows.push_back({"<code>" + html_escape(text_at(check, "name")) + "</code>",
                             number_cell(number_at(check, "value"), 6),
                             number_cell(number_at(check, "reference"), 6),
                             number_cell(number_at(check, "tolerance"), 6),
                             html_escape(text_at(check, "kind")),
-                            verdict_badge(pass, pass ? "pass" : "FAIL"),
+                            verdict_badge(pass, std::string(pass ? "pass" : "FAIL") +
+                                                  (advisory ? " (advisory)" : "")),
                             html_escape(text_at(check, "note", ""))});
           }
       const std::string verdict = text_at(summary, "verdict", "unknown");
@@ -87,7 +89,8 @@ namespace swellcheck::reports
         "checks", "Verdict and checks",
         "<p>Verdict: " + verdict_badge(verdict == "pass", verdict) + " (" +
           std::to_string(rows.size()) +
-          " checks; the verdict is pass only if every check passes).</p>\n" +
+          " checks; the verdict is pass only if every check passes, advisory checks aside: "
+          "they show a claim of the paper the model cannot meet, and the note says why).</p>\n" +
           html_table({"check", "value", "reference", "tolerance", "kind", "pass", "note"}, rows,
                      "checks"));
     }

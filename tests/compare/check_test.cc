@@ -1,4 +1,5 @@
 #include "compare/check.h"
+#include "compare/sample_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,32 @@ namespace swellcheck::compare
     const auto bad  = make_check("b", 2.0, 1.0, 0.0, ToleranceKind::absolute, "");
     EXPECT_TRUE(all_pass({good, good}));
     EXPECT_FALSE(all_pass({good, bad}));
+    // An advisory check is reported but does not decide the verdict; alone
+    // it is not a verdict at all.
+    auto advisory     = bad;
+    advisory.advisory = true;
+    EXPECT_FALSE(advisory.pass);
+    EXPECT_TRUE(all_pass({good, advisory}));
+    EXPECT_FALSE(all_pass({advisory}));
+    EXPECT_FALSE(all_pass({bad, advisory}));
+  }
+
+  TEST(SampleChecks, CoordinationIsCountedSolidFractionIsAdvisory)
+  {
+    // The paper's own numbers pass both.
+    auto paper = sample_checks(paper_solid_fraction, paper_coordination);
+    ASSERT_EQ(paper.size(), 2u);
+    EXPECT_TRUE(paper[0].pass && paper[1].pass);
+    EXPECT_FALSE(paper[0].advisory);
+    EXPECT_TRUE(paper[1].advisory);
+    // The embedded sample's values (0.837, 3.735): coordination within 0.2,
+    // solid fraction outside 0.02 and flagged, the verdict not failed by it.
+    const auto ours = sample_checks(0.837, 3.735);
+    EXPECT_TRUE(ours[0].pass);
+    EXPECT_FALSE(ours[1].pass);
+    EXPECT_TRUE(all_pass(ours));
+    // A coordination of 3.5 fails.
+    EXPECT_FALSE(sample_checks(0.89, 3.5)[0].pass);
   }
 
   TEST(Check, NegativeToleranceIsRefused)

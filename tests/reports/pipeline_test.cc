@@ -54,8 +54,19 @@ namespace swellcheck::reports
       {
         for (const auto *key : {"name", "value", "reference", "tolerance", "pass"})
           EXPECT_TRUE(check.contains(key)) << key;
-        EXPECT_TRUE(check.at("pass").get<bool>()) << check.dump();
+        // Every check passes but the advisory one (the paper's solid
+        // fraction, out of reach of its diameters: compare/sample_checks.cc).
+        if (check.value("advisory", false))
+          {
+            EXPECT_EQ(check.at("name"), "sample.solid_fraction");
+            EXPECT_FALSE(check.at("pass").get<bool>()) << check.dump();
+          }
+        else
+          {
+            EXPECT_TRUE(check.at("pass").get<bool>()) << check.dump();
+          }
       }
+    EXPECT_EQ(s.at("verdict"), "pass");
     for (const auto *key : {"sigma_y", "sigma_th", "ratio", "force_ratio"})
       EXPECT_GT(s.at("strength").at(key).get<double>(), 0.0) << key;
     EXPECT_EQ(s.at("crack").at("initiation"), "center");

@@ -131,11 +131,16 @@ namespace swellcheck::reports
     // checks.xml: well formed, one testcase per check, the failures counted.
     const std::string xml = read_file(scratch / "checks.xml");
     EXPECT_EQ(xml_problem(xml), "");
-    std::size_t failed = 0;
+    std::size_t failed = 0, skipped = 0;
     for (const auto &check : summary.at("checks"))
-      failed += !check.at("pass").get<bool>();
+      {
+        const bool advisory = check.value("advisory", false);
+        failed += !check.at("pass").get<bool>() && !advisory;
+        skipped += !check.at("pass").get<bool>() && advisory;
+      }
     EXPECT_EQ(count(xml, "<testcase "), summary.at("checks").size());
     EXPECT_EQ(count(xml, "<failure "), failed);
+    EXPECT_EQ(count(xml, "<skipped "), skipped);
     EXPECT_EQ(attribute(xml, "<testsuites", "tests"), std::to_string(summary.at("checks").size()));
     EXPECT_EQ(attribute(xml, "<testsuites", "failures"), std::to_string(failed));
     EXPECT_EQ(attribute(xml, "<testsuite ", "name"), "small-swelling");

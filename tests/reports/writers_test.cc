@@ -36,11 +36,15 @@ namespace swellcheck::reports
       {"paper-swelling",
        {make_check("radius <error>", 0.01, 0.0, 0.02, ToleranceKind::at_most, "R & R0"),
         make_check("strength.ratio", 9.0, 4.3, 1.0, ToleranceKind::absolute, "paper")}},
-      {"paper-shrinkage", {make_check("x", 1.0, 1.0, 0.0, ToleranceKind::absolute, "")}}};
+      {"paper-shrinkage", {make_check("x", 1.0, 1.0, 0.0, ToleranceKind::absolute, ""), [] {
+         auto c     = make_check("sample.solid_fraction", 0.84, 0.89, 0.02, ToleranceKind::absolute, "why");
+         c.advisory = true;
+         return c;
+       }()}}};
     std::ostringstream out;
     write_junit_report(out, scenes);
     const std::string xml = out.str();
-    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"3\" failures=\"1\">"),
+    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"4\" failures=\"1\">"),
               std::string::npos)
       << xml;
     EXPECT_NE(xml.find("name=\"radius &lt;error&gt;\""), std::string::npos);
@@ -49,6 +53,10 @@ namespace swellcheck::reports
               std::string::npos)
       << xml;
     EXPECT_EQ(xml.find("<failure", xml.find("paper-shrinkage")), std::string::npos);
+    // A failing advisory check is skipped, with its reason, not failed.
+    EXPECT_NE(xml.find("<skipped message=\"advisory, not in the verdict: value 0.83999999999999997"),
+              std::string::npos)
+      << xml;
   }
 } // namespace swellcheck::reports
 
