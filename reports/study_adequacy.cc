@@ -22,22 +22,27 @@ namespace swellcheck::reports
     struct Variant
     {
       std::string name, what, overrides; ///< overrides: PRM text over the scene
+      std::string part; ///< the part of the model the variant takes away or changes
     };
 
     const std::vector<Variant> &variants()
     {
       static const std::vector<Variant> list = {
-        {"baseline", "the scene as it is", ""},
+        {"baseline", "the scene as it is", "", ""},
         {"no-shear-bending-yield", "f_t^y and M^y 1000 times larger: only f_n^y can break a bond",
-         "subsection Contact\n  set tangential yield force = 1\n  set yield moment = 1\nend\n"},
+         "subsection Contact\n  set tangential yield force = 1\n  set yield moment = 1\nend\n",
+         "the shear and bending terms of the yield function (f_t^y, M^y)"},
         {"no-rotational-spring", "E_gamma = 0: no bending stiffness in the bonds",
-         "subsection Contact\n  set rotational stiffness = 0\nend\n"},
+         "subsection Contact\n  set rotational stiffness = 0\nend\n",
+         "the bonds' rotational spring E_gamma"},
         {"no-friction", "mu = 0 for broken bonds and unbonded contacts",
-         "subsection Contact\n  set friction = 0\nend\n"},
+         "subsection Contact\n  set friction = 0\nend\n", "friction (mu)"},
         {"fixed-mass", "mass and inertia do not follow the diameter",
-         "subsection Loading\n  set mass follows diameter = false\nend\n"},
+         "subsection Loading\n  set mass follows diameter = false\nend\n",
+         "mass and inertia following the diameter"},
         {"damping-0.3", "contact damping ratio 0.3 instead of 0.1",
-         "subsection Contact\n  set damping ratio = 0.3\nend\n"},
+         "subsection Contact\n  set damping ratio = 0.3\nend\n",
+         "the value of the contact damping (0.1 or 0.3)"},
       };
       return list;
     }
@@ -45,6 +50,7 @@ namespace swellcheck::reports
     struct Result
     {
       bool                          pass = false;
+      double                        dem_wall_s = 0.0;
       std::string                   failure;
       std::map<std::string, double> values, tolerances;
     };
@@ -68,8 +74,9 @@ namespace swellcheck::reports
         {
           const StudyMember m = run_study_member(base, vs[k].overrides, dir / "runs", scene + "-" + vs[k].name);
           Result r;
-          r.pass    = m.pass;
-          r.failure = m.failure;
+          r.pass       = m.pass;
+          r.dem_wall_s = m.dem_wall_s;
+          r.failure    = m.failure;
           if (m.summary.contains("checks"))
             for (const auto &c : m.summary.at("checks"))
               {
@@ -135,19 +142,26 @@ namespace swellcheck::reports
     std::size_t index = 0;
     for (const auto &scene : scenes)
       {
-        std::string needs, not_needed;
+        std::string   needs, not_needed, savings;
+        const Result &baseline = results[index * vs.size()];
         for (std::size_t k = 1; k < vs.size(); ++k)
           {
             const Result &r     = results[index * vs.size() + k];
+            const double  saved = 1.0 - r.dem_wall_s / baseline.dem_wall_s;
             const double  w     = worst[scene][vs[k].name];
             const bool    needed = w >= 0.5 || !r.pass;
             std::string  &list   = needed ? needs : not_needed;
-            list += (list.empty() ? "" : ", ") + vs[k].name + " (" + number(w) + " of a tolerance" +
-                    (r.pass ? "" : ", a check fails") + ")";
+            list += (list.empty() ? "" : "; ") + vs[k].part + " (" + vs[k].name + ": " + number(w) +
+                    " of a tolerance" + (r.pass ? "" : ", a check fails") + ")";
+            if (!needed)
+              savings += (savings.empty() ? "" : ", ") + vs[k].name + " " +
+                         number(100.0 * saved) + "%";
           }
-        conclusion += scene + " needs the parts whose variants matter: " +
-                      (needs.empty() ? "none" : needs) + "; it does not need: " +
-                      (not_needed.empty() ? "none" : not_needed) + ". ";
+        conclusion += scene + " needs " + (needs.empty() ? "none of these parts" : needs) +
+                      "; it does not need " + (not_needed.empty() ? "any other" : not_needed) +
+                      ". Leaving out what it does not need changes the DEM wall time by " +
+                      (savings.empty() ? "nothing" : savings) + " (baseline " +
+                      number(baseline.dem_wall_s) + " s). ";
         ++index;
       }
 

@@ -63,7 +63,7 @@ namespace swellcheck::reports
       std::string names;
       if (m.summary.contains("checks"))
         for (const auto &c : m.summary.at("checks"))
-          if (!c.at("pass").get<bool>())
+          if (!c.at("pass").get<bool>() && !c.value("advisory", false))
             names += (names.empty() ? "" : ", ") + c.at("name").get<std::string>();
       return names;
     }
@@ -264,7 +264,14 @@ namespace swellcheck::reports
         else if (!smallest_unstable.count(d.damping) || d.fraction < smallest_unstable[d.damping])
           smallest_unstable[d.damping] = d.fraction;
       }
-    std::string dem_conclusion = "Largest stable time-step fraction by damping ratio:";
+    bool bound_holds = true; // every run at a fraction <= 1 completed
+    for (const auto &d : dem_outcomes)
+      bound_holds = bound_holds && (d.fraction > 1.0 || d.stable);
+    std::string dem_conclusion =
+      std::string(bound_holds ? "Every time step up to the critical one is stable at every damping ratio "
+                                "(the critical step is a bound); "
+                              : "A time step at or below the critical one was UNSTABLE: the bound fails; ") +
+      "largest stable fraction by damping ratio:";
     for (const auto &[damping, fraction] : largest_stable)
       dem_conclusion += " " + number(damping) + ": " + number(fraction) +
                         (smallest_unstable.count(damping)

@@ -61,12 +61,26 @@ namespace swellcheck::reports
       return c1;
     }
 
+    // "[lowest, highest]" of one error over the points of a sweep that ran.
+    std::string error_range(const std::vector<SweepPoint> &points, const bool radius)
+    {
+      double low = INFINITY, high = -INFINITY;
+      for (const auto &p : points)
+        if (p.member.failure.empty())
+          {
+            const double e = radius ? p.R_error : p.E_error;
+            low            = std::min(low, e);
+            high           = std::max(high, e);
+          }
+      return "[" + number(low) + ", " + number(high) + "]";
+    }
+
     const SweepPoint *cheapest_below(const std::vector<SweepPoint> &points, const double E_target,
                                      const double R_target)
     {
       const SweepPoint *best = nullptr;
       for (const auto &p : points)
-        if (p.member.failure.empty() && p.E_error <= E_target && p.R_error <= R_target &&
+        if (p.member.failure.empty() && p.member.pass && p.E_error <= E_target && p.R_error <= R_target &&
             (!best || p.member.dem_wall_s < best->member.dem_wall_s))
           best = &p;
       return best;
@@ -78,7 +92,7 @@ namespace swellcheck::reports
   {
     DemWorkPrecision out;
     log << "study work-precision: DEM time step (300 disks, alpha = 1e-5 to alpha t = 0.006)\n";
-    auto steps = time_step_sweep(dir, 300, {0.8, 0.4, 0.2, 0.1, 0.05}, log);
+    auto steps = time_step_sweep(dir, 300, {1.0, 0.5, 0.25, 0.125, 0.0625}, log);
     log << "study work-precision: DEM swelling rate (300 disks, to alpha t = 0.006)\n";
     auto rates = swelling_rate_sweep(dir, 300, {1e-4, 3e-5, 1e-5, 3e-6, 1e-6}, log);
     log << "study work-precision: DEM sample size (the paper's swelling scene)\n";
@@ -122,11 +136,12 @@ namespace swellcheck::reports
 
     // Conclusions from the data.
     const double order_E = observed_order(steps, false), order_R = observed_order(steps, true);
-    const SweepPoint &at_default = steps[3]; // fraction 0.1, the scenes' default
+    const SweepPoint &at_default = steps[1]; // fraction 0.5, the scenes' default
     std::string  conclusion =
       "Time step: against the run at half the smallest step, E converges with observed order " +
       number(order_E) + " and R(t) with order " + number(order_R) +
-      " in the time step; at the default fraction 0.1 the time step's error (E " +
+      " in the time step (not 2: bonds break and contacts open at whole steps); at the scenes' "
+      "default fraction 0.5 the time step's error (E " +
       number(at_default.E_self_error) + ", R " + number(at_default.R_self_error) +
       ") is far below the model's error against the continuum (E " + number(at_default.E_error) +
       ", R " + number(at_default.R_error) + "). ";
@@ -148,7 +163,8 @@ namespace swellcheck::reports
     size_text.back() = '.';
     conclusion += size_text;
     if (const SweepPoint *best = cheapest_below(out.points, 0.1, 0.1))
-      conclusion += " The cheapest run with both errors below 0.1 is the " + best->sweep + " point " +
+      conclusion += " The cheapest run whose checks pass with both errors below 0.1 is the " +
+                    best->sweep + " point " +
                     number(best->value) + " (" + std::to_string(best->particles) + " disks, " +
                     number(best->member.dem_wall_s) + " s).";
     out.conclusion = conclusion;
@@ -162,12 +178,17 @@ namespace swellcheck::reports
     out.section =
       "<h2>DEM: time step, swelling rate, sample size</h2><p>" + html_escape(conclusion) +
       "</p><h3>E against cost</h3><figure>" + E_chart +
-      "<figcaption>The fitted E against the sample's own (linear network solve): its error falls "
-      "with the swelling rate and the sample size, not with the time step, whose line is flat at "
-      "the model's error.</figcaption></figure><h3>R(t) against cost</h3><figure>" +
-      R_chart +
+      "<figcaption>The fitted E against the sample's own (linear network solve): over a 16-fold "
+      "range of time steps its error stays within " + error_range(steps, false) +
+      ", while the swelling rate moves it within " + error_range(rates, false) +
+      " and the sample size within " + error_range(size_points, false) +
+      ": the time step is not what limits the agreement.</figcaption></figure>"
+      "<h3>R(t) against cost</h3><figure>" + R_chart +
       "<figcaption>The DEM radius against the continuum's parameter-free R(t), over the "
-      "predicted strain, before failure.</figcaption></figure><h3>Time step convergence</h3><figure>" +
+      "predicted strain, before failure: within " + error_range(steps, true) +
+      " across the time steps, " + error_range(rates, true) + " across the rates (the fastest "
+      "loses the quasi-static agreement) and " + error_range(size_points, true) +
+      " across the sizes.</figcaption></figure><h3>Time step convergence</h3><figure>" +
       self_chart + "<figcaption>E and R(t) against the run at half the smallest time step: observed "
       "order " + number(order_E) + " (E) and " + number(order_R) + " (R).</figcaption></figure>" +
       html_table({"sweep", "value", "disks", "E error", "R error", "E vs finest", "R vs finest",

@@ -54,8 +54,8 @@ namespace swellcheck::reports
         EXPECT_LT(dem.number(r, "R_error_vs_reference"), 1e-3) << dem.number(r, "value");
         EXPECT_EQ(dem.number(r, "checks_pass"), 1.0) << dem.number(r, "value");
       }
-    // Convergence: the smallest step (row 4, 0.05) is closer to the
-    // reference than the largest (row 0, 0.8).
+    // Convergence: the smallest step (row 4, 0.0625) is closer to the
+    // reference than the largest (row 0, 1).
     EXPECT_LT(dem.number(4, "R_error_vs_reference"), dem.number(0, "R_error_vs_reference"));
     EXPECT_LT(dem.number(4, "E_error_vs_reference"), dem.number(0, "E_error_vs_reference"));
     // The swelling rate (rows 5..9, 1e-4 down to 1e-6): the fastest loses
@@ -205,6 +205,6 @@ namespace swellcheck::reports
           EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
         }
     EXPECT_GE(fixed_mass, 8u);
-    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need: "), std::string::npos);
+    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
   }
 } // namespace swellcheck::reports
