@@ -84,8 +84,10 @@ namespace swellcheck::reports
             "single-particle: one particle swells at alpha.");
       entry("Loading", "particle", "-1", Patterns::Integer(-1, int_max),
             "single-particle field: the particle id; -1 the particle nearest the centre.");
-      entry("Loading", "mass follows diameter", "true", Patterns::Bool(),
-            "Whether a disk's mass and inertia follow its diameter as it swells.");
+      entry("Loading", "mass follows diameter", "false", Patterns::Bool(),
+            "Whether a disk's mass and inertia follow its diameter as it swells. Off by default: "
+            "no check of the paper scenes moves by 0.005 of its tolerance and the DEM is 8% "
+            "cheaper (`swellcheck study adequacy`).");
 
       // --- Integration: the DEM time stepping.
       entry("Integration", "time step fraction", "0.5", Patterns::Double(1e-9, 100.0),

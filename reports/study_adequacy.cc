@@ -3,11 +3,13 @@
 // matter switched off or varied, and the change of every checked quantity
 // against its tolerance. Each variant is a study member (study_runs.h) in
 // DIR/study/adequacy/runs/; the table, chart and page in DIR/study/adequacy/.
+#include "reports/csv_reader.h"
 #include "reports/csv_writer.h"
 #include "reports/errors.h"
 #include "reports/gnuplot_chart.h"
 #include "reports/html_page.h"
 #include "reports/run_directory.h"
+#include "reports/scene.h"
 #include "reports/studies.h"
 #include "reports/study_runs.h"
 
@@ -50,7 +52,7 @@ namespace swellcheck::reports
     struct Result
     {
       bool                          pass = false;
-      double                        dem_wall_s = 0.0;
+      double                        dem_cost = NAN; ///< DEM wall seconds per unit of simulated time
       std::string                   failure;
       std::map<std::string, double> values, tolerances;
     };
@@ -75,7 +77,14 @@ namespace swellcheck::reports
           const StudyMember m = run_study_member(base, vs[k].overrides, dir / "runs", scene + "-" + vs[k].name);
           Result r;
           r.pass       = m.pass;
-          r.dem_wall_s = m.dem_wall_s;
+          if (m.failure.empty())
+            {
+              // Per unit of simulated time: the variants stop at different
+              // times (Integration/end condition), their cost per step and
+              // their time step are what a default changes.
+              const auto run = nlohmann::json::parse(read_text_file(m.directory / "dem" / "run.json"));
+              r.dem_cost     = run.at("wall_s").get<double>() / run.at("end_time").get<double>();
+            }
           r.failure    = m.failure;
           if (m.summary.contains("checks"))
             for (const auto &c : m.summary.at("checks"))
@@ -147,7 +156,7 @@ namespace swellcheck::reports
         for (std::size_t k = 1; k < vs.size(); ++k)
           {
             const Result &r     = results[index * vs.size() + k];
-            const double  saved = 1.0 - r.dem_wall_s / baseline.dem_wall_s;
+            const double  saved = 1.0 - r.dem_cost / baseline.dem_cost;
             const double  w     = worst[scene][vs[k].name];
             const bool    needed = w >= 0.5 || !r.pass;
             std::string  &list   = needed ? needs : not_needed;
@@ -159,9 +168,10 @@ namespace swellcheck::reports
           }
         conclusion += scene + " needs " + (needs.empty() ? "none of these parts" : needs) +
                       "; it does not need " + (not_needed.empty() ? "any other" : not_needed) +
-                      ". Leaving out what it does not need changes the DEM wall time by " +
+                      ". What the variants it does not need save in DEM wall time per unit of "
+                      "simulated time (negative: they cost more): " +
                       (savings.empty() ? "nothing" : savings) + " (baseline " +
-                      number(baseline.dem_wall_s) + " s). ";
+                      number(1e3 * baseline.dem_cost) + " ms per unit time). ";
         ++index;
       }
 
@@ -189,12 +199,31 @@ namespace swellcheck::reports
                    "set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 2\n" + plot + "\n";
     const std::string caption =
       "Bars above the dashed line (half a tolerance) mark the parts a scene needs. " + conclusion;
+    // The defaults the built-in scenes use for these parts, read from the
+    // scenes themselves, and why.
+    std::string defaults;
+    for (const auto &scene : scenes)
+      {
+        const Scene s = Scene::load(scene);
+        defaults += scene + ": f_t^y = " + s.get("Contact", "tangential yield force") +
+                    ", M^y = " + s.get("Contact", "yield moment") + ", E_gamma = " +
+                    s.get("Contact", "rotational stiffness") + ", mu = " + s.get("Contact", "friction") +
+                    ", damping ratio = " + s.get("Contact", "damping ratio") +
+                    ", mass follows diameter = " + s.get("Loading", "mass follows diameter") + ". ";
+      }
+    defaults +=
+      "Mass following the diameter is off by default: no scene needs it and it costs about 8%. "
+      "The lower damping (0.1) is the default: 0.3 changes no check and costs more than twice "
+      "the time (a smaller critical step). f_t^y, M^y and mu keep the paper's values: no scene "
+      "needs them, but leaving them out saves no measurable time. E_gamma is kept for both paper "
+      "scenes: shrinkage needs it, and the two scenes share one model and one sample.";
     const std::string body =
       "<h1>Adequacy: what each scene needs</h1><p>Each scene with each part of the model switched "
       "off or varied; each cell is the check's value and, in brackets, its change from the "
       "baseline over its tolerance (fit.E: relative change).</p><figure>" +
       svg_for_html(render_chart_svg(chart), "ad") + "<figcaption>" + html_escape(caption) +
-      "</figcaption></figure>" + html_table(header, rows);
+      "</figcaption></figure><h2>The built-in scenes' defaults</h2><p>" + html_escape(defaults) +
+      "</p>" + html_table(header, rows);
     study.write_text("index.html", html_page("swellcheck study: adequacy", body));
     log << "study adequacy: " << conclusion << "\n  wrote " << study.path("index.html").string() << '\n';
     return exit_status::success;
