@@ -235,15 +235,26 @@ namespace swellcheck::dem
     const ContactParameters &c = parameters_.contact;
     const double floor = 1e-12 * double(system_.particles.size()) * c.normal_yield_force *
                          c.normal_yield_force / c.normal_stiffness;
-    const bool finite = std::isfinite(mechanical) && std::isfinite(ledger_.residual());
-    if (finite && mechanical <= 10.0 * supplied + floor)
+    const double residual = ledger_.residual();
+    const bool   finite   = std::isfinite(mechanical) && std::isfinite(residual);
+    // Two signs of divergence: the energy grows past what was supplied, or
+    // the balance (which a stable run closes to O(dt^2) plus a little per
+    // rupture: ~1% of the supplied energy in the paper scenes) is off by half
+    // of it, which catches a diverging run within a few steps, before it can
+    // end on a break it caused.
+    const bool grown    = mechanical > 10.0 * supplied + floor;
+    const bool off      = std::abs(residual) > 0.5 * supplied + floor;
+    if (finite && !grown && !off)
       return;
     std::ostringstream message;
     message << "numerical instability at t = " << time_ << " (step " << step_ << "): ";
     if (!finite)
       message << "the state is no longer finite";
-    else
+    else if (grown)
       message << "mechanical energy " << mechanical << " exceeds ten times the energy supplied ("
+              << supplied << ")";
+    else
+      message << "the energy balance is off by " << residual << ", over half the energy supplied ("
               << supplied << ")";
     message << "; time step " << time_step_ << " = " << parameters_.integration.time_step_fraction
             << " x critical " << critical_time_step_

@@ -84,7 +84,7 @@ namespace swellcheck::reports
     std::vector<std::string> verify_scenes;
     std::string              verify_out = "runs";
     auto *verify = app.add_subcommand(
-      "verify", "Run every stage for each scene (default: paper-swelling and paper-shrinkage)");
+      "verify", "Run every stage for each scene (default: paper-swelling, paper-shrinkage and single-particle, the paper Fig. 2)");
     verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
     verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
 
@@ -136,7 +136,7 @@ namespace swellcheck::reports
         else if (verify->parsed())
           {
             if (verify_scenes.empty())
-              verify_scenes = {"paper-swelling", "paper-shrinkage"};
+              verify_scenes = {"paper-swelling", "paper-shrinkage", "single-particle"};
             return run_verify(verify_scenes, verify_out, err);
           }
         else if (study->parsed())

@@ -54,6 +54,52 @@ namespace swellcheck::reports
     }
   } // namespace
 
+  namespace
+  {
+    // The disks within `radius` of the disk whose diameter grew most from
+    // `first` to `last` (the single-particle scene's swelling disk; the same
+    // disks in the same order), with the contacts among them.
+    SnapshotPicture around_swelling_disk(const SnapshotPicture &first, const SnapshotPicture &last,
+                                         const double radius)
+    {
+      std::size_t centre = 0;
+      double      growth = -std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < last.disks.size() && k < first.disks.size(); ++k)
+        if (std::abs(last.disks[k].diameter - first.disks[k].diameter) > growth)
+          growth = std::abs(last.disks[k].diameter - first.disks[k].diameter), centre = k;
+      const double cx = last.disks[centre].x, cy = last.disks[centre].y;
+      const auto   inside = [&](const double x, const double y) {
+        return std::hypot(x - cx, y - cy) <= radius;
+      };
+      SnapshotPicture out;
+      out.time = last.time;
+      for (const auto &d : last.disks)
+        if (inside(d.x, d.y))
+          out.disks.push_back(d);
+      for (const auto &c : last.contacts)
+        if (inside(c.x0, c.y0) && inside(c.x1, c.y1))
+          out.contacts.push_back(c);
+      return out;
+    }
+
+    // The uniform and single-particle scenes: the sample, the final forces.
+    void write_field_report(SceneReport &report, const std::filesystem::path &scene_directory)
+    {
+      const auto            index = read_snapshot_index(scene_directory);
+      const SnapshotPicture first = read_snapshot_picture(index.front());
+      report.figures.sample_time  = first.time;
+      report.figures.sample_svg   = sample_picture_svg(first);
+      SnapshotPicture final_state = read_snapshot_picture(index.back());
+      if (report.summary.value("field", "") == "single-particle")
+        final_state = around_swelling_disk(first, final_state, 7.0);
+      report.figures.forces_time          = final_state.time;
+      report.figures.largest_normal_force = largest_normal_force(final_state);
+      report.figures.forces_svg           = normal_force_picture_svg(final_state);
+      const RunDirectory run(scene_directory.parent_path(), report.scene);
+      run.write_text("report/index.html", scene_report_html(report));
+    }
+  } // namespace
+
   void run_report_stage(const std::filesystem::path &given_directory)
   {
     // DIR/SCENE/ and ./ have a name only once made absolute and normal.
@@ -65,6 +111,8 @@ namespace swellcheck::reports
     report.summary  = read_summary(scene_directory);
     report.used_prm = read_text_file(scene_directory / "used.prm");
     report.version  = version_text();
+    if (report.summary.value("field", "gradient") != "gradient")
+      return write_field_report(report, scene_directory);
     const double E_independent = independent_modulus(report.summary, scene_directory / "summary.json");
     const double first_break   = first_break_time(report.summary);
 

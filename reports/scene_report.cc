@@ -303,8 +303,46 @@ namespace swellcheck::reports
     }
   } // namespace
 
+  namespace
+  {
+    // The uniform and single-particle scenes: their force picture and checks.
+    std::string field_scene_report_html(const SceneReport &report)
+    {
+      const json        &summary = report.summary;
+      const std::string  field   = text_at(summary, "field");
+      const std::string  verdict = text_at(summary, "verdict", "unknown");
+      const SceneFigures &f      = report.figures;
+      const bool single = field == "single-particle";
+      const std::string caption =
+        "Normal contact forces at t = " + format_number(f.forces_time) +
+        ", the final state: tensile contacts (f<sub>n</sub> &lt; 0, compression positive) in red, "
+        "compressive ones in blue, the line width proportional to |f<sub>n</sub>| (the widest, " +
+        format_number(largest_force_line_width) + " px, is |f<sub>n</sub>| = " +
+        format_number(f.largest_normal_force) + ", E<sub>n</sub> = 1). " +
+        (single ? "The neighbourhood of the one swelling particle (paper Fig. 2): it pushes its "
+                  "neighbours apart, so the contacts along the radii from it are compressive and "
+                  "the ring of contacts around it is in tension (hoop), decaying with the distance."
+                : "Every particle swells at one rate, a homothety: the contact actions stay at the "
+                  "small dynamic lag of the start-up, with no pattern growing with time.");
+      const std::string header =
+        "<header>\n<h1>swellcheck: " + html_escape(report.scene) + "</h1>\n<p>Verdict: " +
+        verdict_badge(verdict == "pass", verdict) + ". The bonded-disk sample under the " +
+        html_escape(field) + " swelling field (El Youssoufi, Delenne &amp; Radjai, Phys. Rev. E 71, "
+        "051307, 2005).</p>\n<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1, "
+        "particle density 1, E<sub>n</sub> = 1; compression positive.</p>\n</header>\n";
+      return html_page("swellcheck report: " + report.scene,
+                       header + checks_section(summary) + sample_section(report) +
+                         section("forces", single ? "Single-particle swelling (paper Fig. 2)"
+                                                  : "Uniform swelling: a homothety",
+                                 figure("fig-forces", f.forces_svg, caption)) +
+                         run_section(report));
+    }
+  } // namespace
+
   std::string scene_report_html(const SceneReport &report)
   {
+    if (text_at(report.summary, "field", "gradient") != "gradient")
+      return field_scene_report_html(report);
     const json       &summary = report.summary;
     const std::string verdict = text_at(summary, "verdict", "unknown");
     const std::string header =

@@ -242,6 +242,32 @@ namespace swellcheck::dem
     EXPECT_NO_THROW(Simulation(compressed_pair(1e-4), p));
   }
 
+  TEST(CriticalTimeStep, ForcedUnstableRunEndingOnItsFirstBreakIsStoppedToo)
+  {
+    // A diverging run breaks a bond within a few steps; with the first break
+    // as its end it would end there, before its energy has grown tenfold
+    // (fraction 3: step 15, fraction 5: step 6). The balance catches it.
+    for (const double fraction : {3.0, 5.0})
+      {
+        Parameters p = testing::quiet_parameters();
+        p.loading.swelling_rate                = 1e-4;
+        p.integration.allow_unstable_time_step = true;
+        p.integration.time_step_fraction       = fraction;
+        p.integration.end_time                 = 1e4;
+        p.integration.end_condition            = EndCondition::first_break;
+        Simulation simulation(testing::lattice(61, 1.2), p);
+        EXPECT_THROW(simulation.run(), NumericalInstability) << "fraction " << fraction;
+      }
+    // Up to the critical step the same run ends on its first break.
+    Parameters p = testing::quiet_parameters();
+    p.loading.swelling_rate         = 1e-4;
+    p.integration.time_step_fraction = 1.0;
+    p.integration.end_time          = 1e4;
+    p.integration.end_condition     = EndCondition::first_break;
+    Simulation simulation(testing::lattice(61, 1.2), p);
+    EXPECT_FALSE(simulation.run().breaks.empty());
+  }
+
   TEST(CriticalTimeStep, ForcedUnstableLatticeRunStopsWithAClearError)
   {
     Sample sample = testing::lattice(61, 1.2);

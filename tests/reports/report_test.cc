@@ -75,6 +75,25 @@ namespace swellcheck::reports
     }
   } // namespace
 
+  TEST(Report, SingleParticleReportShowsThePapersFigure2)
+  {
+    // The single-particle scene (part of the default verify): its page has
+    // the checks, the sample and the forces around the swelling disk.
+    const ScratchDirectory scratch;
+    const auto result = run_swellcheck({"verify", "single-particle", "--out", scratch.path().string()});
+    ASSERT_EQ(result.status, exit_status::success) << result.err;
+    const std::string html = read_file(scratch / "single-particle" / "report" / "index.html");
+    for (const auto *id : {"checks", "sample", "forces", "run"})
+      EXPECT_NE(html.find("<section id=\"" + std::string(id) + "\">"), std::string::npos) << id;
+    EXPECT_NE(html.find("Single-particle swelling (paper Fig. 2)"), std::string::npos);
+    EXPECT_EQ(count(html, "<svg"), 2u);
+    EXPECT_EQ(count(html, "<figcaption>"), 2u);
+    const std::string forces = html.substr(html.find("<figure id=\"fig-forces\">"));
+    // Drawn: the disks of the neighbourhood and the contact forces.
+    EXPECT_GT(count(forces.substr(0, forces.find("</svg>")), "<path"), 20u);
+    EXPECT_NE(read_file(scratch / "index.html").find("single-particle"), std::string::npos);
+  }
+
   TEST(Report, SmallRunReportIsCompleteAndSelfContained)
   {
     const ScratchDirectory scratch;
