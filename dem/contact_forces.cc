@@ -149,6 +149,7 @@ namespace swellcheck::dem
     const bool damped = law.damping_ratio > 0.0;
     const YieldSurface surface(law.strength);
     std::vector<std::size_t> broken;
+    std::vector<double>      broken_normal_displacement; // d_n of each broken bond at rupture
     Bonds &b = s.bonds;
     // Local sums (kept in registers, not in e, which the frictional
     // evaluation also writes).
@@ -174,6 +175,7 @@ namespace swellcheck::dem
                               surface.dominant(a.f_n, a.f_t, a.moment)});
             breaking_release += a.energy;
             broken.push_back(k);
+            broken_normal_displacement.push_back(a.d_n);
             continue;
           }
         max_zeta = std::max(max_zeta, zeta);
@@ -250,14 +252,23 @@ namespace swellcheck::dem
     // Broken bonds become frictional contacts, evaluated in this same pass
     // with a fresh tangential history.
     const std::size_t first_new_contact = s.contacts.size();
-    for (auto k = broken.rbegin(); k != broken.rend(); ++k)
+    for (std::size_t m = broken.size(); m-- > 0;)
       {
-        // The bond's reference overlap: its edge points sat at |arm| radii.
-        const double radius_i = 0.5 * p.diameter[b.i[*k]], radius_j = 0.5 * p.diameter[b.j[*k]];
-        const double reference = radius_i * (1.0 - std::hypot(b.arm_i_x[*k], b.arm_i_y[*k])) +
-                                 radius_j * (1.0 - std::hypot(b.arm_j_x[*k], b.arm_j_y[*k]));
-        s.contacts.add(b.i[*k], b.j[*k], 0.0, reference / (radius_i + radius_j), true);
-        b.remove(*k);
+        // The contact's reference: the centre distance at which the bond's
+        // normal spring was unloaded at the moment of rupture, L + d_n, so
+        // that its overlap beyond it is the bond's d_n and the normal force
+        // is continuous. (The reference of the edge points alone, r_i (1 -
+        // |arm_i|) + r_j (1 - |arm_j|), is the same for unrotated disks, but
+        // rolling, which only E_gamma resists, turns the edge points off the
+        // line of centres: the centres then come closer than the edge points
+        // say, and a rupture released a repulsion that no spring had stored.)
+        const std::size_t k = broken[m];
+        const std::uint32_t i = b.i[k], j = b.j[k];
+        const double radius_i = 0.5 * p.diameter[i], radius_j = 0.5 * p.diameter[j];
+        const double length    = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+        const double reference = radius_i + radius_j - length - broken_normal_displacement[m];
+        s.contacts.add(i, j, 0.0, reference / (radius_i + radius_j), true);
+        b.remove(k);
       }
     for (std::size_t k = first_new_contact; k < s.contacts.size(); ++k)
       {

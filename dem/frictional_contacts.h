@@ -2,12 +2,14 @@
 // neighbour skin that are not bonded, and every broken bond, with their
 // tangential history.
 //
-// A broken bond keeps its bond's normal reference: the overlap (or gap) the
-// pair had when it was bonded, as a fraction of r_i + r_j so that it follows
-// the diameters. Repulsion acts on the overlap beyond it. Without this, a
-// bond formed with an overlap (a polydisperse lattice, a compacted sample)
-// would on breaking release a repulsion E_n * overlap that it never stored:
-// energy from nothing. For pairs that were never bonded it is zero. Broken
+// A broken bond keeps its bond's normal reference: the overlap (or gap) of
+// the centres at which its normal spring was unloaded when it broke, as a
+// fraction of r_i + r_j so that it follows the diameters (contact_forces.cc).
+// Repulsion acts on the overlap beyond it, so the normal force does not jump
+// at the rupture. Without this, a bond formed with an overlap (a
+// polydisperse lattice, a compacted sample), or whose disks had rolled,
+// would on breaking release a repulsion that it never stored: energy from
+// nothing. For pairs that were never bonded it is zero. Broken
 // bonds stay in the list for good (they are few); candidates come and go
 // with the neighbour list.
 #pragma once

@@ -86,8 +86,8 @@ namespace swellcheck::reports
             "single-particle field: the particle id; -1 the particle nearest the centre.");
       entry("Loading", "mass follows diameter", "false", Patterns::Bool(),
             "Whether a disk's mass and inertia follow its diameter as it swells. Off by default: "
-            "no check of the paper scenes moves by 0.005 of its tolerance and the DEM is 8% "
-            "cheaper (`swellcheck study adequacy`).");
+            "no scene needs it, no check of the paper scenes moves by 0.005 of its tolerance "
+            "(`swellcheck study adequacy`).");
 
       // --- Integration: the DEM time stepping.
       entry("Integration", "time step fraction", "0.5", Patterns::Double(1e-9, 100.0),

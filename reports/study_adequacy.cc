@@ -39,8 +39,9 @@ namespace swellcheck::reports
          "the bonds' rotational spring E_gamma"},
         {"no-friction", "mu = 0 for broken bonds and unbonded contacts",
          "subsection Contact\n  set friction = 0\nend\n", "friction (mu)"},
-        {"fixed-mass", "mass and inertia do not follow the diameter",
-         "subsection Loading\n  set mass follows diameter = false\nend\n",
+        {"mass-follows-diameter",
+         "mass and inertia follow the diameter (the scenes' default keeps them fixed)",
+         "subsection Loading\n  set mass follows diameter = true\nend\n",
          "mass and inertia following the diameter"},
         {"damping-0.3", "contact damping ratio 0.3 instead of 0.1",
          "subsection Contact\n  set damping ratio = 0.3\nend\n",
@@ -169,7 +170,8 @@ namespace swellcheck::reports
         conclusion += scene + " needs " + (needs.empty() ? "none of these parts" : needs) +
                       "; it does not need " + (not_needed.empty() ? "any other" : not_needed) +
                       ". What the variants it does not need save in DEM wall time per unit of "
-                      "simulated time (negative: they cost more): " +
+                      "simulated time (negative: they cost more; single runs, noisy on a shared "
+                      "machine): " +
                       (savings.empty() ? "nothing" : savings) + " (baseline " +
                       number(1e3 * baseline.dem_cost) + " ms per unit time). ";
         ++index;
@@ -211,12 +213,30 @@ namespace swellcheck::reports
                     ", damping ratio = " + s.get("Contact", "damping ratio") +
                     ", mass follows diameter = " + s.get("Loading", "mass follows diameter") + ". ";
       }
-    defaults +=
-      "Mass following the diameter is off by default: no scene needs it and it costs about 8%. "
-      "The lower damping (0.1) is the default: 0.3 changes no check and costs more than twice "
-      "the time (a smaller critical step). f_t^y, M^y and mu keep the paper's values: no scene "
-      "needs them, but leaving them out saves no measurable time. E_gamma is kept for both paper "
-      "scenes: shrinkage needs it, and the two scenes share one model and one sample.";
+    // The extra DEM cost of a variant per scene, in percent of the baseline's.
+    const auto extra_cost = [&](const std::string &variant) {
+      std::string text;
+      for (std::size_t s = 0; s < scenes.size(); ++s)
+        for (std::size_t k = 1; k < vs.size(); ++k)
+          if (vs[k].name == variant)
+            text += (text.empty() ? "" : ", ") + scenes[s] + " " +
+                    number(100.0 * (results[s * vs.size() + k].dem_cost /
+                                      results[s * vs.size()].dem_cost -
+                                    1.0)) +
+                    "%";
+      return text;
+    };
+    defaults += "Mass following the diameter is off by default because no scene needs it; its "
+                "cost is not why (following it changed the DEM cost by " +
+                extra_cost("mass-follows-diameter") +
+                ", single runs whose wall time varies by tens of percent when the machine is "
+                "shared). The lower damping (0.1) is the default: 0.3 changes no check and changes "
+                "the cost by " +
+                extra_cost("damping-0.3") +
+                " (a smaller critical step: that difference is real). f_t^y, M^y and mu keep the "
+                "paper's values: no scene needs them, and leaving them out changes no work the DEM "
+                "does per step. E_gamma is kept for both paper scenes: shrinkage needs it, and the "
+                "two scenes share one model and one sample.";
     const std::string body =
       "<h1>Adequacy: what each scene needs</h1><p>Each scene with each part of the model switched "
       "off or varied; each cell is the check's value and, in brackets, its change from the "

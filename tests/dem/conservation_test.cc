@@ -176,3 +176,36 @@ namespace swellcheck::dem
     EXPECT_LT(std::fabs(result.series.back().balance_residual), 1e-2 * start);
   }
 } // namespace swellcheck::dem
+
+namespace swellcheck::dem
+{
+  TEST(Conservation, RupturesCreateNoEnergyEvenWhenTheDisksRoll)
+  {
+    // Bonds with the normal spring alone (E_t = E_gamma = 0) let the disks
+    // roll, which turns the bonds' edge points off the line of centres. The
+    // broken bond's contact takes its reference from the bond's unloaded
+    // centre distance, so no rupture adds energy: undamped, the mechanical
+    // energy stays at most the energy supplied. (With the reference of the
+    // edge points, the kinetic energy reached 9 times the work of swelling
+    // by t = 220 here.)
+    Parameters p = testing::quiet_parameters();
+    p.contact.damping_ratio        = 0.0;
+    p.contact.tangential_stiffness = 0.0;
+    p.contact.rotational_stiffness = 0.0;
+    p.loading.swelling_rate        = 3e-5;
+    p.integration.end_condition    = EndCondition::end_time;
+    p.integration.end_time         = 400.0;
+    p.integration.series_interval  = 50;
+    Simulation      simulation(testing::lattice(127, 1.2, 5), p);
+    const RunResult result = simulation.run();
+    ASSERT_GT(result.breaks.size(), 20u) << "the test needs ruptures";
+    for (const SeriesRow &row : result.series)
+      {
+        const double mechanical =
+          row.kinetic_energy + row.elastic_bond_energy + row.elastic_frictional_energy;
+        // Ruptures release energy (into released_by_breaking), never add it.
+        EXPECT_LE(mechanical, row.work_of_swelling * (1.0 + 1e-2) + 1e-12) << "t = " << row.time;
+        EXPECT_GE(row.released_by_breaking, -1e-12) << "t = " << row.time;
+      }
+  }
+} // namespace swellcheck::dem

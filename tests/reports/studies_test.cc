@@ -196,7 +196,7 @@ namespace swellcheck::reports
     ASSERT_GT(table.rows(), 5u * 8u); // five variants, every check and fit.E
     std::size_t fixed_mass = 0;
     for (std::size_t r = 0; r < table.rows(); ++r)
-      if (table.text(r, "variant") == "fixed-mass" && table.number(r, "tolerance") > 0.0)
+      if (table.text(r, "variant") == "mass-follows-diameter" && table.number(r, "tolerance") > 0.0)
         {
           ++fixed_mass;
           // Whether mass follows the diameter is invisible quasi-statically
