@@ -185,7 +185,26 @@ namespace swellcheck::reports
     std::vector<SweepPoint> points;
     for (const unsigned n : sizes)
       {
-        const auto sample = study_sample(dir, n, log);
+        std::filesystem::path sample;
+        try
+          {
+            sample = study_sample(dir, n, log);
+          }
+        catch (const InputError &)
+          {
+            throw; // the study's own scene is wrong: not data
+          }
+        catch (const std::exception &error)
+          {
+            // A sample that cannot be prepared (a stage over its step
+            // budget) is a point of the sweep that stopped, not the end of
+            // the study.
+            StudyMember failed;
+            failed.name    = "size-" + std::to_string(n);
+            failed.failure = std::string("sample preparation: ") + error.what();
+            points.push_back(point("sample size", n, n, failed, log));
+            continue;
+          }
         points.push_back(point("sample size", n, n,
                                run_study_member(base, sample_override(sample, n), dir / "runs",
                                                 "size-" + std::to_string(n)),

@@ -8,6 +8,7 @@
 
 #include "reports/study_runs.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -21,7 +22,7 @@ namespace swellcheck::reports
     double      value = 0; ///< the swept parameter
     unsigned    particles = 0;
     StudyMember member;
-    double      E_error = 0, R_error = 0; ///< modulus_error, radius_error_over_strain
+    double      E_error = NAN, R_error = NAN; ///< modulus_error, radius_error_over_strain (NaN if it stopped)
     /// Against the sweep's reference (time step: the finest step): |E/E_ref - 1| and the largest
     /// difference of the deviation R_dem/R0 - R_pred/R0 over the predicted strain.
     double E_self_error = NAN, R_self_error = NAN;

@@ -158,8 +158,11 @@ namespace swellcheck::reports
     conclusion += rate_text;
     std::string size_text = "Sample size:";
     for (const auto &p : size_points)
-      size_text += " " + std::to_string(p.particles) + " disks E error " + number(p.E_error) +
-                   ", R error " + number(p.R_error) + ", " + number(p.member.dem_wall_s) + " s;";
+      size_text += " " + std::to_string(p.particles) + " disks " +
+                   (p.member.failure.empty()
+                      ? "E error " + number(p.E_error) + ", R error " + number(p.R_error) + ", " +
+                          number(p.member.dem_wall_s) + " s;"
+                      : "stopped (" + p.member.failure + ");");
     size_text.back() = '.';
     conclusion += size_text;
     if (const SweepPoint *best = cheapest_below(out.points, 0.1, 0.1))

@@ -208,3 +208,27 @@ namespace swellcheck::reports
     EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
   }
 } // namespace swellcheck::reports
+
+#include "reports/study_dem_sweeps.h"
+
+#include <cmath>
+
+namespace swellcheck::reports
+{
+  TEST(Study, ASampleThatCannotBePreparedIsAStoppedPointNotTheEndOfTheSweep)
+  {
+    // Two disks: the preparation's relaxation does not reach equilibrium
+    // within its step budget. The size sweep records that point as stopped
+    // (with the reason, no errors) instead of losing the whole study.
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    const auto points = sample_size_sweep(dir.path(), {2}, log);
+    ASSERT_EQ(points.size(), 1u);
+    EXPECT_NE(points[0].member.failure.find("sample preparation"), std::string::npos)
+      << points[0].member.failure;
+    EXPECT_NE(points[0].member.failure.find("did not reach equilibrium"), std::string::npos);
+    EXPECT_TRUE(std::isnan(points[0].E_error));
+    EXPECT_TRUE(std::isnan(points[0].R_error));
+    EXPECT_NE(log.str().find("stopped: sample preparation"), std::string::npos) << log.str();
+  }
+} // namespace swellcheck::reports
