@@ -196,7 +196,9 @@ namespace swellcheck::compare
       for (const std::size_t k : before)
         largest = std::max(largest, std::abs(out.radius[k].measured_ratio - out.radius[k].predicted_ratio) /
                                       out.radius[k].predicted_ratio);
-      const double strain = out.radius[before.back()].predicted_ratio - 1.0;
+      const double strain           = out.radius[before.back()].predicted_ratio - 1.0;
+      out.radius_max_relative_error = largest;
+      out.radius_predicted_strain   = strain;
       checks.push_back(make_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain),
                                   ToleranceKind::at_most,
                                   "max over snapshots before the first break of |R/R(0) - 1/(1 - "

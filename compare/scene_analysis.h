@@ -106,6 +106,9 @@ namespace swellcheck::compare
     ContactStatistics               control_volume;
     Strength                        strength;
     double                          sigma_tt_zero_crossing = 0.0; ///< r/R where the fitted sigma_tt changes sign
+    /// R(t) against its prediction before failure: the largest |R_dem - R_pred| / R_pred, and
+    /// the predicted radial strain R_pred/R0 - 1 at the last snapshot before failure.
+    double radius_max_relative_error = 0.0, radius_predicted_strain = 0.0;
     std::vector<Check>              checks;
     std::vector<Finding>            findings;
   };

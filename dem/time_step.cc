@@ -83,11 +83,6 @@ namespace swellcheck::dem
     return highest;
   }
 
-  double highest_frequency_squared_bound(const System &s, const ContactParameters &c)
-  {
-    return frequency_bounds(s, c).stiffness;
-  }
-
   double stable_time_step(const double frequency_squared, const double damping_rate)
   {
     if (!(frequency_squared > 0.0) || !(damping_rate >= 0.0))

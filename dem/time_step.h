@@ -46,12 +46,9 @@ namespace swellcheck::dem
 {
   struct System;
 
-  /// Bound on the squared highest angular frequency of the contact network
-  /// (bonds and touching or candidate frictional contacts).
-  double highest_frequency_squared_bound(const System &system, const ContactParameters &contact);
-
   /// The bounds w_b^2 (on the squared frequencies) and gamma_b (on the
-  /// damping rates) above.
+  /// damping rates) above, over the bonds and the touching or candidate
+  /// frictional contacts.
   struct FrequencyBounds
   {
     double stiffness; ///< w_b^2

@@ -275,6 +275,9 @@ namespace swellcheck::reports
              t.push_back(a.profiles[k].time);
            return t;
          }()}}},
+      {"radius",
+       {{"max_relative_error", a.radius_max_relative_error},
+        {"predicted_strain", a.radius_predicted_strain}}},
       {"checks", checks},
       {"findings", findings},
       {"continuum", read_json_if_exists(dir / "continuum/findings.json").value("findings", nlohmann::json::array())},

@@ -305,12 +305,26 @@ namespace swellcheck::reports
 
   namespace
   {
+    // The page's header: scene, verdict, what the scene is (HTML), the units,
+    // and a table of contents (HTML, may be empty).
+    std::string page_header(const SceneReport &report, const std::string &what,
+                            const std::string &contents)
+    {
+      const std::string verdict = text_at(report.summary, "verdict", "unknown");
+      return "<header>\n<h1>swellcheck: " + html_escape(report.scene) + "</h1>\n<p>Verdict: " +
+             verdict_badge(verdict == "pass", verdict) + ". " + what +
+             " (El Youssoufi, Delenne &amp; Radjai, Phys. Rev. E 71, 051307, 2005).</p>\n"
+             "<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1 (smallest "
+             "diameter), particle density 1, E<sub>n</sub> = 1 (normal stiffness); compression "
+             "positive.</p>\n" +
+             contents + "</header>\n";
+    }
+
     // The uniform and single-particle scenes: their force picture and checks.
     std::string field_scene_report_html(const SceneReport &report)
     {
       const json        &summary = report.summary;
       const std::string  field   = text_at(summary, "field");
-      const std::string  verdict = text_at(summary, "verdict", "unknown");
       const SceneFigures &f      = report.figures;
       const bool single = field == "single-particle";
       const std::string caption =
@@ -325,11 +339,7 @@ namespace swellcheck::reports
                 : "Every particle swells at one rate, a homothety: the contact actions stay at the "
                   "small dynamic lag of the start-up, with no pattern growing with time.");
       const std::string header =
-        "<header>\n<h1>swellcheck: " + html_escape(report.scene) + "</h1>\n<p>Verdict: " +
-        verdict_badge(verdict == "pass", verdict) + ". The bonded-disk sample under the " +
-        html_escape(field) + " swelling field (El Youssoufi, Delenne &amp; Radjai, Phys. Rev. E 71, "
-        "051307, 2005).</p>\n<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1, "
-        "particle density 1, E<sub>n</sub> = 1; compression positive.</p>\n</header>\n";
+        page_header(report, "The bonded-disk sample under the " + html_escape(field) + " swelling field", "");
       return html_page("swellcheck report: " + report.scene,
                        header + checks_section(summary) + sample_section(report) +
                          section("forces", single ? "Single-particle swelling (paper Fig. 2)"
@@ -344,15 +354,10 @@ namespace swellcheck::reports
     if (text_at(report.summary, "field", "gradient") != "gradient")
       return field_scene_report_html(report);
     const json       &summary = report.summary;
-    const std::string verdict = text_at(summary, "verdict", "unknown");
-    const std::string header =
-      "<header>\n<h1>swellcheck: " + html_escape(report.scene) + "</h1>\n<p>Verdict: " +
-      verdict_badge(verdict == "pass", verdict) +
-      ". A bonded-disk DEM sample swelling or shrinking with a radial gradient, against an "
-      "elastic continuum (El Youssoufi, Delenne &amp; Radjai, Phys. Rev. E 71, 051307, 2005).</p>\n"
-      "<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1 (smallest "
-      "diameter), particle density 1, E<sub>n</sub> = 1 (normal stiffness); compression "
-      "positive.</p>\n"
+    const std::string header  = page_header(
+      report,
+      "A bonded-disk DEM sample swelling or shrinking with a radial gradient, against an "
+      "elastic continuum",
       "<nav><ul>\n"
       "<li><a href=\"#checks\">Verdict and checks</a></li>\n"
       "<li><a href=\"#sample\">The sample</a></li>\n"
@@ -364,7 +369,7 @@ namespace swellcheck::reports
       "<li><a href=\"#moduli\">Elastic modulus</a></li>\n"
       "<li><a href=\"#continuum\">Continuum findings</a></li>\n"
       "<li><a href=\"#run\">Timings, parameters, versions</a></li>\n"
-      "</ul></nav>\n</header>\n";
+      "</ul></nav>\n");
     return html_page("swellcheck report: " + report.scene,
                      header + checks_section(summary) + sample_section(report) +
                        forces_section(report) + profiles_section(report) + growth_section(report) +

@@ -58,10 +58,6 @@ namespace swellcheck::reports
       std::map<std::string, double> values, tolerances;
     };
 
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
 
     // One scene: its variants run, the change table written, the worst
     // change of each variant returned (variant -> largest |change| / tolerance).
@@ -116,7 +112,7 @@ namespace swellcheck::reports
               const double change = has_tolerance ? std::abs(value - base_value) / tol
                                                   : std::abs(value / base_value - 1.0);
               csv.row({scene, vs[k].name, check, base_value, value, has_tolerance ? tol : 0.0, change});
-              row.push_back(number(value) + " (" + number(change) + ")");
+              row.push_back(study_number(value) + " (" + study_number(change) + ")");
               if (has_tolerance)
                 worst[vs[k].name] = std::max(worst[vs[k].name], std::isfinite(change) ? change : 1e9);
             }
@@ -161,11 +157,11 @@ namespace swellcheck::reports
             const double  w     = worst[scene][vs[k].name];
             const bool    needed = w >= 0.5 || !r.pass;
             std::string  &list   = needed ? needs : not_needed;
-            list += (list.empty() ? "" : "; ") + vs[k].part + " (" + vs[k].name + ": " + number(w) +
+            list += (list.empty() ? "" : "; ") + vs[k].part + " (" + vs[k].name + ": " + study_number(w) +
                     " of a tolerance" + (r.pass ? "" : ", a check fails") + ")";
             if (!needed)
               savings += (savings.empty() ? "" : ", ") + vs[k].name + " " +
-                         number(100.0 * saved) + "%";
+                         study_number(100.0 * saved) + "%";
           }
         conclusion += scene + " needs " + (needs.empty() ? "none of these parts" : needs) +
                       "; it does not need " + (not_needed.empty() ? "any other" : not_needed) +
@@ -173,7 +169,7 @@ namespace swellcheck::reports
                       "simulated time (negative: they cost more; single runs, noisy on a shared "
                       "machine): " +
                       (savings.empty() ? "nothing" : savings) + " (baseline " +
-                      number(1e3 * baseline.dem_cost) + " ms per unit time). ";
+                      study_number(1e3 * baseline.dem_cost) + " ms per unit time). ";
         ++index;
       }
 
@@ -187,7 +183,7 @@ namespace swellcheck::reports
       {
         data += vs[k].name;
         for (const auto &scene : scenes)
-          data += " " + number(std::max(worst[scene][vs[k].name], 1e-4));
+          data += " " + study_number(std::max(worst[scene][vs[k].name], 1e-4));
         data += "\n";
       }
     chart.data["worst.dat"] = data;
@@ -220,7 +216,7 @@ namespace swellcheck::reports
         for (std::size_t k = 1; k < vs.size(); ++k)
           if (vs[k].name == variant)
             text += (text.empty() ? "" : ", ") + scenes[s] + " " +
-                    number(100.0 * (results[s * vs.size() + k].dem_cost /
+                    study_number(100.0 * (results[s * vs.size() + k].dem_cost /
                                       results[s * vs.size()].dem_cost -
                                     1.0)) +
                     "%";

@@ -21,10 +21,6 @@ namespace swellcheck::reports
     constexpr double sweep_strain = 0.006;
     constexpr double sweep_rate   = 1e-5;
 
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
 
     std::string sample_override(const std::filesystem::path &sample, const unsigned particles)
     {
@@ -43,10 +39,14 @@ namespace swellcheck::reports
     }
 
     // The deviation R_dem/R0 - R_pred/R0 at each snapshot before `until`.
-    std::vector<double> radius_deviation(const StudyMember &m, const double until)
+    CsvTable radius_table(const StudyMember &m)
+    {
+      return CsvTable::read(m.directory / "compare" / "radius.csv");
+    }
+
+    std::vector<double> radius_deviation(const CsvTable &t, const double until)
     {
       std::vector<double> d;
-      const CsvTable      t = CsvTable::read(m.directory / "compare" / "radius.csv");
       for (std::size_t r = 0; r < t.rows(); ++r)
         if (t.number(r, "t") < until)
           d.push_back(t.number(r, "R_over_R0_dem") - t.number(r, "R_over_R0_prediction"));
@@ -87,11 +87,11 @@ namespace swellcheck::reports
           p.transit_time = transit_time(p.member);
         }
       log << "  " << sweep << " "
-          << (sweep == "sample size" ? std::to_string(particles) : number(value)) << " ("
+          << (sweep == "sample size" ? std::to_string(particles) : study_number(value)) << " ("
           << particles << " disks): "
           << (p.member.failure.empty()
-                ? "E error " + number(p.E_error) + ", R error " + number(p.R_error) + ", dem " +
-                    number(p.member.dem_wall_s) + " s, checks " + (p.member.pass ? "pass" : "FAIL")
+                ? "E error " + study_number(p.E_error) + ", R error " + study_number(p.R_error) + ", dem " +
+                    study_number(p.member.dem_wall_s) + " s, checks " + (p.member.pass ? "pass" : "FAIL")
                 : "stopped: " + p.member.failure)
           << '\n';
       return p;
@@ -106,9 +106,11 @@ namespace swellcheck::reports
       const double E_ref = reference.summary["fit"]["E"].get<double>();
       p.E_self_error     = std::abs(E / E_ref - 1.0);
       const double until = std::min(initiation_time(p.member), initiation_time(reference));
-      const auto   d = radius_deviation(p.member, until), d_ref = radius_deviation(reference, until);
-      const CsvTable t = CsvTable::read(reference.directory / "compare" / "radius.csv");
-      const double strain = t.number(t.rows() - 1, "R_over_R0_prediction") - 1.0;
+      const CsvTable reference_table = radius_table(reference);
+      const auto     d      = radius_deviation(radius_table(p.member), until);
+      const auto     d_ref  = radius_deviation(reference_table, until);
+      const double   strain =
+        reference_table.number(reference_table.rows() - 1, "R_over_R0_prediction") - 1.0;
       double       largest = 0.0;
       for (std::size_t k = 0; k < std::min(d.size(), d_ref.size()); ++k)
         largest = std::max(largest, std::abs(d[k] - d_ref[k]));
@@ -148,13 +150,13 @@ namespace swellcheck::reports
       return "subsection Integration\n  set time step fraction = " + full_precision(f) + "\nend\n";
     };
     StudyMember reference = run_study_member(base, step_of(finest), runs, "time-step-reference");
-    log << "  time step reference " << number(finest) << ": dem " << number(reference.dem_wall_s)
+    log << "  time step reference " << study_number(finest) << ": dem " << study_number(reference.dem_wall_s)
         << " s\n";
     std::vector<SweepPoint> points;
     for (const double f : fractions)
       {
         points.push_back(point("time step", f, particles,
-                               run_study_member(base, step_of(f), runs, "time-step-" + number(f)), log));
+                               run_study_member(base, step_of(f), runs, "time-step-" + study_number(f)), log));
         set_self_errors(points.back(), reference);
       }
     return points;
@@ -172,7 +174,7 @@ namespace swellcheck::reports
     for (const double rate : rates)
       points.push_back(point("swelling rate", rate, particles,
                              run_study_member(base, loading_override(rate), dir / "runs",
-                                              "rate-" + std::to_string(particles) + "-" + number(rate)),
+                                              "rate-" + std::to_string(particles) + "-" + study_number(rate)),
                              log));
     return points;
   }

@@ -55,11 +55,6 @@ namespace swellcheck::reports
       s.high = s.mean + half;
       return s;
     }
-
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
   } // namespace
 
   int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
@@ -99,9 +94,9 @@ namespace swellcheck::reports
           m.E_independent = summary["fit"]["E_independent"].get<double>();
           members.push_back(m);
           log << "  [" << index << "/" << sizes.size() * seeds.size() << "] " << particles
-              << " disks, seed " << seed << ": strength ratio " << number(m.ratio)
-              << ", force ratio " << number(m.force_ratio) << ", E " << number(m.E) << " (own "
-              << number(m.E_independent) << "), checks " << (m.pass ? "pass" : "FAIL") << '\n';
+              << " disks, seed " << seed << ": strength ratio " << study_number(m.ratio)
+              << ", force ratio " << study_number(m.force_ratio) << ", E " << study_number(m.E) << " (own "
+              << study_number(m.E_independent) << "), checks " << (m.pass ? "pass" : "FAIL") << '\n';
         }
 
     const RunDirectory study(out / "study", "ensemble");
@@ -135,10 +130,10 @@ namespace swellcheck::reports
     std::string  ratio_data, force_data;
     for (const auto &[particles, s] : by_size)
       {
-        ratio_data += std::to_string(particles) + " " + number(s.ratio.mean) + " " +
-                      number(s.ratio.low) + " " + number(s.ratio.high) + "\n";
-        force_data += std::to_string(particles) + " " + number(s.force_ratio.mean) + " " +
-                      number(s.force_ratio.low) + " " + number(s.force_ratio.high) + "\n";
+        ratio_data += std::to_string(particles) + " " + study_number(s.ratio.mean) + " " +
+                      study_number(s.ratio.low) + " " + study_number(s.ratio.high) + "\n";
+        force_data += std::to_string(particles) + " " + study_number(s.force_ratio.mean) + " " +
+                      study_number(s.force_ratio.low) + " " + study_number(s.force_ratio.high) + "\n";
       }
     chart.data["ratio.dat"] = ratio_data;
     chart.data["force.dat"] = force_data;
@@ -152,12 +147,12 @@ namespace swellcheck::reports
 
     std::string conclusion;
     for (const auto &[particles, s] : by_size)
-      conclusion += std::to_string(particles) + " disks: strength ratio " + number(s.ratio.mean) +
-                    " [" + number(s.ratio.low) + ", " + number(s.ratio.high) + "], force ratio " +
-                    number(s.force_ratio.mean) + " [" + number(s.force_ratio.low) + ", " +
-                    number(s.force_ratio.high) + "], E / E_independent " +
-                    number(s.E_over_independent.mean) + " [" + number(s.E_over_independent.low) +
-                    ", " + number(s.E_over_independent.high) + "]. ";
+      conclusion += std::to_string(particles) + " disks: strength ratio " + study_number(s.ratio.mean) +
+                    " [" + study_number(s.ratio.low) + ", " + study_number(s.ratio.high) + "], force ratio " +
+                    study_number(s.force_ratio.mean) + " [" + study_number(s.force_ratio.low) + ", " +
+                    study_number(s.force_ratio.high) + "], E / E_independent " +
+                    study_number(s.E_over_independent.mean) + " [" + study_number(s.E_over_independent.low) +
+                    ", " + study_number(s.E_over_independent.high) + "]. ";
     // The size effect in one sentence, from the smallest and largest size.
     std::string size_effect = "One size only: no size effect measured.";
     if (by_size.size() >= 2)
@@ -176,8 +171,8 @@ namespace swellcheck::reports
       }
     std::vector<std::vector<std::string>> rows;
     for (const auto &m : members)
-      rows.push_back({std::to_string(m.particles), std::to_string(m.seed), number(m.ratio),
-                      number(m.force_ratio), number(m.E), number(m.E_independent),
+      rows.push_back({std::to_string(m.particles), std::to_string(m.seed), study_number(m.ratio),
+                      study_number(m.force_ratio), study_number(m.E), study_number(m.E_independent),
                       m.pass ? "pass" : "FAIL"});
     const std::string body =
       "<h1>Ensemble: independent samples and the size effect</h1><p>The paper's swelling scene on " +

@@ -2,6 +2,8 @@
 
 #include "reports/csv_reader.h"
 #include "reports/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
 #include "reports/pipeline.h"
 #include "reports/run_directory.h"
 #include "reports/scene.h"
@@ -51,25 +53,13 @@ namespace swellcheck::reports
     return member;
   }
 
-  namespace
-  {
-    const nlohmann::json *check_of(const StudyMember &member, const std::string &name)
-    {
-      if (!member.summary.contains("checks"))
-        return nullptr;
-      for (const auto &c : member.summary.at("checks"))
-        if (c.at("name") == name)
-          return &c;
-      return nullptr;
-    }
-  } // namespace
-
   double radius_error_over_strain(const StudyMember &member)
   {
-    const auto *c = check_of(member, "radius.max_relative_error");
-    if (!c || !(c->at("tolerance").get<double>() > 0.0))
+    if (!member.summary.contains("radius"))
       return NAN;
-    return 0.1 * c->at("value").get<double>() / c->at("tolerance").get<double>();
+    const auto  &radius = member.summary.at("radius");
+    const double strain = radius.at("predicted_strain").get<double>();
+    return strain != 0.0 ? radius.at("max_relative_error").get<double>() / std::abs(strain) : NAN;
   }
 
   double modulus_error(const StudyMember &member)
@@ -78,5 +68,32 @@ namespace swellcheck::reports
       return NAN;
     const auto &fit = member.summary.at("fit");
     return std::abs(fit.at("E").get<double>() / fit.at("E_independent").get<double>() - 1.0);
+  }
+
+  std::string study_number(const double value)
+  {
+    return format_number(value, 3);
+  }
+
+  std::string log_log_chart_svg(const std::map<std::string, std::string> &lines,
+                                const std::string &xlabel, const std::string &ylabel,
+                                const std::string &id)
+  {
+    GnuplotChart chart;
+    std::string  plot;
+    int          index = 0;
+    for (const auto &[title, data] : lines)
+      {
+        if (data.empty())
+          continue;
+        const std::string file = "line" + std::to_string(index++) + ".dat";
+        chart.data[file]       = data;
+        plot += (plot.empty() ? "plot " : ", ") + gnuplot_quote(file) +
+                " using 1:2 with linespoints title " + gnuplot_quote(title);
+      }
+    chart.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel " +
+                   gnuplot_quote(xlabel) + "\nset ylabel " + gnuplot_quote(ylabel) +
+                   "\nset key outside below\nset grid\n" + plot + "\n";
+    return svg_for_html(render_chart_svg(chart), id);
   }
 } // namespace swellcheck::reports

@@ -1,12 +1,13 @@
 // The members of a study: variants of one base scene, each run through the
 // sample, dem and compare stages in its own directory RUNS/NAME/, with the
-// DEM wall time measured. Shared by the studies (studies.h), so that a
-// variant is written, run and read one way.
+// DEM wall time measured; and the pieces of the study pages. Shared by the
+// studies (studies.h), so that a variant is written, run and read one way.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace swellcheck::reports
@@ -35,11 +36,19 @@ namespace swellcheck::reports
                                const std::filesystem::path &runs, const std::string &name);
 
   /// The largest deviation of the DEM radius from the continuum's
-  /// parameter-free prediction, over the predicted strain: 0.1 x the value
-  /// of the check radius.max_relative_error over its tolerance (the check
-  /// counts the snapshots before failure, compare/scene_analysis.cc).
+  /// parameter-free prediction before failure, over the predicted strain
+  /// (summary.json "radius", from compare/scene_analysis.cc).
   double radius_error_over_strain(const StudyMember &member);
 
   /// |E fitted (rate-exact) / E of the sample's own elastic test - 1|.
   double modulus_error(const StudyMember &member);
+
+  /// A number on a study page or in its log: 3 significant digits.
+  std::string study_number(double value);
+
+  /// A log-log chart as inline SVG (ids prefixed with `id`): one line per
+  /// key of `lines`, each "x y" rows; empty lines are left out.
+  std::string log_log_chart_svg(const std::map<std::string, std::string> &lines,
+                                const std::string &xlabel, const std::string &ylabel,
+                                const std::string &id);
 } // namespace swellcheck::reports

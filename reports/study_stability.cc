@@ -50,10 +50,6 @@ namespace swellcheck::reports
       std::string message;
     };
 
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
 
     // The names of the checks a member failed.
     std::string failed_checks(const StudyMember &m)
@@ -93,11 +89,11 @@ namespace swellcheck::reports
         {
           if (!p.member.failure.empty())
             continue;
-          const std::string x = number(std::abs(p.value) * p.transit_time);
-          R_lines[p.particles] += x + " " + number(p.R_error) + "\n";
-          E_lines[p.particles] += x + " " + number(p.E_error) + "\n";
+          const std::string x = study_number(std::abs(p.value) * p.transit_time);
+          R_lines[p.particles] += x + " " + study_number(p.R_error) + "\n";
+          E_lines[p.particles] += x + " " + study_number(p.E_error) + "\n";
           if (!p.member.pass)
-            failed += x + " " + number(std::max(p.R_error, p.E_error)) + "\n";
+            failed += x + " " + study_number(std::max(p.R_error, p.E_error)) + "\n";
         }
       std::string plot;
       for (const auto &[particles, data] : R_lines)
@@ -134,9 +130,9 @@ namespace swellcheck::reports
                 failing = &p;
             }
           conclusion += " " + std::to_string(particles) + " disks pass up to alpha R0/c = " +
-                        number(passing) +
-                        (failing ? ", fail from " + number(std::abs(failing->value) * failing->transit_time) +
-                                     " (alpha = " + number(failing->value) + ": " +
+                        study_number(passing) +
+                        (failing ? ", fail from " + study_number(std::abs(failing->value) * failing->transit_time) +
+                                     " (alpha = " + study_number(failing->value) + ": " +
                                      failed_checks(failing->member) + ")"
                                  : ", never fail") +
                         ";";
@@ -221,7 +217,7 @@ namespace swellcheck::reports
             }
           continuum_outcomes.push_back(o);
           log << "  " << name << ", alpha t = " << alpha_t << ": "
-              << (o.completed ? "R/R0 = " + number(o.radius_ratio) : "stopped") << '\n';
+              << (o.completed ? "R/R0 = " + study_number(o.radius_ratio) : "stopped") << '\n';
         }
 
     const RunDirectory study(out / "study", "stability");
@@ -244,7 +240,7 @@ namespace swellcheck::reports
     GnuplotChart chart;
     std::string  stable_points, unstable_points;
     for (const auto &d : dem_outcomes)
-      (d.stable ? stable_points : unstable_points) += number(d.fraction) + " " + number(d.damping) + "\n";
+      (d.stable ? stable_points : unstable_points) += study_number(d.fraction) + " " + study_number(d.damping) + "\n";
     chart.data["stable.dat"]   = stable_points.empty() ? "nan nan\n" : stable_points;
     chart.data["unstable.dat"] = unstable_points.empty() ? "nan nan\n" : unstable_points;
     chart.script = "set xlabel 'time step / critical time step (dem/time_step.h)'\n"
@@ -273,9 +269,9 @@ namespace swellcheck::reports
                               : "A time step at or below the critical one was UNSTABLE: the bound fails; ") +
       "largest stable fraction by damping ratio:";
     for (const auto &[damping, fraction] : largest_stable)
-      dem_conclusion += " " + number(damping) + ": " + number(fraction) +
+      dem_conclusion += " " + study_number(damping) + ": " + study_number(fraction) +
                         (smallest_unstable.count(damping)
-                           ? " (first unstable " + number(smallest_unstable[damping]) + ")"
+                           ? " (first unstable " + study_number(smallest_unstable[damping]) + ")"
                            : "") + ";";
     dem_conclusion += " every unstable run was stopped with NumericalInstability, none returned results.";
     double first_stop = 0.0, last_completed = 0.0;
@@ -287,9 +283,9 @@ namespace swellcheck::reports
           last_completed = std::max(last_completed, d.alpha_t);
       }
     const std::string continuum_conclusion =
-      first_stop > 0.0 ? "The integrators complete up to alpha t = " + number(last_completed) +
+      first_stop > 0.0 ? "The integrators complete up to alpha t = " + study_number(last_completed) +
                            " and stop with a message naming the time and the reason from alpha t = " +
-                           number(first_stop) +
+                           study_number(first_stop) +
                            " on: the rate-exact R(t) blows up near alpha t = 1.43, before the "
                            "paper's 1.5, and none returns a number past it."
                        : "No integrator stopped up to alpha t = 1.5.";
@@ -298,17 +294,17 @@ namespace swellcheck::reports
     study.write("swelling_rate.csv", [&](std::ostream &o) { write_sweep_csv(o, rate_map.points); });
     std::vector<std::vector<std::string>> rate_rows;
     for (const auto &p : rate_map.points)
-      rate_rows.push_back({std::to_string(p.particles), number(p.value), number(p.transit_time),
-                           number(std::abs(p.value) * p.transit_time), number(p.E_error),
-                           number(p.R_error), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
+      rate_rows.push_back({std::to_string(p.particles), study_number(p.value), study_number(p.transit_time),
+                           study_number(std::abs(p.value) * p.transit_time), study_number(p.E_error),
+                           study_number(p.R_error), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
 
     std::vector<std::vector<std::string>> dem_rows, continuum_rows;
     for (const auto &d : dem_outcomes)
-      dem_rows.push_back({number(d.damping), number(d.fraction), d.stable ? "completed" : "stopped",
+      dem_rows.push_back({study_number(d.damping), study_number(d.fraction), d.stable ? "completed" : "stopped",
                           html_escape(d.stable ? "" : d.detected)});
     for (const auto &d : continuum_outcomes)
-      continuum_rows.push_back({html_escape(d.integrator), number(d.alpha_t),
-                                d.completed ? "R/R0 = " + number(d.radius_ratio)
+      continuum_rows.push_back({html_escape(d.integrator), study_number(d.alpha_t),
+                                d.completed ? "R/R0 = " + study_number(d.radius_ratio)
                                             : "stopped: " + html_escape(d.message)});
     const std::string body =
       "<h1>Stability: where the methods fail</h1>"

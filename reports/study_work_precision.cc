@@ -42,11 +42,6 @@ namespace swellcheck::reports
       long        rhs = 0;
       std::string failure; ///< empty if it ran
     };
-
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
   } // namespace
 
   int run_work_precision_study(const std::filesystem::path &out, std::ostream &log,
@@ -115,8 +110,8 @@ namespace swellcheck::reports
           }
         log << "  [" << k + 1 << "/" << settings.size() << "] " << s.method << ", rtol "
             << o.tolerance << ", " << o.cells << " cells: "
-            << (o.failure.empty() ? "error " + number(o.sigma_rr_error) + ", " +
-                                      number(1e3 * o.wall_s) + " ms, " + std::to_string(o.rhs) +
+            << (o.failure.empty() ? "error " + study_number(o.sigma_rr_error) + ", " +
+                                      study_number(1e3 * o.wall_s) + " ms, " + std::to_string(o.rhs) +
                                       " RHS"
                                   : "failed: " + o.failure)
             << '\n';
@@ -136,29 +131,17 @@ namespace swellcheck::reports
     // quadrature points; the mesh bounds it) and of R (superconvergent at the
     // outer node, so the time integration shows) against wall time.
     const auto chart_of = [&](const bool radius) {
-      GnuplotChart chart;
       std::map<std::string, std::string> lines;
       for (const auto &o : outcomes)
         {
           const double error = radius ? o.radius_error : o.sigma_rr_error;
           if (o.failure.empty() && error > 0.0)
-            lines[o.method] += number(o.wall_s) + " " + number(error) + "\n";
+            lines[o.method] += study_number(o.wall_s) + " " + study_number(error) + "\n";
         }
-      std::string plot;
-      int         index = 0;
-      for (const auto &[method, data] : lines)
-        {
-          const std::string file = "line" + std::to_string(index++) + ".dat";
-          chart.data[file]       = data;
-          plot += (plot.empty() ? "plot " : ", ") + gnuplot_quote(file) +
-                  " using 1:2 with linespoints title " + gnuplot_quote(method);
-        }
-      chart.script = std::string("set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
-                                 "set xlabel 'wall time (s)'\nset ylabel '") +
-                     (radius ? "relative error of R at the final time"
-                             : "max relative error of sigma_{rr} at the final time") +
-                     "'\nset key outside below\nset grid\n" + plot + "\n";
-      return svg_for_html(render_chart_svg(chart), radius ? "wpR" : "wps");
+      return log_log_chart_svg(lines, "wall time (s)",
+                               radius ? "relative error of R at the final time"
+                                      : "max relative error of sigma_{rr} at the final time",
+                               radius ? "wpR" : "wps");
     };
     const std::string sigma_chart = chart_of(false), radius_chart = chart_of(true);
 
@@ -169,22 +152,22 @@ namespace swellcheck::reports
         if (o.failure.empty() && (radius ? o.radius_error : o.sigma_rr_error) <= target &&
             (!best || o.wall_s < best->wall_s))
           best = &o;
-      const std::string what = std::string(radius ? "R" : "sigma_rr") + " error of " + number(target);
+      const std::string what = std::string(radius ? "R" : "sigma_rr") + " error of " + study_number(target);
       if (!best)
         return "No setting reached a relative " + what + ".";
       return "The cheapest setting reaching a relative " + what + " at alpha t = 0.5 is " +
-             best->method + " at rtol " + number(best->tolerance) + " (" +
+             best->method + " at rtol " + study_number(best->tolerance) + " (" +
              std::to_string(best->cells) + " cells P" + std::to_string(best->degree) + "): " +
-             number(1e3 * best->wall_s) + " ms, " + std::to_string(best->rhs) +
+             study_number(1e3 * best->wall_s) + " ms, " + std::to_string(best->rhs) +
              " right-hand-side evaluations.";
     };
     const std::string conclusion = cheapest(false, 1e-6) + " " + cheapest(true, 1e-10);
     std::vector<std::vector<std::string>> rows;
     for (const auto &o : outcomes)
-      rows.push_back({html_escape(o.method), number(o.tolerance), std::to_string(o.cells),
+      rows.push_back({html_escape(o.method), study_number(o.tolerance), std::to_string(o.cells),
                       std::to_string(o.degree),
-                      o.failure.empty() ? number(o.sigma_rr_error) : "failed: " + html_escape(o.failure),
-                      number(o.radius_error), number(1e3 * o.wall_s), std::to_string(o.rhs)});
+                      o.failure.empty() ? study_number(o.sigma_rr_error) : "failed: " + html_escape(o.failure),
+                      study_number(o.radius_error), study_number(1e3 * o.wall_s), std::to_string(o.rhs)});
     const std::string continuum_section =
       "<h2>Continuum: the finite-element solve</h2>"
       "<p>Errors at the final time (alpha t = 0.5, the paper's swelling scene, E = 1) against "

@@ -2,7 +2,6 @@
 // and of R(t) against the DEM wall time across the time step, the swelling
 // rate and the sample size (study_dem_sweeps.h), and the time step's
 // observed order of convergence against the finest step.
-#include "reports/gnuplot_chart.h"
 #include "reports/html_page.h"
 #include "reports/study_dem_sweeps.h"
 
@@ -16,34 +15,6 @@ namespace swellcheck::reports
 {
   namespace
   {
-    std::string number(const double value)
-    {
-      return format_number(value, 3);
-    }
-
-    // A log-log chart: one line per key of `lines` (x y pairs).
-    std::string log_log_chart(const std::map<std::string, std::string> &lines,
-                              const std::string &xlabel, const std::string &ylabel,
-                              const std::string &id)
-    {
-      GnuplotChart chart;
-      std::string  plot;
-      int          index = 0;
-      for (const auto &[title, data] : lines)
-        {
-          if (data.empty())
-            continue;
-          const std::string file = "line" + std::to_string(index++) + ".dat";
-          chart.data[file]       = data;
-          plot += (plot.empty() ? "plot " : ", ") + gnuplot_quote(file) +
-                  " using 1:2 with linespoints title " + gnuplot_quote(title);
-        }
-      chart.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel " +
-                     gnuplot_quote(xlabel) + "\nset ylabel " + gnuplot_quote(ylabel) +
-                     "\nset key outside below\nset grid\n" + plot + "\n";
-      return svg_for_html(render_chart_svg(chart), id);
-    }
-
     // Slope of log(error) against log(fraction): the observed order.
     double observed_order(const std::vector<SweepPoint> &points, const bool radius)
     {
@@ -72,7 +43,7 @@ namespace swellcheck::reports
             low            = std::min(low, e);
             high           = std::max(high, e);
           }
-      return "[" + number(low) + ", " + number(high) + "]";
+      return "[" + study_number(low) + ", " + study_number(high) + "]";
     }
 
     const SweepPoint *cheapest_below(const std::vector<SweepPoint> &points, const double E_target,
@@ -109,17 +80,17 @@ namespace swellcheck::reports
         const std::string title = p.sweep == "time step"     ? "time step (300 disks)" :
                                   p.sweep == "swelling rate" ? "swelling rate (300 disks)" :
                                                                "sample size (alpha = 2e-6)";
-        const std::string wall = number(p.member.dem_wall_s);
+        const std::string wall = study_number(p.member.dem_wall_s);
         if (p.E_error > 0.0)
-          E_lines[title] += wall + " " + number(p.E_error) + "\n";
+          E_lines[title] += wall + " " + study_number(p.E_error) + "\n";
         if (p.R_error > 0.0)
-          R_lines[title] += wall + " " + number(p.R_error) + "\n";
+          R_lines[title] += wall + " " + study_number(p.R_error) + "\n";
         if (p.sweep == "time step")
           {
             if (p.E_self_error > 0.0)
-              self_E["E"] += number(p.value) + " " + number(p.E_self_error) + "\n";
+              self_E["E"] += study_number(p.value) + " " + study_number(p.E_self_error) + "\n";
             if (p.R_self_error > 0.0)
-              self_R["R(t)"] += number(p.value) + " " + number(p.R_self_error) + "\n";
+              self_R["R(t)"] += study_number(p.value) + " " + study_number(p.R_self_error) + "\n";
           }
       }
     std::map<std::string, std::string> self_lines;
@@ -127,11 +98,11 @@ namespace swellcheck::reports
       for (const auto &[k, v] : *m)
         self_lines[k] = v;
     const std::string E_chart =
-      log_log_chart(E_lines, "DEM wall time (s)", "|E_{fit} / E_{own} - 1|", "wpdE");
-    const std::string R_chart = log_log_chart(
+      log_log_chart_svg(E_lines, "DEM wall time (s)", "|E_{fit} / E_{own} - 1|", "wpdE");
+    const std::string R_chart = log_log_chart_svg(
       R_lines, "DEM wall time (s)", "max |R_{DEM} - R_{pred}| / (R_{pred} - R_0)", "wpdR");
     const std::string self_chart =
-      log_log_chart(self_lines, "time step / critical time step",
+      log_log_chart_svg(self_lines, "time step / critical time step",
                     "error against the run at 1/2 the smallest step", "wpdS");
 
     // Conclusions from the data.
@@ -139,45 +110,45 @@ namespace swellcheck::reports
     const SweepPoint &at_default = steps[1]; // fraction 0.5, the scenes' default
     std::string  conclusion =
       "Time step: against the run at half the smallest step, E converges with observed order " +
-      number(order_E) + " and R(t) with order " + number(order_R) +
+      study_number(order_E) + " and R(t) with order " + study_number(order_R) +
       " in the time step (not 2: bonds break and contacts open at whole steps); at the scenes' "
       "default fraction 0.5 the time step's error (E " +
-      number(at_default.E_self_error) + ", R " + number(at_default.R_self_error) +
-      ") is far below the model's error against the continuum (E " + number(at_default.E_error) +
-      ", R " + number(at_default.R_error) + "). ";
+      study_number(at_default.E_self_error) + ", R " + study_number(at_default.R_self_error) +
+      ") is far below the model's error against the continuum (E " + study_number(at_default.E_error) +
+      ", R " + study_number(at_default.R_error) + "). ";
     // The swelling rate: where the agreement with the continuum is lost.
     std::string rate_text = "Swelling rate: the E error is";
     for (const auto &p : rates)
-      rate_text += " " + number(p.E_error) + " at " + number(p.value) + ",";
+      rate_text += " " + study_number(p.E_error) + " at " + study_number(p.value) + ",";
     rate_text += " the R error";
     for (const auto &p : rates)
-      rate_text += " " + number(p.R_error) + ",";
+      rate_text += " " + study_number(p.R_error) + ",";
     rate_text.back() = ';';
-    rate_text += " the cost grows as 1/alpha (" + number(rates.front().member.dem_wall_s) + " s to " +
-                 number(rates.back().member.dem_wall_s) + " s). ";
+    rate_text += " the cost grows as 1/alpha (" + study_number(rates.front().member.dem_wall_s) + " s to " +
+                 study_number(rates.back().member.dem_wall_s) + " s). ";
     conclusion += rate_text;
     std::string size_text = "Sample size:";
     for (const auto &p : size_points)
       size_text += " " + std::to_string(p.particles) + " disks " +
                    (p.member.failure.empty()
-                      ? "E error " + number(p.E_error) + ", R error " + number(p.R_error) + ", " +
-                          number(p.member.dem_wall_s) + " s;"
+                      ? "E error " + study_number(p.E_error) + ", R error " + study_number(p.R_error) + ", " +
+                          study_number(p.member.dem_wall_s) + " s;"
                       : "stopped (" + p.member.failure + ");");
     size_text.back() = '.';
     conclusion += size_text;
     if (const SweepPoint *best = cheapest_below(out.points, 0.1, 0.1))
       conclusion += " The cheapest run whose checks pass with both errors below 0.1 is the " +
                     best->sweep + " point " +
-                    number(best->value) + " (" + std::to_string(best->particles) + " disks, " +
-                    number(best->member.dem_wall_s) + " s).";
+                    study_number(best->value) + " (" + std::to_string(best->particles) + " disks, " +
+                    study_number(best->member.dem_wall_s) + " s).";
     out.conclusion = conclusion;
 
     std::vector<std::vector<std::string>> rows;
     for (const auto &p : out.points)
-      rows.push_back({html_escape(p.sweep), number(p.value), std::to_string(p.particles),
-                      p.member.failure.empty() ? number(p.E_error) : "stopped: " + html_escape(p.member.failure),
-                      number(p.R_error), number(p.E_self_error), number(p.R_self_error),
-                      number(p.member.dem_wall_s), p.member.pass ? "pass" : "FAIL"});
+      rows.push_back({html_escape(p.sweep), study_number(p.value), std::to_string(p.particles),
+                      p.member.failure.empty() ? study_number(p.E_error) : "stopped: " + html_escape(p.member.failure),
+                      study_number(p.R_error), study_number(p.E_self_error), study_number(p.R_self_error),
+                      study_number(p.member.dem_wall_s), p.member.pass ? "pass" : "FAIL"});
     out.section =
       "<h2>DEM: time step, swelling rate, sample size</h2><p>" + html_escape(conclusion) +
       "</p><h3>E against cost</h3><figure>" + E_chart +
@@ -193,7 +164,7 @@ namespace swellcheck::reports
       "loses the quasi-static agreement) and " + error_range(size_points, true) +
       " across the sizes.</figcaption></figure><h3>Time step convergence</h3><figure>" +
       self_chart + "<figcaption>E and R(t) against the run at half the smallest time step: observed "
-      "order " + number(order_E) + " (E) and " + number(order_R) + " (R).</figcaption></figure>" +
+      "order " + study_number(order_E) + " (E) and " + study_number(order_R) + " (R).</figcaption></figure>" +
       html_table({"sweep", "value", "disks", "E error", "R error", "E vs finest", "R vs finest",
                   "dem (s)", "checks"},
                  rows);

@@ -97,7 +97,7 @@ namespace swellcheck::dem
     const double expected = c.normal_stiffness * 2.0 / m +
                             c.tangential_stiffness * (2.0 / m + 2.0 * arm * arm / inertia) +
                             c.rotational_stiffness * 2.0 / inertia;
-    EXPECT_NEAR(highest_frequency_squared_bound(s, c), expected, 1e-14 * expected);
+    EXPECT_NEAR(frequency_bounds(s, c).stiffness, expected, 1e-14 * expected);
     // The damping rate bound: 2 z times the sum of the three frequencies.
     const double gamma = 2.0 * c.damping_ratio *
                          (std::sqrt(c.normal_stiffness * 2.0 / m) +
@@ -158,45 +158,15 @@ namespace swellcheck::dem
       }
   }
 
-  TEST(CriticalTimeStep, IsExactForTheNormalModeAndInstabilityIsDetected)
+  TEST(CriticalTimeStep, IsExactForTheNormalModeAtEveryDampingAndInstabilityIsDetected)
   {
     // With only the normal spring, the bound is the pair's exact normal
-    // frequency: just below the critical step the run is stable, just
-    // above it Verlet diverges and the run stops with NumericalInstability.
-    Parameters p = testing::quiet_parameters();
-    p.contact.tangential_stiffness = 0.0;
-    p.contact.rotational_stiffness = 0.0;
-    p.contact.damping_ratio = 0.0;
-    p.contact.normal_yield_force = 1e9;
-    p.loading.swelling_rate = 0.0;
-    p.integration.allow_unstable_time_step = true;
-    p.integration.end_time = 2000.0;
-    p.integration.time_step_fraction = 0.98;
-    {
-      Simulation stable(compressed_pair(1e-4), p);
-      EXPECT_NO_THROW(stable.run());
-    }
-    p.integration.time_step_fraction = 1.02;
-    Simulation unstable(compressed_pair(1e-4), p);
-    try
-      {
-        unstable.run();
-        FAIL() << "an unstable run returned results";
-      }
-    catch (const NumericalInstability &error)
-      {
-        EXPECT_NE(std::string(error.what()).find("numerical instability"), std::string::npos) << error.what();
-        EXPECT_NE(std::string(error.what()).find("time step fraction"), std::string::npos) << error.what();
-      }
-  }
-
-  TEST(CriticalTimeStep, IsExactForTheDampedNormalModeToo)
-  {
-    // The same pair with damping: the critical step h(z)/w of the scheme
-    // (damping on the predicted velocity) is the limit, just below it the
-    // run is stable and just above it diverges. (The textbook limit
-    // 2 (sqrt(1 + z^2) - z) / w is 31% too large at z = 0.3.)
-    for (const double z : {0.1, 0.3, 0.7})
+    // frequency, and the critical step h(z)/w of the scheme (damping on the
+    // predicted velocity) its exact limit: just below it the run is stable,
+    // just above it Verlet diverges and the run stops with
+    // NumericalInstability. (The textbook limit 2 (sqrt(1 + z^2) - z) / w is
+    // 31% too large at z = 0.3.)
+    for (const double z : {0.0, 0.1, 0.3, 0.7})
       {
         SCOPED_TRACE("damping ratio " + std::to_string(z));
         Parameters p = testing::quiet_parameters();
@@ -214,7 +184,16 @@ namespace swellcheck::dem
         }
         p.integration.time_step_fraction = 1.02;
         Simulation unstable(compressed_pair(1e-4), p);
-        EXPECT_THROW(unstable.run(), NumericalInstability);
+        try
+          {
+            unstable.run();
+            ADD_FAILURE() << "an unstable run returned results";
+          }
+        catch (const NumericalInstability &error)
+          {
+            EXPECT_NE(std::string(error.what()).find("numerical instability"), std::string::npos) << error.what();
+            EXPECT_NE(std::string(error.what()).find("time step fraction"), std::string::npos) << error.what();
+          }
       }
     EXPECT_EQ(stable_step_frequency_product(0.0), 2.0);
     EXPECT_LT(stable_step_frequency_product(0.3), 2.0 * (std::sqrt(1.09) - 0.3));

@@ -1,16 +1,27 @@
 // The studies: work-precision, stability, ensemble, adequacy.
-// `swellcheck study work-precision`: every continuum setting runs, the
-// adaptive ones keep their error within their tolerance; the DEM time step
-// converges and its error is far below the model's, the fastest swelling
-// rate loses the agreement; every chart has a caption.
+//   work-precision: every continuum setting runs, the adaptive ones keep
+//     their error within their tolerance; the DEM time step converges and its
+//     error is far below the model's, the fastest swelling rate loses the
+//     agreement; every chart has a caption.
+//   stability: every DEM run either completes or is stopped by the
+//     instability detection; up to the critical step every run is stable,
+//     and each damping finds its limit above it; the swelling rate map loses
+//     the quasi-static agreement at the fast end; the continuum integrators
+//     stop at the blow-up of R(t).
+//   ensemble, adequacy: small runs of each; a sample that cannot be prepared
+//     is a stopped point of the size sweep.
 #include "reports/csv_reader.h"
 #include "reports/errors.h"
+#include "reports/studies.h"
+#include "reports/study_dem_sweeps.h"
 
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <sstream>
 
 namespace swellcheck::reports
 {
@@ -78,24 +89,6 @@ namespace swellcheck::reports
     EXPECT_NE(html.find("The cheapest setting reaching"), std::string::npos);
     EXPECT_NE(html.find("observed order"), std::string::npos);
   }
-} // namespace swellcheck::reports
-// `swellcheck study stability`: every DEM run either completes or is
-// stopped by the instability detection; up to the critical step every run
-// is stable, and each damping finds its limit above it; the swelling rate
-// map loses the quasi-static agreement at the fast end; the continuum
-// integrators stop at the blow-up of R(t).
-#include "reports/csv_reader.h"
-#include "reports/errors.h"
-
-#include "test_support.h"
-
-#include <gtest/gtest.h>
-
-namespace swellcheck::reports
-{
-  using testing::read_file;
-  using testing::run_swellcheck;
-  using testing::ScratchDirectory;
 
   TEST(Study, StabilityMaps)
   {
@@ -155,14 +148,7 @@ namespace swellcheck::reports
       }
     EXPECT_NE(read_file(dir / "study/stability/index.html").find("<svg"), std::string::npos);
   }
-} // namespace swellcheck::reports
 
-#include "reports/studies.h"
-
-#include <sstream>
-
-namespace swellcheck::reports
-{
   TEST(Study, EnsembleOfTwoSmallSamples)
   {
     const ScratchDirectory dir;
@@ -183,10 +169,7 @@ namespace swellcheck::reports
     EXPECT_NE(table.number(0, "E_independent"), table.number(1, "E_independent"));
     EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("<svg"), std::string::npos);
   }
-} // namespace swellcheck::reports
 
-namespace swellcheck::reports
-{
   TEST(Study, AdequacyOnTheSmallScene)
   {
     const ScratchDirectory dir;
@@ -194,27 +177,20 @@ namespace swellcheck::reports
     EXPECT_EQ(run_adequacy_study(dir.path(), log, {"small-swelling"}), exit_status::success) << log.str();
     const auto table = CsvTable::read(dir / "study/adequacy/adequacy.csv");
     ASSERT_GT(table.rows(), 5u * 8u); // five variants, every check and fit.E
-    std::size_t fixed_mass = 0;
+    std::size_t mass_following = 0;
     for (std::size_t r = 0; r < table.rows(); ++r)
       if (table.text(r, "variant") == "mass-follows-diameter" && table.number(r, "tolerance") > 0.0)
         {
-          ++fixed_mass;
+          ++mass_following;
           // Whether mass follows the diameter is invisible quasi-statically
           // (the DEM's own test: 3e-7 of the largest force): no check moves
           // by half its tolerance.
           EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
         }
-    EXPECT_GE(fixed_mass, 8u);
+    EXPECT_GE(mass_following, 8u);
     EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
   }
-} // namespace swellcheck::reports
 
-#include "reports/study_dem_sweeps.h"
-
-#include <cmath>
-
-namespace swellcheck::reports
-{
   TEST(Study, ASampleThatCannotBePreparedIsAStoppedPointNotTheEndOfTheSweep)
   {
     // Two disks: the preparation's relaxation does not reach equilibrium
