@@ -40,6 +40,7 @@ namespace swellcheck::dem
         p.y[k] = cy + strain.xy * dx + (1.0 + strain.yy) * dy;
       }
     settings.skin          = 0.2 * d_min;
+    settings.drag_rate     = slow_mode_drag_rate(p, contact.normal_stiffness, sample.initial_radius);
     outcome.held_particles = settings.held.size();
     const ContactLaw law   = make_contact_law(contact);
     outcome.relaxation     = relax_to_equilibrium(system, law, contact, settings, "elastic test");

@@ -221,9 +221,11 @@ namespace swellcheck::dem
   {
     PreparationStage run_stage(System &system, const ContactLaw &law,
                                const ContactParameters &contact, const double body_force,
-                               const double tolerance, const double d_min, const std::string &name)
+                               const double drag_rate, const double tolerance, const double d_min,
+                               const std::string &name)
     {
       RelaxationSettings settings;
+      settings.drag_rate          = drag_rate;
       settings.time_step_fraction = time_step_fraction;
       settings.tolerance          = tolerance;
       settings.skin               = 0.2 * d_min;
@@ -240,7 +242,9 @@ namespace swellcheck::dem
     System system;
     system.particles = std::move(sample_.particles);
     const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);
-    result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_,
+    // No drag here: it would slow the fall and loosen the packing (1000
+    // disks: 12 times the steps, solid fraction 0.823 against 0.841).
+    result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_, 0.0,
                                        compaction_tolerance, sample_parameters_.minimum_diameter,
                                        "compaction"));
     sample_.particles = std::move(system.particles);
@@ -317,7 +321,12 @@ namespace swellcheck::dem
     system.particles = std::move(sample_.particles);
     system.bonds     = std::move(sample_.bonds);
     const ContactLaw law = preparation_law(contact_parameters_, contact_parameters_.friction);
-    result_.stages.push_back(run_stage(system, law, contact_parameters_, 0.0,
+    // Measured on 1000 disks: 2650 steps with the drag against 87900
+    // without; 4200 and 4350 with half and twice its rate; 4000 disks: 4250.
+    const double drag = slow_mode_drag_rate(system.particles,
+                                            contact_parameters_.normal_stiffness,
+                                            sample_.initial_radius);
+    result_.stages.push_back(run_stage(system, law, contact_parameters_, 0.0, drag,
                                        sample_parameters_.equilibrium_tolerance,
                                        sample_parameters_.minimum_diameter, "relaxation"));
     result_.residual_unbalanced_ratio = result_.stages.back().unbalanced_ratio;

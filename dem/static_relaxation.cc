@@ -32,8 +32,12 @@ namespace swellcheck::dem
         refresh_contacts();
         ContactParameters damped = contact;
         damped.damping_ratio     = law.damping_ratio;
-        time_step_ = settings_.time_step_fraction * critical_time_step(system_, damped);
+        // The drag adds its rate to every mode's damping rate.
+        const FrequencyBounds bounds = frequency_bounds(system_, damped);
+        time_step_ = settings_.time_step_fraction *
+                     stable_time_step(bounds.stiffness, bounds.damping + settings_.drag_rate);
         evaluate(nullptr);
+        add_drag();
       }
 
       RelaxationOutcome run(const std::string &stage)
@@ -49,14 +53,14 @@ namespace swellcheck::dem
             const bool check = (step + 1) % settings_.check_interval == 0;
             records.clear();
             evaluate(check ? &records : nullptr);
+            // The criterion is on the static loads, before the drag.
+            if (check)
+              ratio = unbalanced_ratio(records);
+            add_drag();
             outcome.kinetic_energy = finish_kick(system_, time_step_);
             ++step;
-            if (check)
-              {
-                ratio = unbalanced_ratio(records);
-                if (ratio < settings_.tolerance)
-                  break;
-              }
+            if (check && ratio < settings_.tolerance)
+              break;
           }
         outcome.steps            = step;
         outcome.time             = step * time_step_;
@@ -101,6 +105,20 @@ namespace swellcheck::dem
           system_.loads.fx[k] = system_.loads.fy[k] = system_.loads.torque[k] = 0.0;
       }
 
+      void add_drag()
+      {
+        if (settings_.drag_rate == 0.0)
+          return;
+        const Particles &p = system_.particles;
+        ParticleLoads   &l = system_.loads;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          {
+            l.fx[k] -= settings_.drag_rate * p.mass[k] * system_.vx_predicted[k];
+            l.fy[k] -= settings_.drag_rate * p.mass[k] * system_.vy_predicted[k];
+            l.torque[k] -= settings_.drag_rate * p.inertia[k] * system_.omega_predicted[k];
+          }
+      }
+
       double unbalanced_ratio(const std::vector<ContactRecord> &records) const
       {
         double      sum = 0.0;
@@ -127,6 +145,21 @@ namespace swellcheck::dem
       double                    time_step_ = 0.0;
     };
   } // namespace
+
+  double slow_mode_drag_rate(const Particles &p, const double normal_stiffness, const double R)
+  {
+    if (p.size() == 0 || !(R > 0.0))
+      throw std::invalid_argument("slow_mode_drag_rate: need particles and a radius > 0");
+    double D = 0.0, m = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        D += p.diameter[k];
+        m += p.mass[k];
+      }
+    D /= double(p.size());
+    m /= double(p.size());
+    return 2.0 * D * std::sqrt(normal_stiffness / m) / R;
+  }
 
   RelaxationOutcome relax_to_equilibrium(System &system, const ContactLaw &law,
                                          const ContactParameters  &contact,

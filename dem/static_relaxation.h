@@ -22,6 +22,14 @@ namespace swellcheck::dem
     double        tolerance          = 1e-4;  ///< largest unbalanced / mean contact force
     std::uint64_t check_interval     = 50;    ///< steps between two checks
     std::uint64_t step_budget        = 400000;
+    /// Background viscous damping: a force -drag_rate m v and a torque
+    /// -drag_rate I omega on every particle (on the predicted velocities,
+    /// as the contact damping), 1/time; 0 for none. It leaves the
+    /// equilibrium where it is and damps the long-wavelength modes, which
+    /// the contact damping (on relative velocities) barely touches: their
+    /// damping rate falls as w^2 / w_max, so the relaxation's step count
+    /// would grow as the number of disks instead of its square root.
+    double drag_rate = 0.0;
     double        skin               = 0.2;   ///< neighbour skin (length)
     /// A body force per unit mass of this magnitude towards (centre_x,
     /// centre_y); 0 for none.
@@ -40,6 +48,15 @@ namespace swellcheck::dem
     std::string   criterion;
     std::vector<ContactRecord> contacts; ///< at the end
   };
+
+  /// A drag rate for RelaxationSettings::drag_rate that damps the slowest
+  /// elastic modes of a bonded disk of radius R near critically. Their
+  /// frequencies are of order c / R, with c = D sqrt(E_n / m) the wave
+  /// speed of a lattice of normal springs E_n between disks of mass m at
+  /// spacing D (means over `particles`); the rate is 2 c / R. Every faster
+  /// mode then decays at half that rate at least, and a relaxation takes a
+  /// number of steps of order R / D instead of (R / D)^2.
+  double slow_mode_drag_rate(const Particles &particles, double normal_stiffness, double R);
 
   /// Relaxes `system` in place with `law` (whose damping ratio is used for
   /// the critical time step too). Throws std::runtime_error naming `stage`
