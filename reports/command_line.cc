@@ -96,7 +96,7 @@ namespace swellcheck::reports
     std::vector<unsigned> study_sizes;
     study->add_option("--sizes", study_sizes,
                       "Sample sizes (disks) of work-precision's and ensemble's size sweeps "
-                      "(defaults 300,1133,4000 and 300,1133)")
+                      "(defaults 300,1133,4000,20000 and 300,1133,4000)")
       ->delimiter(',')
       ->check(CLI::Range(2u, 10000000u));
 

@@ -61,15 +61,20 @@ namespace swellcheck::reports
       return INFINITY;
     }
 
-    double transit_time(const StudyMember &m)
+    // R0 / c, c = sqrt(E / rho_2D) with the sample's own E and its areal
+    // density, and |alpha| R0 / c, of a member that ran.
+    void set_transit(SweepPoint &p)
     {
+      const StudyMember &m = p.member;
       if (!m.summary.contains("fit") || !m.summary.contains("sample"))
-        return NAN;
+        return;
       const Scene  used    = Scene::load((m.directory / "used.prm").string());
       const double density = std::stod(used.get("Sample", "density"));
       const double areal   = density * m.summary["sample"]["solid_fraction"].get<double>();
       const double E       = m.summary["fit"]["E_independent"].get<double>();
-      return m.summary["sample"]["R0"].get<double>() / std::sqrt(E / areal);
+      p.transit_time = m.summary["sample"]["R0"].get<double>() / std::sqrt(E / areal);
+      p.rate_transit_product =
+        std::abs(std::stod(used.get("Loading", "swelling rate"))) * p.transit_time;
     }
 
     SweepPoint point(const std::string &sweep, const double value, const unsigned particles,
@@ -84,7 +89,7 @@ namespace swellcheck::reports
         {
           p.E_error      = modulus_error(p.member);
           p.R_error      = radius_error_over_strain(p.member);
-          p.transit_time = transit_time(p.member);
+          set_transit(p);
         }
       log << "  " << sweep << " "
           << (sweep == "sample size" ? std::to_string(particles) : study_number(value)) << " ("
@@ -219,9 +224,11 @@ namespace swellcheck::reports
   {
     CsvWriter csv(out, {"sweep", "value", "particles", "E_error", "R_error_over_strain",
                         "E_error_vs_reference", "R_error_vs_reference", "dem_wall_s",
-                        "transit_time", "checks_pass", "stopped"});
+                        "transit_time", "checks_pass", "stopped", "alpha_R0_over_c",
+                        "failed_checks"}); // failed_checks: names separated by spaces
     for (const auto &p : points)
       csv.row({p.sweep, p.value, p.particles, p.E_error, p.R_error, p.E_self_error, p.R_self_error,
-               p.member.dem_wall_s, p.transit_time, p.member.pass, p.member.failure});
+               p.member.dem_wall_s, p.transit_time, p.member.pass, p.member.failure,
+               p.rate_transit_product, p.member.failure.empty() ? failed_checks(p.member, " ") : ""});
   }
 } // namespace swellcheck::reports

@@ -29,6 +29,9 @@ namespace swellcheck::reports
     /// R0 / c: the sample's elastic wave transit time, c = sqrt(E / rho_2D)
     /// with the sample's own E and its areal density.
     double transit_time = NAN;
+    /// |alpha| R0 / c: the swelling over one transit time, the measure of
+    /// how far from quasi-static a run is.
+    double rate_transit_product = NAN;
   };
 
   /// DIR/samples/N: the paper's sample (seed 1) of N disks, prepared once

@@ -1,4 +1,4 @@
-// `swellcheck study ensemble`: independent samples (seeds) of two sizes for
+// `swellcheck study ensemble`: independent samples (seeds) of several sizes for
 // the strength ratio, the force ratio and the fitted E, with mean and 95%
 // interval, and how they depend on the sample size (the size effect on the
 // tensile strength). Each member is a full run (prepare, dem, compare) of
@@ -137,7 +137,10 @@ namespace swellcheck::reports
       }
     chart.data["ratio.dat"] = ratio_data;
     chart.data["force.dat"] = force_data;
-    chart.script = "set logscale x\nset xrange [200:2000]\nset yrange [0:*]\nset grid\n"
+    const double smallest = by_size.empty() ? 100.0 : by_size.begin()->first;
+    const double largest  = by_size.empty() ? 10000.0 : by_size.rbegin()->first;
+    chart.script = "set logscale x\nset xrange [" + study_number(smallest / 1.5) + ":" +
+                   study_number(largest * 1.5) + "]\nset yrange [0:*]\nset grid\n"
                    "set xlabel 'number of disks'\nset ylabel 'ratio (dimensionless)'\n"
                    "set key outside below\n"
                    "plot 'ratio.dat' using 1:2:3:4 with yerrorlines title 'sigma_th / sigma_y (mean, 95%)', "

@@ -62,6 +62,18 @@ namespace swellcheck::reports
     return strain != 0.0 ? radius.at("max_relative_error").get<double>() / std::abs(strain) : NAN;
   }
 
+  std::string failed_checks(const StudyMember &m, const std::string &separator)
+  {
+    if (!m.failure.empty())
+      return "stopped: " + m.failure;
+    std::string names;
+    if (m.summary.contains("checks"))
+      for (const auto &c : m.summary.at("checks"))
+        if (!c.at("pass").get<bool>() && !c.value("advisory", false))
+          names += (names.empty() ? "" : separator) + c.at("name").get<std::string>();
+    return names;
+  }
+
   double modulus_error(const StudyMember &member)
   {
     if (!member.summary.contains("fit"))

@@ -40,6 +40,11 @@ namespace swellcheck::reports
   /// (summary.json "radius", from compare/scene_analysis.cc).
   double radius_error_over_strain(const StudyMember &member);
 
+  /// The names of the counted (not advisory) checks a member failed, joined
+  /// by `separator`; "stopped: WHY" for a member that stopped; empty if it
+  /// passed.
+  std::string failed_checks(const StudyMember &member, const std::string &separator = ", ");
+
   /// |E fitted (rate-exact) / E of the sample's own elastic test - 1|.
   double modulus_error(const StudyMember &member);
 

@@ -51,19 +51,6 @@ namespace swellcheck::reports
     };
 
 
-    // The names of the checks a member failed.
-    std::string failed_checks(const StudyMember &m)
-    {
-      if (!m.failure.empty())
-        return "stopped: " + m.failure;
-      std::string names;
-      if (m.summary.contains("checks"))
-        for (const auto &c : m.summary.at("checks"))
-          if (!c.at("pass").get<bool>() && !c.value("advisory", false))
-            names += (names.empty() ? "" : ", ") + c.at("name").get<std::string>();
-      return names;
-    }
-
     struct RateMap
     {
       std::vector<SweepPoint> points;
@@ -89,7 +76,7 @@ namespace swellcheck::reports
         {
           if (!p.member.failure.empty())
             continue;
-          const std::string x = study_number(std::abs(p.value) * p.transit_time);
+          const std::string x = study_number(p.rate_transit_product);
           R_lines[p.particles] += x + " " + study_number(p.R_error) + "\n";
           E_lines[p.particles] += x + " " + study_number(p.E_error) + "\n";
           if (!p.member.pass)
@@ -123,15 +110,15 @@ namespace swellcheck::reports
             {
               if (p.particles != particles)
                 continue;
-              const double aT = std::abs(p.value) * p.transit_time;
+              const double aT = p.rate_transit_product;
               if (p.member.pass)
                 passing = std::max(passing, aT);
-              else if (!failing || aT < std::abs(failing->value) * failing->transit_time)
+              else if (!failing || aT < failing->rate_transit_product)
                 failing = &p;
             }
           conclusion += " " + std::to_string(particles) + " disks pass up to alpha R0/c = " +
                         study_number(passing) +
-                        (failing ? ", fail from " + study_number(std::abs(failing->value) * failing->transit_time) +
+                        (failing ? ", fail from " + study_number(failing->rate_transit_product) +
                                      " (alpha = " + study_number(failing->value) + ": " +
                                      failed_checks(failing->member) + ")"
                                  : ", never fail") +
@@ -295,7 +282,7 @@ namespace swellcheck::reports
     std::vector<std::vector<std::string>> rate_rows;
     for (const auto &p : rate_map.points)
       rate_rows.push_back({std::to_string(p.particles), study_number(p.value), study_number(p.transit_time),
-                           study_number(std::abs(p.value) * p.transit_time), study_number(p.E_error),
+                           study_number(p.rate_transit_product), study_number(p.E_error),
                            study_number(p.R_error), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
 
     std::vector<std::vector<std::string>> dem_rows, continuum_rows;

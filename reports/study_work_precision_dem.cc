@@ -127,15 +127,25 @@ namespace swellcheck::reports
     rate_text += " the cost grows as 1/alpha (" + study_number(rates.front().member.dem_wall_s) + " s to " +
                  study_number(rates.back().member.dem_wall_s) + " s). ";
     conclusion += rate_text;
-    std::string size_text = "Sample size:";
+    // The size sweep holds the paper's alpha: its alpha R0 / c grows with
+    // R0, towards the quasi-static limit of `study stability`.
+    std::string size_text = "Sample size (alpha = 2e-6):";
     for (const auto &p : size_points)
-      size_text += " " + std::to_string(p.particles) + " disks " +
-                   (p.member.failure.empty()
-                      ? "E error " + study_number(p.E_error) + ", R error " + study_number(p.R_error) + ", " +
-                          study_number(p.member.dem_wall_s) + " s;"
-                      : "stopped (" + p.member.failure + ");");
+      {
+        size_text += " " + std::to_string(p.particles) + " disks ";
+        if (!p.member.failure.empty())
+          {
+            size_text += "stopped (" + p.member.failure + ");";
+            continue;
+          }
+        size_text += "E error " + study_number(p.E_error) + ", R error " + study_number(p.R_error) +
+                     ", " + study_number(p.member.dem_wall_s) + " s, alpha R0/c " +
+                     study_number(p.rate_transit_product) +
+                     (p.member.pass ? "" : ", fails " + failed_checks(p.member)) + ";";
+      }
     size_text.back() = '.';
-    conclusion += size_text;
+    conclusion += size_text + " The size sweep holds the paper's alpha, so alpha R0/c grows as R0 "
+                              "(study stability maps where that loses the quasi-static agreement).";
     if (const SweepPoint *best = cheapest_below(out.points, 0.1, 0.1))
       conclusion += " The cheapest run whose checks pass with both errors below 0.1 is the " +
                     best->sweep + " point " +
@@ -148,7 +158,7 @@ namespace swellcheck::reports
       rows.push_back({html_escape(p.sweep), study_number(p.value), std::to_string(p.particles),
                       p.member.failure.empty() ? study_number(p.E_error) : "stopped: " + html_escape(p.member.failure),
                       study_number(p.R_error), study_number(p.E_self_error), study_number(p.R_self_error),
-                      study_number(p.member.dem_wall_s), p.member.pass ? "pass" : "FAIL"});
+                      study_number(p.member.dem_wall_s), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
     out.section =
       "<h2>DEM: time step, swelling rate, sample size</h2><p>" + html_escape(conclusion) +
       "</p><h3>E against cost</h3><figure>" + E_chart +

@@ -128,6 +128,17 @@ namespace swellcheck::reports
     EXPECT_EQ(rates.number(8, "checks_pass"), 1.0);
     // The larger sample has the longer wave transit time.
     EXPECT_GT(rates.number(5, "transit_time"), 1.5 * rates.number(0, "transit_time"));
+    for (std::size_t r = 0; r < rates.rows(); ++r)
+      {
+        EXPECT_NEAR(rates.number(r, "alpha_R0_over_c"),
+                    std::abs(rates.number(r, "value")) * rates.number(r, "transit_time"),
+                    1e-12 * rates.number(r, "alpha_R0_over_c"));
+        // A point that fails names the checks it failed.
+        EXPECT_EQ(rates.text(r, "failed_checks").empty(), rates.number(r, "checks_pass") == 1.0)
+          << rates.text(r, "failed_checks");
+      }
+    EXPECT_NE(rates.text(0, "failed_checks").find("sigma_max.linearity_r_squared"), std::string::npos)
+      << rates.text(0, "failed_checks");
     const auto continuum = CsvTable::read(dir / "study/stability/continuum_blowup.csv");
     ASSERT_EQ(continuum.rows(), 18u);
     for (std::size_t r = 0; r < continuum.rows(); ++r)
