@@ -101,5 +101,8 @@ namespace swellcheck::dem
     double                   critical_time_step;
     std::uint64_t            steps;
     std::uint64_t            neighbour_list_builds;
+    /// The single-particle field's swelling particle (its id); -1 for the
+    /// other fields. The one place that choice is made is the DEM's.
+    std::int64_t             swelling_particle = -1;
   };
 } // namespace swellcheck::dem

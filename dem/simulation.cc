@@ -111,6 +111,10 @@ namespace swellcheck::dem
     result_.critical_time_step = critical_time_step_;
     result_.steps              = step_;
     result_.neighbour_list_builds = grid_.builds();
+    result_.swelling_particle =
+      parameters_.loading.field == SwellingField::single_particle
+        ? std::int64_t(system_.particles.id[swelling_particle_])
+        : -1;
     const EndCondition end     = parameters_.integration.end_condition;
     if (end == EndCondition::first_break && !result_.breaks.empty())
       result_.stop_reason = StopReason::first_break;

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 
 namespace swellcheck::reports
@@ -126,6 +127,7 @@ namespace swellcheck::reports
     {
       const auto snapshots = read_dem_snapshots(dir / "dem");
       std::vector<compare::Check> checks;
+      std::optional<std::uint64_t> swelling_particle;
       if (dem_parameters.loading.field == dem::SwellingField::uniform)
         {
           compare::UniformFieldInput in;
@@ -140,24 +142,16 @@ namespace swellcheck::reports
         }
       else
         {
-          // The particle the DEM swelled: Loading/particle, or the one
-          // nearest the sample centre at t = 0 (dem/simulation.cc's rule).
-          std::uint64_t particle = 0;
-          if (dem_parameters.loading.particle >= 0)
-            particle = std::uint64_t(dem_parameters.loading.particle);
-          else
-            {
-              const auto &first = snapshots.front();
-              const double cx = sample.at("centre")[0].get<double>();
-              const double cy = sample.at("centre")[1].get<double>();
-              double       best = std::numeric_limits<double>::infinity();
-              for (std::size_t k = 0; k < first.disks.size(); ++k)
-                {
-                  const double d = std::hypot(first.disks[k].x - cx, first.disks[k].y - cy);
-                  if (d < best)
-                    best = d, particle = first.ids[k];
-                }
-            }
+          // The particle the DEM swelled, as the DEM chose it.
+          const auto           run_json = dir / "dem" / "run.json";
+          const nlohmann::json dem_run  = read_json_if_exists(run_json);
+          if (!dem_run.contains("swelling_particle") || !dem_run["swelling_particle"].is_number_unsigned())
+            throw InputError(run_json.string() +
+                             ": key 'swelling_particle' missing; expected the id of the particle "
+                             "the single-particle run swelled (written by `swellcheck dem`: run it "
+                             "again)");
+          swelling_particle = dem_run["swelling_particle"].get<std::uint64_t>();
+          const std::uint64_t particle = *swelling_particle;
           checks = compare::single_particle_checks(snapshots.back(), particle,
                                                    dem_parameters.loading.swelling_rate);
         }
@@ -165,12 +159,14 @@ namespace swellcheck::reports
       for (const auto &c : checks)
         json_checks.push_back(check_json(c));
       const bool pass = compare::all_pass(checks);
-      const nlohmann::json summary = {{"scene", dir.filename().string()},
-                                      {"verdict", pass ? "pass" : "fail"},
-                                      {"field", dem::to_string(dem_parameters.loading.field)},
-                                      {"sample", sample_summary(sample)},
-                                      {"checks", json_checks},
-                                      {"timing", timing_with_compare(dir, start)}};
+      nlohmann::json summary = {{"scene", dir.filename().string()},
+                                {"verdict", pass ? "pass" : "fail"},
+                                {"field", dem::to_string(dem_parameters.loading.field)},
+                                {"sample", sample_summary(sample)},
+                                {"checks", json_checks},
+                                {"timing", timing_with_compare(dir, start)}};
+      if (swelling_particle)
+        summary["swelling_particle"] = *swelling_particle;
       run.write_text("summary.json", summary.dump(2) + "\n");
       log << "  compare (" << dem::to_string(dem_parameters.loading.field) << " field):\n";
       log_checks(log, checks);

@@ -66,7 +66,7 @@ namespace swellcheck::reports
     *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson
              << " (" << elastic_wall.count() << " s)\n";
     const double particle_steps = double(result.steps) * double(particles);
-    const nlohmann::json info = {
+    nlohmann::json info = {
       {"stop_reason", dem::to_string(result.stop_reason)},
       {"end_time", result.final_state.time},
       {"time_step", result.time_step},
@@ -76,6 +76,8 @@ namespace swellcheck::reports
       {"snapshots", result.snapshots.size() + 1},
       {"wall_s", wall.count()},
       {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
+    if (result.swelling_particle >= 0)
+      info["swelling_particle"] = result.swelling_particle;
     run.directory.write_text("dem/run.json", info.dump(2) + "\n");
     *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
              << result.time_step / result.critical_time_step << " of critical), stopped at t = "

@@ -32,7 +32,8 @@ namespace swellcheck::reports
       {
         index_of[particles.unsigned_integer(row, "id")] = picture.disks.size();
         picture.disks.push_back(
-          {particles.number(row, "x"), particles.number(row, "y"), particles.number(row, "D")});
+          {particles.number(row, "x"), particles.number(row, "y"), particles.number(row, "D"),
+           particles.unsigned_integer(row, "id")});
       }
     const CsvTable contacts = CsvTable::read(entry.contacts);
     contacts.require_columns({"i", "j", "bonded", "normal_force"});

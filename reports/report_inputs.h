@@ -3,6 +3,7 @@
 // bonds, as plain structs for the pictures.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,7 +12,8 @@ namespace swellcheck::reports
 {
   struct Disk
   {
-    double x = 0.0, y = 0.0, diameter = 0.0;
+    double        x = 0.0, y = 0.0, diameter = 0.0;
+    std::uint64_t id = 0;
   };
 
   /// A contact as a segment between the two centres.

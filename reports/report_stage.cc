@@ -9,6 +9,7 @@
 #include "reports/stress_charts.h"
 #include "reports/version.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -56,18 +57,17 @@ namespace swellcheck::reports
 
   namespace
   {
-    // The disks within `radius` of the disk whose diameter grew most from
-    // `first` to `last` (the single-particle scene's swelling disk; the same
-    // disks in the same order), with the contacts among them.
-    SnapshotPicture around_swelling_disk(const SnapshotPicture &first, const SnapshotPicture &last,
-                                         const double radius)
+    // The disks within `radius` of the swelling disk `particle` (its id), with
+    // the contacts among them.
+    SnapshotPicture around_disk(const SnapshotPicture &last, const std::uint64_t particle,
+                                const double radius)
     {
-      std::size_t centre = 0;
-      double      growth = -std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < last.disks.size() && k < first.disks.size(); ++k)
-        if (std::abs(last.disks[k].diameter - first.disks[k].diameter) > growth)
-          growth = std::abs(last.disks[k].diameter - first.disks[k].diameter), centre = k;
-      const double cx = last.disks[centre].x, cy = last.disks[centre].y;
+      const auto found = std::find_if(last.disks.begin(), last.disks.end(),
+                                      [&](const Disk &d) { return d.id == particle; });
+      if (found == last.disks.end())
+        throw InputError("report: the swelling particle " + std::to_string(particle) +
+                         " of summary.json is not in the final snapshot");
+      const double cx = found->x, cy = found->y;
       const auto   inside = [&](const double x, const double y) {
         return std::hypot(x - cx, y - cy) <= radius;
       };
@@ -91,7 +91,13 @@ namespace swellcheck::reports
       report.figures.sample_svg   = sample_picture_svg(first);
       SnapshotPicture final_state = read_snapshot_picture(index.back());
       if (report.summary.value("field", "") == "single-particle")
-        final_state = around_swelling_disk(first, final_state, 7.0);
+        {
+          if (!report.summary.contains("swelling_particle"))
+            throw InputError((scene_directory / "summary.json").string() +
+                             ": key 'swelling_particle' missing; expected the single-particle "
+                             "run's swelling particle (written by `swellcheck compare`: run it again)");
+          final_state = around_disk(final_state, report.summary["swelling_particle"].get<std::uint64_t>(), 7.0);
+        }
       report.figures.forces_time          = final_state.time;
       report.figures.largest_normal_force = largest_normal_force(final_state);
       report.figures.forces_svg           = normal_force_picture_svg(final_state);

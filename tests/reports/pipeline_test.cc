@@ -83,4 +83,39 @@ namespace swellcheck::reports
     EXPECT_NE(result.err.find("time step fraction"), std::string::npos) << result.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "fast/dem"));
   }
+
+  TEST(Pipeline, TheSingleParticleChecksAndReportUseTheDemsChoiceOfParticle)
+  {
+    // The DEM chooses the swelling particle (Loading/particle, or the one
+    // nearest the centre) and records its id in dem/run.json; compare and
+    // report take it from there instead of choosing again.
+    const ScratchDirectory dir;
+    const auto scene = dir.write(
+      "chosen.prm",
+      "subsection Sample\n  set particles = 300\nend\n"
+      "subsection Loading\n  set swelling field = single-particle\n  set swelling rate = 1e-4\n"
+      "  set particle = 7\nend\n"
+      "subsection Integration\n  set end condition = end time\n  set end time = 20\nend\n"
+      "subsection Continuum\n  set end time = 20\nend\n");
+    const auto result = run_swellcheck({"verify", scene.string(), "--out", dir.path().string()});
+    ASSERT_NE(result.status, exit_status::bad_input) << result.err;
+    const auto run     = dir / "chosen";
+    const auto dem_run = nlohmann::json::parse(read_file(run / "dem/run.json"));
+    EXPECT_EQ(dem_run.at("swelling_particle").get<std::uint64_t>(), 7u);
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    EXPECT_EQ(summary.at("swelling_particle").get<std::uint64_t>(), 7u);
+    EXPECT_TRUE(std::filesystem::is_regular_file(run / "report/index.html"));
+
+    // A run directory without the DEM's record: one message naming the file
+    // and the key, exit 2, and no verdict left standing (compare removes the
+    // earlier summary.json when it starts: run_directory.h).
+    auto stripped = dem_run;
+    stripped.erase("swelling_particle");
+    dir.write("chosen/dem/run.json", stripped.dump(2));
+    const auto compare = run_swellcheck({"compare", run.string()});
+    EXPECT_EQ(compare.status, exit_status::bad_input) << compare.err;
+    EXPECT_NE(compare.err.find("dem/run.json"), std::string::npos) << compare.err;
+    EXPECT_NE(compare.err.find("swelling_particle"), std::string::npos) << compare.err;
+    EXPECT_FALSE(std::filesystem::exists(run / "summary.json"));
+  }
 } // namespace swellcheck::reports
