@@ -3,6 +3,7 @@
 add_executable(swellcheck-bench
   continuum_bench.cc
   dem_bench.cc
+  preparation_bench.cc
   scene_bench.cc
 )
 target_link_libraries(swellcheck-bench PRIVATE swellcheck_reports benchmark::benchmark_main)

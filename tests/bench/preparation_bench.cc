@@ -1,0 +1,35 @@
+// Sample preparation benchmark (not a test): the paper's preparation
+// (placement, compaction, bonding, relaxation) of N disks.
+//   ./build/tests/bench/swellcheck-bench --benchmark_filter=SamplePreparation
+// Counters: the steps of each stage, and particle_steps_per_second over
+// both. The relaxation's steps should grow about as R0 ~ sqrt(N) (its
+// background drag, dem/static_relaxation.h), the compaction's faster.
+#include "dem/sample_preparation.h"
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+  using namespace swellcheck::dem;
+
+  void SamplePreparationOfNDisks(benchmark::State &state)
+  {
+    SampleParameters sample;
+    sample.particles = unsigned(state.range(0));
+    double compaction = 0.0, relaxation = 0.0;
+    for (auto _ : state)
+      {
+        const PreparedSample prepared = SamplePreparation(sample, ContactParameters{}).run();
+        compaction = double(prepared.stages.at(0).steps);
+        relaxation = double(prepared.stages.at(1).steps);
+        benchmark::DoNotOptimize(prepared.sample.particles.x.data());
+      }
+    state.counters["compaction_steps"]  = compaction;
+    state.counters["relaxation_steps"]  = relaxation;
+    state.counters["particle_steps_per_second"] = benchmark::Counter(
+      double(state.iterations()) * double(sample.particles) * (compaction + relaxation),
+      benchmark::Counter::kIsRate);
+  }
+} // namespace
+
+BENCHMARK(SamplePreparationOfNDisks)->Arg(300)->Arg(1133)->Arg(4000)->Unit(benchmark::kSecond)->Iterations(1);
