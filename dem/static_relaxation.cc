@@ -24,11 +24,16 @@ namespace swellcheck::dem
         , settings_(settings)
         , grid_(settings.skin)
       {
+        if (!(settings_.drag_rate >= 0.0) || !std::isfinite(settings_.drag_rate))
+          throw std::invalid_argument("RelaxationSettings::drag_rate: expected a finite rate >= 0, got " +
+                                      std::to_string(settings_.drag_rate));
         system_.resize_work_arrays();
         for (const std::uint32_t k : settings_.held)
           {
             system_.particles.vx[k] = system_.particles.vy[k] = system_.particles.omega[k] = 0.0;
           }
+        // The held particles' predicted velocities are zero too.
+        system_.set_predicted_velocities_to_current();
         refresh_contacts();
         ContactParameters damped = contact;
         damped.damping_ratio     = law.damping_ratio;
@@ -100,7 +105,12 @@ namespace swellcheck::dem
               system_.loads.fx[k] -= p.mass[k] * settings_.body_force * dx / r;
               system_.loads.fy[k] -= p.mass[k] * settings_.body_force * dy / r;
             }
-        // Held particles take no step: no load moves them.
+        zero_held_loads();
+      }
+
+      // Held particles take no step: no load moves them.
+      void zero_held_loads()
+      {
         for (const std::uint32_t k : settings_.held)
           system_.loads.fx[k] = system_.loads.fy[k] = system_.loads.torque[k] = 0.0;
       }
@@ -117,6 +127,7 @@ namespace swellcheck::dem
             l.fy[k] -= settings_.drag_rate * p.mass[k] * system_.vy_predicted[k];
             l.torque[k] -= settings_.drag_rate * p.inertia[k] * system_.omega_predicted[k];
           }
+        zero_held_loads();
       }
 
       double unbalanced_ratio(const std::vector<ContactRecord> &records) const
@@ -148,8 +159,10 @@ namespace swellcheck::dem
 
   double slow_mode_drag_rate(const Particles &p, const double normal_stiffness, const double R)
   {
-    if (p.size() == 0 || !(R > 0.0))
-      throw std::invalid_argument("slow_mode_drag_rate: need particles and a radius > 0");
+    if (p.size() == 0 || !(R > 0.0) || !(normal_stiffness > 0.0))
+      throw std::invalid_argument("slow_mode_drag_rate: expected particles, a radius > 0 and a normal "
+                                  "stiffness > 0, got " + std::to_string(p.size()) + " particles, R = " +
+                                  std::to_string(R) + ", E_n = " + std::to_string(normal_stiffness));
     double D = 0.0, m = 0.0;
     for (std::size_t k = 0; k < p.size(); ++k)
       {

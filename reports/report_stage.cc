@@ -60,13 +60,13 @@ namespace swellcheck::reports
     // The disks within `radius` of the swelling disk `particle` (its id), with
     // the contacts among them.
     SnapshotPicture around_disk(const SnapshotPicture &last, const std::uint64_t particle,
-                                const double radius)
+                                const double radius, const std::string &where)
     {
       const auto found = std::find_if(last.disks.begin(), last.disks.end(),
                                       [&](const Disk &d) { return d.id == particle; });
       if (found == last.disks.end())
-        throw InputError("report: the swelling particle " + std::to_string(particle) +
-                         " of summary.json is not in the final snapshot");
+        throw InputError(where + ": the swelling particle " + std::to_string(particle) +
+                         " is not in the final snapshot");
       const double cx = found->x, cy = found->y;
       const auto   inside = [&](const double x, const double y) {
         return std::hypot(x - cx, y - cy) <= radius;
@@ -92,11 +92,15 @@ namespace swellcheck::reports
       SnapshotPicture final_state = read_snapshot_picture(index.back());
       if (report.summary.value("field", "") == "single-particle")
         {
-          if (!report.summary.contains("swelling_particle"))
-            throw InputError((scene_directory / "summary.json").string() +
-                             ": key 'swelling_particle' missing; expected the single-particle "
-                             "run's swelling particle (written by `swellcheck compare`: run it again)");
-          final_state = around_disk(final_state, report.summary["swelling_particle"].get<std::uint64_t>(), 7.0);
+          const auto summary_file = (scene_directory / "summary.json").string();
+          if (!report.summary.contains("swelling_particle") ||
+              !report.summary["swelling_particle"].is_number_unsigned())
+            throw InputError(summary_file +
+                             ": key 'swelling_particle' missing or not a particle id (an integer >= 0); "
+                             "expected the single-particle run's swelling particle (written by "
+                             "`swellcheck compare`: run it again)");
+          final_state = around_disk(final_state, report.summary["swelling_particle"].get<std::uint64_t>(),
+                                    7.0, summary_file + " against " + index.back().particles.string());
         }
       report.figures.forces_time          = final_state.time;
       report.figures.largest_normal_force = largest_normal_force(final_state);

@@ -61,8 +61,8 @@ namespace swellcheck::reports
       return INFINITY;
     }
 
-    // R0 / c, c = sqrt(E / rho_2D) with the sample's own E and its areal
-    // density, and |alpha| R0 / c, of a member that ran.
+    // alpha, R0 / c (c = sqrt(E / rho_2D) with the sample's own E and its
+    // areal density) and |alpha| R0 / c of a member that ran.
     void set_transit(SweepPoint &p)
     {
       const StudyMember &m = p.member;
@@ -73,8 +73,8 @@ namespace swellcheck::reports
       const double areal   = density * m.summary["sample"]["solid_fraction"].get<double>();
       const double E       = m.summary["fit"]["E_independent"].get<double>();
       p.transit_time = m.summary["sample"]["R0"].get<double>() / std::sqrt(E / areal);
-      p.rate_transit_product =
-        std::abs(std::stod(used.get("Loading", "swelling rate"))) * p.transit_time;
+      p.swelling_rate        = std::stod(used.get("Loading", "swelling rate"));
+      p.rate_transit_product = std::abs(p.swelling_rate) * p.transit_time;
     }
 
     SweepPoint point(const std::string &sweep, const double value, const unsigned particles,

@@ -32,6 +32,7 @@ namespace swellcheck::reports
     /// |alpha| R0 / c: the swelling over one transit time, the measure of
     /// how far from quasi-static a run is.
     double rate_transit_product = NAN;
+    double swelling_rate        = NAN; ///< alpha of the run (used.prm)
   };
 
   /// DIR/samples/N: the paper's sample (seed 1) of N disks, prepared once

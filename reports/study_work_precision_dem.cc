@@ -79,7 +79,7 @@ namespace swellcheck::reports
           continue;
         const std::string title = p.sweep == "time step"     ? "time step (300 disks)" :
                                   p.sweep == "swelling rate" ? "swelling rate (300 disks)" :
-                                                               "sample size (alpha = 2e-6)";
+                                                               "sample size (alpha = " + study_number(p.swelling_rate) + ")";
         const std::string wall = study_number(p.member.dem_wall_s);
         if (p.E_error > 0.0)
           E_lines[title] += wall + " " + study_number(p.E_error) + "\n";
@@ -129,7 +129,15 @@ namespace swellcheck::reports
     conclusion += rate_text;
     // The size sweep holds the paper's alpha: its alpha R0 / c grows with
     // R0, towards the quasi-static limit of `study stability`.
-    std::string size_text = "Sample size (alpha = 2e-6):";
+    // The size sweep's alpha, from its runs (the paper's swelling scene).
+    std::string size_alpha = "the paper's alpha";
+    for (const auto &p : size_points)
+      if (std::isfinite(p.swelling_rate))
+        {
+          size_alpha = "alpha = " + study_number(p.swelling_rate);
+          break;
+        }
+    std::string size_text = "Sample size (" + size_alpha + "):";
     for (const auto &p : size_points)
       {
         size_text += " " + std::to_string(p.particles) + " disks ";
@@ -158,7 +166,10 @@ namespace swellcheck::reports
       rows.push_back({html_escape(p.sweep), study_number(p.value), std::to_string(p.particles),
                       p.member.failure.empty() ? study_number(p.E_error) : "stopped: " + html_escape(p.member.failure),
                       study_number(p.R_error), study_number(p.E_self_error), study_number(p.R_self_error),
-                      study_number(p.member.dem_wall_s), p.member.pass ? "pass" : html_escape(failed_checks(p.member))});
+                      study_number(p.member.dem_wall_s),
+                      p.member.pass                  ? "pass" :
+                      !p.member.failure.empty() ? "stopped" :
+                                                  html_escape(failed_checks(p.member))});
     out.section =
       "<h2>DEM: time step, swelling rate, sample size</h2><p>" + html_escape(conclusion) +
       "</p><h3>E against cost</h3><figure>" + E_chart +

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace swellcheck::dem
 {
@@ -49,6 +51,34 @@ namespace swellcheck::dem
       return s;
     }
 
+    // The largest static unbalanced force on a free particle over the mean
+    // normal contact force, evaluated afresh at rest: what the criterion is
+    // meant to bound.
+    double static_unbalanced_ratio(const StrainedLattice &run, const ContactLaw &law)
+    {
+      System s = run.system;
+      std::fill(s.particles.vx.begin(), s.particles.vx.end(), 0.0);
+      std::fill(s.particles.vy.begin(), s.particles.vy.end(), 0.0);
+      std::fill(s.particles.omega.begin(), s.particles.omega.end(), 0.0);
+      s.set_predicted_velocities_to_current();
+      std::vector<BreakRecord>   breaks;
+      std::vector<ContactRecord> records;
+      evaluate_contacts(s, law, 0.0, 0.0, 0, breaks, &records);
+      double      sum = 0.0;
+      std::size_t n   = 0;
+      for (const auto &c : records)
+        if (c.normal_force != 0.0)
+          sum += std::abs(c.normal_force), ++n;
+      std::vector<bool> held(s.particles.size(), false);
+      for (const std::uint32_t k : run.settings.held)
+        held[k] = true;
+      double largest = 0.0;
+      for (std::size_t k = 0; k < s.particles.size(); ++k)
+        if (!held[k])
+          largest = std::max(largest, std::hypot(s.loads.fx[k], s.loads.fy[k]));
+      return largest / (sum / double(n));
+    }
+
     double drag_of(const unsigned n)
     {
       const Sample sample = testing::lattice(n, 1.1);
@@ -70,23 +100,79 @@ namespace swellcheck::dem
 
   TEST(StaticRelaxation, TheDragLeavesTheEquilibriumWhereItIs)
   {
-    StrainedLattice plain = strained_lattice(300, 0.0), dragged = strained_lattice(300, drag_of(300));
+    // Three runs to one equilibrium: without drag, with the slow-mode drag,
+    // and heavily overdamped (10 times that rate), where the drag balances
+    // most of the static force while the disks creep: a criterion that took
+    // the drag into the loads would stop it early, far from equilibrium.
     const ContactParameters contact;
     const ContactLaw        law = make_contact_law(contact);
-    const RelaxationOutcome a = relax_to_equilibrium(plain.system, law, contact, plain.settings, "plain");
-    const RelaxationOutcome b =
-      relax_to_equilibrium(dragged.system, law, contact, dragged.settings, "dragged");
-    EXPECT_LT(a.unbalanced_ratio, 1e-9);
-    EXPECT_LT(b.unbalanced_ratio, 1e-9);
-    // Both stop within 1e-9 of the mean force of one equilibrium; the strain
-    // moved the disks by up to 1e-3 (measured: 1.1e-12 apart).
-    double largest = 0.0;
-    for (std::size_t k = 0; k < plain.system.particles.size(); ++k)
-      largest = std::max(largest, std::hypot(plain.system.particles.x[k] - dragged.system.particles.x[k],
-                                             plain.system.particles.y[k] - dragged.system.particles.y[k]));
-    EXPECT_LT(largest, 1e-9);
-    // And the drag got there in fewer steps (measured 3350 against 50950).
-    EXPECT_LT(b.steps, a.steps);
+    StrainedLattice         runs[] = {strained_lattice(300, 0.0), strained_lattice(300, drag_of(300)),
+                                      strained_lattice(300, 10.0 * drag_of(300))};
+    const std::vector<double> held_x_before = [&] {
+      std::vector<double> x;
+      for (const std::uint32_t k : runs[0].settings.held)
+        x.push_back(runs[0].system.particles.x[k]);
+      return x;
+    }();
+    std::vector<RelaxationOutcome> outcomes;
+    for (auto &run : runs)
+      outcomes.push_back(relax_to_equilibrium(run.system, law, contact, run.settings, "test"));
+    for (std::size_t r = 0; r < 3; ++r)
+      {
+        SCOPED_TRACE("run " + std::to_string(r));
+        EXPECT_LT(outcomes[r].unbalanced_ratio, 1e-9);
+        // At rest, without the contact damping's share of the last loads:
+        // measured 0.7e-9 to 1.0e-9; with the drag inside the criterion the
+        // overdamped run stops at 4.9e-8 (tried), so 5e-9 tells them apart.
+        EXPECT_LT(static_unbalanced_ratio(runs[r], law), 5e-9);
+        // Both stop within 1e-9 of the mean force of one equilibrium; the
+        // strain moved the disks by up to 1e-3 (measured: 1.1e-12 apart for
+        // the slow-mode drag).
+        double largest = 0.0;
+        const Particles &p = runs[r].system.particles, &q = runs[0].system.particles;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          largest = std::max(largest, std::hypot(p.x[k] - q.x[k], p.y[k] - q.y[k]));
+        EXPECT_LT(largest, 1e-9);
+        // The held particles did not move.
+        for (std::size_t m = 0; m < runs[r].settings.held.size(); ++m)
+          EXPECT_EQ(p.x[runs[r].settings.held[m]], held_x_before[m]);
+      }
+    // The slow-mode drag got there in fewer steps (measured 3350 against
+    // 50950), the overdamped one in more than it
+    // (10300).
+    EXPECT_LT(outcomes[1].steps, outcomes[0].steps);
+    EXPECT_GT(outcomes[2].steps, outcomes[1].steps);
+  }
+
+  TEST(StaticRelaxation, HeldParticlesMovingAtTheStartStayWhereTheyAre)
+  {
+    // A held particle is held even if it came with a velocity: neither the
+    // drag nor the contact damping moves it.
+    StrainedLattice s = strained_lattice(300, drag_of(300));
+    for (std::size_t k = 0; k < s.system.particles.size(); ++k)
+      s.system.particles.vx[k] = 1e-3;
+    std::vector<double> before;
+    for (const std::uint32_t k : s.settings.held)
+      before.push_back(s.system.particles.x[k]);
+    const ContactParameters contact;
+    relax_to_equilibrium(s.system, make_contact_law(contact), contact, s.settings, "moving");
+    for (std::size_t m = 0; m < s.settings.held.size(); ++m)
+      EXPECT_EQ(s.system.particles.x[s.settings.held[m]], before[m]);
+  }
+
+  TEST(StaticRelaxation, ANegativeDragRateIsRefusedByName)
+  {
+    StrainedLattice s = strained_lattice(30, -1.0);
+    const ContactParameters contact;
+    try
+      {
+        relax_to_equilibrium(s.system, make_contact_law(contact), contact, s.settings, "bad");
+        FAIL() << "no error";
+      }
+    catch (const std::invalid_argument &error)
+      {
+        EXPECT_NE(std::string(error.what()).find("drag_rate"), std::string::npos) << error.what();
+      }
   }
 
   TEST(StaticRelaxation, PreparationRelaxationStepsGrowWithTheRadiusNotTheArea)

@@ -98,7 +98,7 @@ namespace swellcheck::reports
       "subsection Integration\n  set end condition = end time\n  set end time = 20\nend\n"
       "subsection Continuum\n  set end time = 20\nend\n");
     const auto result = run_swellcheck({"verify", scene.string(), "--out", dir.path().string()});
-    ASSERT_NE(result.status, exit_status::bad_input) << result.err;
+    ASSERT_EQ(result.status, exit_status::success) << result.err;
     const auto run     = dir / "chosen";
     const auto dem_run = nlohmann::json::parse(read_file(run / "dem/run.json"));
     EXPECT_EQ(dem_run.at("swelling_particle").get<std::uint64_t>(), 7u);

@@ -133,7 +133,10 @@ namespace swellcheck::reports
         EXPECT_NEAR(rates.number(r, "alpha_R0_over_c"),
                     std::abs(rates.number(r, "value")) * rates.number(r, "transit_time"),
                     1e-12 * rates.number(r, "alpha_R0_over_c"));
-        // A point that fails names the checks it failed.
+        // A point that fails names the checks it failed (a stopped one has
+        // its reason under "stopped" instead).
+        if (!rates.text(r, "stopped").empty())
+          continue;
         EXPECT_EQ(rates.text(r, "failed_checks").empty(), rates.number(r, "checks_pass") == 1.0)
           << rates.text(r, "failed_checks");
       }
