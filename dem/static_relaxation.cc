@@ -27,13 +27,11 @@ namespace swellcheck::dem
         if (!(settings_.drag_rate >= 0.0) || !std::isfinite(settings_.drag_rate))
           throw std::invalid_argument("RelaxationSettings::drag_rate: expected a finite rate >= 0, got " +
                                       std::to_string(settings_.drag_rate));
-        system_.resize_work_arrays();
+        // Held particles at rest before the work arrays take the predicted
+        // velocities from the current ones.
         for (const std::uint32_t k : settings_.held)
-          {
-            system_.particles.vx[k] = system_.particles.vy[k] = system_.particles.omega[k] = 0.0;
-          }
-        // The held particles' predicted velocities are zero too.
-        system_.set_predicted_velocities_to_current();
+          system_.particles.vx[k] = system_.particles.vy[k] = system_.particles.omega[k] = 0.0;
+        system_.resize_work_arrays();
         refresh_contacts();
         ContactParameters damped = contact;
         damped.damping_ratio     = law.damping_ratio;
@@ -60,7 +58,7 @@ namespace swellcheck::dem
             evaluate(check ? &records : nullptr);
             // The criterion is on the static loads, before the drag.
             if (check)
-              ratio = unbalanced_ratio(records);
+              ratio = unbalanced_force_ratio(system_.loads, records);
             add_drag();
             outcome.kinetic_energy = finish_kick(system_, time_step_);
             ++step;
@@ -130,25 +128,6 @@ namespace swellcheck::dem
         zero_held_loads();
       }
 
-      double unbalanced_ratio(const std::vector<ContactRecord> &records) const
-      {
-        double      sum = 0.0;
-        std::size_t n   = 0;
-        for (const auto &c : records)
-          if (c.normal_force != 0.0)
-            {
-              sum += std::abs(c.normal_force);
-              ++n;
-            }
-        if (n == 0 || sum == 0.0)
-          return std::numeric_limits<double>::infinity();
-        double               largest = 0.0;
-        const ParticleLoads &l       = system_.loads;
-        for (std::size_t k = 0; k < l.fx.size(); ++k)
-          largest = std::max(largest, std::hypot(l.fx[k], l.fy[k]));
-        return largest / (sum / n);
-      }
-
       System                   &system_;
       const ContactLaw         &law_;
       const RelaxationSettings &settings_;
@@ -156,6 +135,24 @@ namespace swellcheck::dem
       double                    time_step_ = 0.0;
     };
   } // namespace
+
+  double unbalanced_force_ratio(const ParticleLoads &loads, const std::vector<ContactRecord> &contacts)
+  {
+    double      sum = 0.0;
+    std::size_t n   = 0;
+    for (const auto &c : contacts)
+      if (c.normal_force != 0.0)
+        {
+          sum += std::abs(c.normal_force);
+          ++n;
+        }
+    if (n == 0 || sum == 0.0)
+      return std::numeric_limits<double>::infinity();
+    double largest = 0.0;
+    for (std::size_t k = 0; k < loads.fx.size(); ++k)
+      largest = std::max(largest, std::hypot(loads.fx[k], loads.fy[k]));
+    return largest / (sum / double(n));
+  }
 
   double slow_mode_drag_rate(const Particles &p, const double normal_stiffness, const double R)
   {

@@ -22,15 +22,16 @@ namespace swellcheck::dem
     double        tolerance          = 1e-4;  ///< largest unbalanced / mean contact force
     std::uint64_t check_interval     = 50;    ///< steps between two checks
     std::uint64_t step_budget        = 400000;
-    /// Background viscous damping: a force -drag_rate m v and a torque
-    /// -drag_rate I omega on every particle (on the predicted velocities,
-    /// as the contact damping), 1/time; 0 for none. It leaves the
-    /// equilibrium where it is and damps the long-wavelength modes, which
-    /// the contact damping (on relative velocities) barely touches: their
-    /// damping rate falls as w^2 / w_max, so the relaxation's step count
-    /// would grow as the number of disks instead of its square root.
-    double drag_rate = 0.0;
     double        skin               = 0.2;   ///< neighbour skin (length)
+    /// Background viscous damping: a force -drag_rate m v and a torque
+    /// -drag_rate I omega on every free particle (on the predicted
+    /// velocities, as the contact damping), 1/time; 0 for none. It leaves
+    /// the equilibrium where it is (the criterion is on the loads without
+    /// it) and damps the long-wavelength modes, which the contact damping
+    /// (on relative velocities) barely touches: their damping rate falls as
+    /// w^2 / w_max, so the relaxation's step count would grow as the number
+    /// of disks instead of its square root.
+    double drag_rate = 0.0;
     /// A body force per unit mass of this magnitude towards (centre_x,
     /// centre_y); 0 for none.
     double body_force = 0.0;
@@ -48,6 +49,11 @@ namespace swellcheck::dem
     std::string   criterion;
     std::vector<ContactRecord> contacts; ///< at the end
   };
+
+  /// The criterion: the largest |load| on any particle (held ones carry
+  /// none) over the mean |f_n| of the contacts that carry a normal force;
+  /// infinite if none does.
+  double unbalanced_force_ratio(const ParticleLoads &loads, const std::vector<ContactRecord> &contacts);
 
   /// A drag rate for RelaxationSettings::drag_rate that damps the slowest
   /// elastic modes of a bonded disk of radius R near critically. Their

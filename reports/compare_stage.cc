@@ -143,20 +143,9 @@ namespace swellcheck::reports
       else
         {
           // The particle the DEM swelled, as the DEM chose it.
-          const auto run_json = dir / "dem" / "run.json";
-          if (!std::filesystem::exists(run_json))
-            throw InputError(run_json.string() + ": missing; expected the DEM run's record (run "
-                             "`swellcheck dem` first)");
-          const nlohmann::json dem_run = read_json_if_exists(run_json);
-          if (!dem_run.contains("swelling_particle") || !dem_run["swelling_particle"].is_number_unsigned())
-            throw InputError(run_json.string() +
-                             ": key 'swelling_particle' missing or not a particle id (an integer >= 0); "
-                             "expected the particle the single-particle run swelled (written by "
-                             "`swellcheck dem`: run it again)");
-          swelling_particle = dem_run["swelling_particle"].get<std::uint64_t>();
-          const std::uint64_t particle = *swelling_particle;
-          checks = compare::single_particle_checks(snapshots.back(), particle,
-                                                   dem_parameters.loading.swelling_rate);
+          swelling_particle = read_swelling_particle(dir / "dem");
+          checks            = compare::single_particle_checks(snapshots.back(), *swelling_particle,
+                                                              dem_parameters.loading.swelling_rate);
         }
       nlohmann::json json_checks = nlohmann::json::array();
       for (const auto &c : checks)

@@ -174,4 +174,24 @@ namespace swellcheck::reports
         throw InputError(path.string() + ": " + error.what());
       }
   }
+
+  std::uint64_t read_swelling_particle(const std::filesystem::path &dem_directory)
+  {
+    const auto     path = dem_directory / "run.json";
+    nlohmann::json json;
+    try
+      {
+        json = nlohmann::json::parse(read_text_file(path));
+      }
+    catch (const nlohmann::json::exception &error)
+      {
+        throw InputError(path.string() + ": " + error.what());
+      }
+    if (!json.contains("swelling_particle") || !json["swelling_particle"].is_number_unsigned())
+      throw InputError(path.string() +
+                       ": key 'swelling_particle' missing or not a particle id (an integer >= 0); "
+                       "expected the particle the single-particle run swelled (written by "
+                       "`swellcheck dem`: run it again)");
+    return json["swelling_particle"].get<std::uint64_t>();
+  }
 } // namespace swellcheck::reports

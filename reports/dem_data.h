@@ -12,6 +12,7 @@
 #include "dem/records.h"
 #include "dem/sample.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -45,4 +46,9 @@ namespace swellcheck::reports
 
   void         write_elastic_test(const RunDirectory &directory, const ElasticTest &test);
   ElasticTest  read_elastic_test(const std::filesystem::path &dem_directory);
+
+  /// The id of the particle a single-particle run swelled, as the DEM chose
+  /// it (dem/run.json "swelling_particle"); InputError naming the file and
+  /// the key if it is not there.
+  std::uint64_t read_swelling_particle(const std::filesystem::path &dem_directory);
 } // namespace swellcheck::reports

@@ -127,9 +127,9 @@ namespace swellcheck::reports
     rate_text += " the cost grows as 1/alpha (" + study_number(rates.front().member.dem_wall_s) + " s to " +
                  study_number(rates.back().member.dem_wall_s) + " s). ";
     conclusion += rate_text;
-    // The size sweep holds the paper's alpha: its alpha R0 / c grows with
-    // R0, towards the quasi-static limit of `study stability`.
-    // The size sweep's alpha, from its runs (the paper's swelling scene).
+    // The size sweep holds the paper's alpha (read from its runs): its
+    // alpha R0 / c grows with R0, towards the quasi-static limit of
+    // `study stability`.
     std::string size_alpha = "the paper's alpha";
     for (const auto &p : size_points)
       if (std::isfinite(p.swelling_rate))

@@ -2,7 +2,8 @@
 // (placement, compaction, bonding, relaxation) of N disks.
 //   ./build/tests/bench/swellcheck-bench --benchmark_filter=SamplePreparation
 // Counters: the steps of each stage, and particle_steps_per_second over
-// both (the wall time includes the placement and the bonding, a small part). The relaxation's steps should grow about as R0 ~ sqrt(N) (its
+// both (the wall time includes the placement and the bonding, a small
+// part). The relaxation's steps should grow about as R0 ~ sqrt(N) (its
 // background drag, dem/static_relaxation.h), the compaction's faster.
 #include "dem/sample_preparation.h"
 

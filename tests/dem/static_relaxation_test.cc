@@ -64,19 +64,9 @@ namespace swellcheck::dem
       std::vector<BreakRecord>   breaks;
       std::vector<ContactRecord> records;
       evaluate_contacts(s, law, 0.0, 0.0, 0, breaks, &records);
-      double      sum = 0.0;
-      std::size_t n   = 0;
-      for (const auto &c : records)
-        if (c.normal_force != 0.0)
-          sum += std::abs(c.normal_force), ++n;
-      std::vector<bool> held(s.particles.size(), false);
       for (const std::uint32_t k : run.settings.held)
-        held[k] = true;
-      double largest = 0.0;
-      for (std::size_t k = 0; k < s.particles.size(); ++k)
-        if (!held[k])
-          largest = std::max(largest, std::hypot(s.loads.fx[k], s.loads.fy[k]));
-      return largest / (sum / double(n));
+        s.loads.fx[k] = s.loads.fy[k] = s.loads.torque[k] = 0.0;
+      return unbalanced_force_ratio(s.loads, records);
     }
 
     double drag_of(const unsigned n)
