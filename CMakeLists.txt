@@ -30,9 +30,22 @@ enable_testing()
 add_subdirectory(dem)
 add_subdirectory(continuum)
 add_subdirectory(compare)
+add_subdirectory(rundir)
 add_subdirectory(reports)
+add_subdirectory(pipeline)
+add_subdirectory(studies)
+add_subdirectory(app)
 add_subdirectory(tests)
 
-# DESIGN.md section 2: dem/ and compare/ stay free of deal.II.
+# DESIGN.md section 2: dem/ and compare/ stay free of deal.II, and the
+# folders use each other in one direction only, checked on includes and links.
 swellcheck_forbid_dependency(swellcheck_dem deal.II)
 swellcheck_forbid_dependency(swellcheck_compare deal.II)
+swellcheck_layer(dem)
+swellcheck_layer(continuum)
+swellcheck_layer(compare)
+swellcheck_layer(rundir MAY_INCLUDE dem continuum compare)
+swellcheck_layer(reports MAY_INCLUDE rundir compare)
+swellcheck_layer(pipeline MAY_INCLUDE dem continuum compare rundir reports)
+swellcheck_layer(studies MAY_INCLUDE dem continuum compare rundir reports pipeline)
+swellcheck_layer(app MAY_INCLUDE rundir pipeline studies)

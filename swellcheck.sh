@@ -49,7 +49,7 @@ configure_and_build() {
 install_missing_packages
 configure_and_build
 
-binary="$build/reports/swellcheck"
+binary="$build/app/swellcheck"
 case "${1:-}" in
   verify)
     shift

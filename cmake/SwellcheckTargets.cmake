@@ -96,3 +96,37 @@ function(swellcheck_link_dealii target)
   target_link_options(${target} PUBLIC ${link_flags})
   target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_${flavour}})
 endfunction()
+
+# swellcheck_layer(FOLDER MAY_INCLUDE folder...)
+# DESIGN.md section 2: the folders form a one-way order. Fails the
+# configuration if a source or header of FOLDER includes a header of a
+# project folder that is not FOLDER itself or one of MAY_INCLUDE (a folder
+# higher in the order, or a sibling it must not know).
+set(SWELLCHECK_FOLDERS dem continuum compare rundir reports pipeline studies app)
+function(swellcheck_layer folder)
+  cmake_parse_arguments(ARG "" "" "MAY_INCLUDE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/${folder}/*.h ${PROJECT_SOURCE_DIR}/${folder}/*.cc)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([a-z_]+)/.*" "\\1" included "${line}")
+      if(included IN_LIST SWELLCHECK_FOLDERS AND NOT included STREQUAL folder
+         AND NOT included IN_LIST ARG_MAY_INCLUDE)
+        file(RELATIVE_PATH shown ${PROJECT_SOURCE_DIR} ${source})
+        message(FATAL_ERROR "${shown} includes ${included}/, which ${folder}/ may not use "
+          "(DESIGN.md section 2: ${folder}/ may use ${ARG_MAY_INCLUDE}).")
+      endif()
+    endforeach()
+  endforeach()
+  # The same order on the link line: no folder's target links directly the
+  # target of a folder it may not use.
+  get_target_property(links swellcheck_${folder} LINK_LIBRARIES)
+  foreach(other IN LISTS SWELLCHECK_FOLDERS)
+    if(NOT other STREQUAL folder AND NOT other IN_LIST ARG_MAY_INCLUDE
+       AND swellcheck_${other} IN_LIST links)
+      message(FATAL_ERROR "swellcheck_${folder} links swellcheck_${other}, which ${folder}/ may not use "
+        "(DESIGN.md section 2).")
+    endif()
+  endforeach()
+endfunction()

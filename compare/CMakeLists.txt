@@ -12,5 +12,5 @@ add_library(swellcheck_compare STATIC
   scene_analysis.cc
 )
 target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swellcheck_compare PUBLIC swellcheck_dem Eigen3::Eigen GSL::gsl)
+target_link_libraries(swellcheck_compare PUBLIC Eigen3::Eigen GSL::gsl)
 swellcheck_target_defaults(swellcheck_compare)

@@ -1,5 +1,5 @@
-// Plain parameter struct of the comparison layer. Filled from a scene by
-// reports/scene.cc.
+// Plain parameter struct of the comparison layer. Its defaults are the scene
+// defaults (pipeline/scene_schema.cc declares the keys with them).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// Plain parameter struct of the continuum model. Filled from a scene by
-// reports/scene.cc.
+// Plain parameter struct of the continuum model. Its defaults are the scene
+// defaults (pipeline/scene_schema.cc declares the keys with them).
 #pragma once
 
 #include <string>
@@ -30,13 +30,13 @@ namespace swellcheck::continuum
   {
     double         youngs_modulus     = 1.0;  ///< E (effective, 2D)
     double         poisson_ratio      = 0.3;  ///< nu
-    double         swelling_rate      = 1e-5; ///< alpha (Loading/swelling rate)
+    double         swelling_rate      = 2e-6; ///< alpha (Loading/swelling rate)
     double         initial_radius     = 19.6; ///< R0
-    double         end_time           = 200.0;
+    double         end_time           = 1500.0;
     unsigned int   output_times       = 5;    ///< profile times in (0, end time]
     PlaneModel     plane              = PlaneModel::plane_stress;
-    unsigned int   element_degree     = 2;
-    unsigned int   refinements        = 4;    ///< global refinements of the radial mesh
+    unsigned int   element_degree     = 3;
+    unsigned int   refinements        = 3;    ///< global refinements of the radial mesh
     TimeIntegrator integrator         = TimeIntegrator::arkode_implicit;
     double         relative_tolerance = 1e-10;
     double         absolute_tolerance = 1e-14; ///< in units of E (stresses) and R0 (positions)

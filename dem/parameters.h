@@ -1,5 +1,7 @@
-// Plain parameter structs of the discrete-element model. Filled from a scene
-// by reports/scene.cc; dem/ itself reads no files.
+// Plain parameter structs of the discrete-element model. Their defaults are
+// the scene defaults (the paper's swelling scene): pipeline/scene_schema.cc
+// declares every scene key with these values, and fills the structs from a
+// scene in pipeline/scene_mapping.cc; dem/ itself reads no files.
 #pragma once
 
 #include <cstdint>
@@ -47,25 +49,25 @@ namespace swellcheck::dem
     double rotational_stiffness   = 0.1;  ///< E_gamma
     double normal_yield_force     = 1e-3; ///< f_n^y (tensile strength of a bond)
     double tangential_yield_force = 1e-3; ///< f_t^y
-    double yield_moment           = 1e-4; ///< M^y
+    double yield_moment           = 1e-3; ///< M^y
     double damping_ratio          = 0.1;  ///< viscous damping, fraction of critical
     double friction               = 0.1;  ///< mu of frictional contacts
   };
 
   struct LoadingParameters
   {
-    double        swelling_rate = 1e-5; ///< alpha; > 0 swelling, < 0 shrinkage
+    double        swelling_rate = 2e-6; ///< alpha; > 0 swelling, < 0 shrinkage (the paper's)
     SwellingField field         = SwellingField::gradient;
     int           particle      = -1;   ///< single-particle: id, -1 = nearest the centre
-    bool          mass_follows_diameter = true;
+    bool          mass_follows_diameter = false;
   };
 
   struct IntegrationParameters
   {
-    double       time_step_fraction       = 0.1; ///< of the critical time step
+    double       time_step_fraction       = 0.5; ///< of the critical time step
     bool         allow_unstable_time_step = false;
-    double       end_time                 = 1000.0;
-    EndCondition end_condition            = EndCondition::first_break;
+    double       end_time                 = 2000.0;
+    EndCondition end_condition            = EndCondition::crack_through;
     double       neighbour_skin           = 0.1; ///< Verlet skin, in D_min
     unsigned int series_interval          = 100; ///< steps between series rows
     std::vector<double> snapshot_times;

@@ -1,6 +1,6 @@
 #include "reports/junit_report.h"
 
-#include "reports/csv_writer.h"
+#include "rundir/csv_writer.h"
 
 #include <ostream>
 
@@ -54,9 +54,9 @@ namespace swellcheck::reports
             << "\" failures=\"" << scene_failures << "\">\n";
         for (const auto &check : checks)
           {
-            const std::string what = "value " + full_precision(check.value) + ", reference " +
-                                     full_precision(check.reference) + ", tolerance " +
-                                     full_precision(check.tolerance) + " (" +
+            const std::string what = "value " + rundir::full_precision(check.value) + ", reference " +
+                                     rundir::full_precision(check.reference) + ", tolerance " +
+                                     rundir::full_precision(check.tolerance) + " (" +
                                      compare::to_string(check.kind) + ")";
             out << "    <testcase classname=\"" << xml_escape(scene) << "\" name=\""
                 << xml_escape(check.name) << "\">\n";

@@ -1,7 +1,7 @@
 #include "reports/report_inputs.h"
 
-#include "reports/csv_reader.h"
-#include "reports/errors.h"
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
 
 #include <unordered_map>
 
@@ -10,14 +10,14 @@ namespace swellcheck::reports
   std::vector<SnapshotEntry> read_snapshot_index(const std::filesystem::path &scene_directory)
   {
     const auto     dem_directory = scene_directory / "dem";
-    const CsvTable table         = CsvTable::read(dem_directory / "snapshots.csv");
+    const rundir::CsvTable table         = rundir::CsvTable::read(dem_directory / "snapshots.csv");
     table.require_columns({"t", "particles", "contacts"});
     std::vector<SnapshotEntry> entries;
     for (std::size_t row = 0; row < table.rows(); ++row)
       entries.push_back({table.number(row, "t"), dem_directory / table.text(row, "particles"),
                          dem_directory / table.text(row, "contacts")});
     if (entries.empty())
-      throw InputError(table.file() + ": lists no snapshot (the report draws the first and the last)");
+      throw rundir::InputError(table.file() + ": lists no snapshot (the report draws the first and the last)");
     return entries;
   }
 
@@ -25,7 +25,7 @@ namespace swellcheck::reports
   {
     SnapshotPicture picture;
     picture.time = entry.time;
-    const CsvTable particles = CsvTable::read(entry.particles);
+    const rundir::CsvTable particles = rundir::CsvTable::read(entry.particles);
     particles.require_columns({"id", "x", "y", "D"});
     std::unordered_map<std::uint64_t, std::size_t> index_of;
     for (std::size_t row = 0; row < particles.rows(); ++row)
@@ -35,14 +35,14 @@ namespace swellcheck::reports
           {particles.number(row, "x"), particles.number(row, "y"), particles.number(row, "D"),
            particles.unsigned_integer(row, "id")});
       }
-    const CsvTable contacts = CsvTable::read(entry.contacts);
+    const rundir::CsvTable contacts = rundir::CsvTable::read(entry.contacts);
     contacts.require_columns({"i", "j", "bonded", "normal_force"});
     for (std::size_t row = 0; row < contacts.rows(); ++row)
       {
         const auto i = index_of.find(contacts.unsigned_integer(row, "i"));
         const auto j = index_of.find(contacts.unsigned_integer(row, "j"));
         if (i == index_of.end() || j == index_of.end())
-          throw InputError(contacts.file() + ":" + std::to_string(contacts.line(row)) +
+          throw rundir::InputError(contacts.file() + ":" + std::to_string(contacts.line(row)) +
                            ": a contact with a particle that " + entry.particles.string() +
                            " does not hold");
         const Disk &a = picture.disks[i->second], &b = picture.disks[j->second];
@@ -57,7 +57,7 @@ namespace swellcheck::reports
     const auto path = scene_directory / "dem" / "breaks.csv";
     if (!std::filesystem::exists(path))
       return {};
-    const CsvTable table = CsvTable::read(path);
+    const rundir::CsvTable table = rundir::CsvTable::read(path);
     table.require_columns({"t", "x", "y", "r_over_R"});
     std::vector<BrokenBond> bonds;
     for (std::size_t row = 0; row < table.rows(); ++row)

@@ -1,10 +1,10 @@
 #include "reports/run_index.h"
 
-#include "reports/csv_reader.h"
-#include "reports/errors.h"
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
 #include "reports/html_page.h"
-#include "reports/run_directory.h"
-#include "reports/version.h"
+#include "rundir/run_directory.h"
+#include "rundir/version.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +20,7 @@ namespace swellcheck::reports
                               compare::ToleranceKind::at_most, compare::ToleranceKind::at_least})
         if (compare::to_string(kind) == text)
           return kind;
-      throw InputError(where + ": unknown tolerance kind '" + text + "'");
+      throw rundir::InputError(where + ": unknown tolerance kind '" + text + "'");
     }
 
     std::string scene_name(const std::filesystem::path &scene_directory)
@@ -40,7 +40,7 @@ namespace swellcheck::reports
       return result;
     try
       {
-        const auto summary = nlohmann::json::parse(read_text_file(path));
+        const auto summary = nlohmann::json::parse(rundir::read_text_file(path));
         for (const auto &c : summary.at("checks"))
           {
             compare::Check check;
@@ -57,7 +57,7 @@ namespace swellcheck::reports
       }
     catch (const nlohmann::json::exception &error)
       {
-        throw InputError(path.string() + ": expected checks [{name, value, reference, tolerance, "
+        throw rundir::InputError(path.string() + ": expected checks [{name, value, reference, tolerance, "
                                          "kind, pass, note}]: " + error.what());
       }
     return result;
@@ -85,7 +85,7 @@ namespace swellcheck::reports
       "</p>\n" +
       html_table({"scene", "verdict", "checks", "failed", "report"}, rows) +
       "<p class=\"note\">Every check of every scene as JUnit XML: <a href=\"checks.xml\">checks.xml</a>. "
-      "swellcheck " + html_escape(version_line()) + ".</p>\n";
+      "swellcheck " + html_escape(rundir::version_line()) + ".</p>\n";
     return html_page("swellcheck: verification", body);
   }
 
@@ -102,7 +102,7 @@ namespace swellcheck::reports
         entry.has_summary = std::filesystem::is_regular_file(scene_directory / "summary.json");
         if (entry.has_summary)
           entry.verdict =
-            nlohmann::json::parse(read_text_file(scene_directory / "summary.json")).value("verdict", "unknown");
+            nlohmann::json::parse(rundir::read_text_file(scene_directory / "summary.json")).value("verdict", "unknown");
         entry.checks = checks.second.size();
         for (const auto &c : checks.second)
           entry.failed_checks += !c.pass && !c.advisory;
@@ -110,9 +110,9 @@ namespace swellcheck::reports
         entries.push_back(entry);
         all_checks.push_back(std::move(checks));
       }
-    write_file_atomically(dir / "index.html",
+    rundir::write_file_atomically(dir / "index.html",
                           [&](std::ostream &out) { out << run_index_html(entries); });
-    write_file_atomically(dir / "checks.xml",
+    rundir::write_file_atomically(dir / "checks.xml",
                           [&](std::ostream &out) { write_junit_report(out, all_checks); });
   }
 } // namespace swellcheck::reports

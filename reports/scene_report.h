@@ -31,7 +31,7 @@ namespace swellcheck::reports
     std::string    scene;    ///< the scene directory's name
     nlohmann::json summary;  ///< summary.json
     std::string    used_prm; ///< used.prm
-    std::string    version;  ///< version_text()
+    std::string    version;  ///< rundir::version_text()
     SceneFigures   figures;
   };
 

@@ -1,6 +1,6 @@
 #include "reports/stress_charts.h"
 
-#include "reports/errors.h"
+#include "rundir/errors.h"
 
 #include "compare/failure_analysis.h"
 
@@ -30,12 +30,12 @@ namespace swellcheck::reports
 
     // The row of stress_growth.csv at a snapshot time (the compare stage
     // wrote both tables from the same snapshots).
-    std::size_t growth_row_at(const CsvTable &stress_growth, const double t)
+    std::size_t growth_row_at(const rundir::CsvTable &stress_growth, const double t)
     {
       for (std::size_t row = 0; row < stress_growth.rows(); ++row)
         if (same_time(stress_growth.number(row, "t"), t))
           return row;
-      throw InputError(stress_growth.file() + ": no row at the fit time t = " + number(t) +
+      throw rundir::InputError(stress_growth.file() + ": no row at the fit time t = " + number(t) +
                        " of compare/profiles.csv (the two tables come from one compare run)");
     }
 
@@ -46,7 +46,7 @@ namespace swellcheck::reports
     const std::string time_axis = "set xlabel 't (dimensionless: D_{min} = 1, density 1, E_n = 1)'\n";
   } // namespace
 
-  double largest_tension(const CsvTable &continuum_profiles, const std::string &model, const double t)
+  double largest_tension(const rundir::CsvTable &continuum_profiles, const std::string &model, const double t)
   {
     double largest = 0.0;
     for (std::size_t row = 0; row < continuum_profiles.rows(); ++row)
@@ -57,8 +57,8 @@ namespace swellcheck::reports
     return largest;
   }
 
-  ProfileChart stress_profile_chart(const CsvTable &dem_profiles, const CsvTable &continuum_profiles,
-                                    const CsvTable &stress_growth, const double independent_E)
+  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &continuum_profiles,
+                                    const rundir::CsvTable &stress_growth, const double independent_E)
   {
     dem_profiles.require_columns(
       {"t", "r_over_R", "sigma_rr", "sigma_tt", "error_rr", "error_tt", "used_in_fit"});
@@ -76,7 +76,7 @@ namespace swellcheck::reports
           independent_E *
           stress_growth.number(growth_row_at(stress_growth, t), "sigma_max_model_unit_E");
         if (!(sigma_max > 0.0))
-          throw InputError(stress_growth.file() + ": the rate-exact sigma_max at t = " + number(t) +
+          throw rundir::InputError(stress_growth.file() + ": the rate-exact sigma_max at t = " + number(t) +
                            " is not positive; the profiles cannot be normalised");
         dem_series[t] += number(dem_profiles.number(row, "r_over_R")) + ' ' +
                          number(dem_profiles.number(row, "sigma_rr") / sigma_max) + ' ' +
@@ -101,11 +101,11 @@ namespace swellcheck::reports
             best = t;
         }
     if (!std::isfinite(best))
-      throw InputError(continuum_profiles.file() + ": no rate-exact rows");
+      throw rundir::InputError(continuum_profiles.file() + ": no rate-exact rows");
     result.continuum_time  = best;
     const double sigma_max = largest_tension(continuum_profiles, "rate-exact", best);
     if (!(sigma_max > 0.0))
-      throw InputError(continuum_profiles.file() + ": the rate-exact model has no tension at t = " +
+      throw rundir::InputError(continuum_profiles.file() + ": the rate-exact model has no tension at t = " +
                        number(best));
     for (const std::string model : {"rate-exact", "paper"})
       {
@@ -153,7 +153,7 @@ namespace swellcheck::reports
     return result;
   }
 
-  GnuplotChart radius_chart(const CsvTable &radius, const double first_break)
+  GnuplotChart radius_chart(const rundir::CsvTable &radius, const double first_break)
   {
     radius.require_columns({"t", "R_over_R0_dem", "R_over_R0_dem_second_moment", "R_over_R0_prediction"});
     std::string rows;
@@ -180,7 +180,7 @@ namespace swellcheck::reports
     return chart;
   }
 
-  GrowthChart stress_growth_chart(const CsvTable &stress_growth, const double independent_E)
+  GrowthChart stress_growth_chart(const rundir::CsvTable &stress_growth, const double independent_E)
   {
     stress_growth.require_columns({"t", "sigma_max_dem", "tension_direct", "sigma_max_model_unit_E"});
     std::vector<double> t, measured;

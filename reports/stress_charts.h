@@ -2,7 +2,7 @@
 // and continuum tables of a run, as gnuplot charts.
 #pragma once
 
-#include "reports/csv_reader.h"
+#include "rundir/csv_reader.h"
 #include "reports/gnuplot_chart.h"
 
 #include <string>
@@ -24,13 +24,13 @@ namespace swellcheck::reports
     double       continuum_time = 0.0;
     std::size_t  fit_times      = 0; ///< 0: nothing to draw
   };
-  ProfileChart stress_profile_chart(const CsvTable &dem_profiles, const CsvTable &continuum_profiles,
-                                    const CsvTable &stress_growth, double independent_E);
+  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &continuum_profiles,
+                                    const rundir::CsvTable &stress_growth, double independent_E);
 
   /// R(t)/R0 of the DEM (edge ring and second moment) against the
   /// parameter-free prediction (compare/radius.csv); a dashed line at the
   /// first break if `first_break` is finite (Fig. 6).
-  GnuplotChart radius_chart(const CsvTable &radius, double first_break);
+  GnuplotChart radius_chart(const rundir::CsvTable &radius, double first_break);
 
   /// sigma_max(t) of the DEM (per-snapshot fits, and read in the annulus of
   /// the maximum) with its least-squares line, and the rate-exact sigma_max
@@ -40,10 +40,10 @@ namespace swellcheck::reports
     GnuplotChart chart;
     double       slope = 0.0, intercept = 0.0, r_squared = 0.0;
   };
-  GrowthChart stress_growth_chart(const CsvTable &stress_growth, double independent_E);
+  GrowthChart stress_growth_chart(const rundir::CsvTable &stress_growth, double independent_E);
 
   /// The largest tension max(-sigma_rr, -sigma_tt, 0) of the continuum
   /// model `model` at time `t` in continuum/profiles.csv (compression
   /// positive).
-  double largest_tension(const CsvTable &continuum_profiles, const std::string &model, double t);
+  double largest_tension(const rundir::CsvTable &continuum_profiles, const std::string &model, double t);
 } // namespace swellcheck::reports

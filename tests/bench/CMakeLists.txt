@@ -6,5 +6,5 @@ add_executable(swellcheck-bench
   preparation_bench.cc
   scene_bench.cc
 )
-target_link_libraries(swellcheck-bench PRIVATE swellcheck_reports benchmark::benchmark_main)
+target_link_libraries(swellcheck-bench PRIVATE swellcheck_pipeline benchmark::benchmark_main)
 swellcheck_target_defaults(swellcheck-bench)

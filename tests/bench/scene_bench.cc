@@ -1,6 +1,6 @@
 // Cost of reading a scene: declaring every parameter and parsing a file.
 // Paid once per stage; here to keep start-up cheap as parameters grow.
-#include "reports/scene.h"
+#include "pipeline/scene.h"
 
 #include <benchmark/benchmark.h>
 
@@ -10,7 +10,7 @@ namespace
   {
     for (auto _ : state)
       {
-        auto scene = swellcheck::reports::Scene::load("paper-shrinkage");
+        auto scene = swellcheck::pipeline::Scene::load("paper-shrinkage");
         benchmark::DoNotOptimize(scene.dem_parameters());
       }
   }

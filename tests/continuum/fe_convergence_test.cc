@@ -22,8 +22,10 @@ namespace swellcheck::continuum
   {
     Parameters at_alpha_t(const double alpha_t)
     {
+      // alpha = 1e-5: the rate these orders and tolerances were measured at.
       Parameters parameters;
-      parameters.end_time = alpha_t / parameters.swelling_rate;
+      parameters.swelling_rate = 1e-5;
+      parameters.end_time      = alpha_t / parameters.swelling_rate;
       return parameters;
     }
 

@@ -24,6 +24,8 @@ namespace swellcheck::continuum
   TEST(SolveAll, RowsForEveryModelTimeAndRadius)
   {
     Parameters p; // the paper's scale: alpha t = 0.002 at the end
+    p.swelling_rate  = 1e-5;
+    p.end_time       = 200.0;
     p.element_degree = 3; // P3 on 16 cells: the accuracy the benchmark targets
     const auto results = solve_all(p);
     EXPECT_EQ(results.profiles.size(), 3u * p.output_times * p.profile_points);
@@ -108,8 +110,10 @@ namespace swellcheck::continuum
     // Plane strain: Eq. 8 over rate-exact is 2 (1 - nu^2) at first order;
     // at alpha t = 0.002 it is off by O(alpha t) (coefficient ~0.4, see the
     // plane-stress case), asserted within alpha t.
-    Parameters p;
-    p.plane      = PlaneModel::plane_strain;
+    Parameters p; // alpha t = 0.002 at the end
+    p.swelling_rate = 1e-5;
+    p.end_time      = 200.0;
+    p.plane         = PlaneModel::plane_strain;
     p.cost_study = false;
     const auto   results = solve_all(p);
     const double nu      = p.poisson_ratio;

@@ -53,9 +53,14 @@ namespace swellcheck::dem::testing
   /// lowers them, end condition end time.
   inline Parameters quiet_parameters()
   {
+    // The scene defaults (dem/parameters.h), but a tenth of the critical
+    // step, which the tolerances of these tests are stated for, and masses
+    // that follow the diameters, which several of them check.
     Parameters p;
-    p.integration.end_condition   = EndCondition::end_time;
-    p.integration.series_interval = 10;
+    p.integration.end_condition          = EndCondition::end_time;
+    p.integration.series_interval        = 10;
+    p.integration.time_step_fraction     = 0.1;
+    p.loading.mass_follows_diameter      = true;
     return p;
   }
 

@@ -2,15 +2,15 @@
 // (its failures, a missing gnuplot), SVG made fit for inlining, the
 // normalisation of the stress profiles, the checks read back from
 // summary.json, and bad input.
-#include "reports/csv_reader.h"
-#include "reports/errors.h"
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
 #include "reports/gnuplot_chart.h"
 #include "reports/html_page.h"
 #include "reports/particle_pictures.h"
 #include "reports/run_index.h"
 #include "reports/stress_charts.h"
 
-#include "test_support.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -89,19 +89,19 @@ namespace swellcheck::reports
     // DEM at t = 10: sigma_max = E_independent x sigma_max_model_unit_E
     // = 2 x 0.5 = 1; the continuum's largest tension at t = 10 is 4 (the
     // hoop stress at the edge, compression positive).
-    const CsvTable dem(
+    const rundir::CsvTable dem(
       "t,r_over_R,sigma_rr,sigma_tt,error_rr,error_tt,used_in_fit\n"
       "10,0.25,-0.5,-0.25,0.1,0.05,1\n"
       "10,0.75,3,6,0.2,0.3,1\n"
       "20,0.25,-7,-7,1,1,0\n",
       "profiles.csv");
-    const CsvTable continuum("model,t,r_over_R,sigma_rr,sigma_tt\n"
+    const rundir::CsvTable continuum("model,t,r_over_R,sigma_rr,sigma_tt\n"
                              "rate-exact,10,0,-2,-2\n"
                              "rate-exact,10,1,0,-4\n"
                              "paper,10,0,-8,-8\n"
                              "rate-exact,30,0,-9,-9\n",
                              "continuum.csv");
-    const CsvTable growth("t,sigma_max_model_unit_E\n10,0.5\n20,1\n", "growth.csv");
+    const rundir::CsvTable growth("t,sigma_max_model_unit_E\n10,0.5\n20,1\n", "growth.csv");
     const ProfileChart chart = stress_profile_chart(dem, continuum, growth, 2.0);
     EXPECT_EQ(chart.fit_times, 1u) << "only used_in_fit rows";
     EXPECT_EQ(chart.continuum_time, 10.0) << "the continuum time nearest the fit times";
@@ -111,8 +111,8 @@ namespace swellcheck::reports
     EXPECT_EQ(largest_tension(continuum, "rate-exact", 30.0), 9.0);
     EXPECT_EQ(largest_tension(continuum, "paper", 30.0), 0.0) << "no rows: no tension";
 
-    const CsvTable no_growth_row("t,sigma_max_model_unit_E\n20,1\n", "growth.csv");
-    EXPECT_THROW(stress_profile_chart(dem, continuum, no_growth_row, 2.0), InputError);
+    const rundir::CsvTable no_growth_row("t,sigma_max_model_unit_E\n20,1\n", "growth.csv");
+    EXPECT_THROW(stress_profile_chart(dem, continuum, no_growth_row, 2.0), rundir::InputError);
   }
 
   TEST(ParticlePictures, DrawEveryDiskAndContactIntoOneSvg)
@@ -161,7 +161,7 @@ namespace swellcheck::reports
     EXPECT_EQ(html.find("one/report/index.html"), std::string::npos) << "no report, no link";
 
     scratch.write("one/summary.json", R"({"checks": [{"name": "a"}]})");
-    EXPECT_THROW(read_scene_checks(scratch / "one"), InputError);
+    EXPECT_THROW(read_scene_checks(scratch / "one"), rundir::InputError);
   }
 
   TEST(ReportCommand, RunWithoutSummaryIsBadInputNamingTheFile)
@@ -170,7 +170,7 @@ namespace swellcheck::reports
     std::filesystem::create_directories(scratch / "scene");
     scratch.write("scene/used.prm", "");
     const auto result = run_swellcheck({"report", (scratch / "scene").string()});
-    EXPECT_EQ(result.status, exit_status::bad_input) << result.err;
+    EXPECT_EQ(result.status, rundir::exit_status::bad_input) << result.err;
     EXPECT_NE(result.err.find((scratch / "scene" / "summary.json").string()), std::string::npos)
       << result.err;
     EXPECT_NE(result.err.find("missing"), std::string::npos) << result.err;

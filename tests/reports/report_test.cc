@@ -1,9 +1,9 @@
 // The HTML report of a whole small run: `verify small-swelling` (a few
 // seconds) writes DIR/small-swelling/report/index.html, DIR/index.html and
 // DIR/checks.xml. One test case, so that the run is made once.
-#include "reports/errors.h"
+#include "rundir/errors.h"
 
-#include "test_support.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -81,7 +81,7 @@ namespace swellcheck::reports
     // the checks, the sample and the forces around the swelling disk.
     const ScratchDirectory scratch;
     const auto result = run_swellcheck({"verify", "single-particle", "--out", scratch.path().string()});
-    ASSERT_EQ(result.status, exit_status::success) << result.err;
+    ASSERT_EQ(result.status, rundir::exit_status::success) << result.err;
     const std::string html = read_file(scratch / "single-particle" / "report" / "index.html");
     for (const auto *id : {"checks", "sample", "forces", "run"})
       EXPECT_NE(html.find("<section id=\"" + std::string(id) + "\">"), std::string::npos) << id;
@@ -100,7 +100,7 @@ namespace swellcheck::reports
     const auto result = run_swellcheck({"verify", "small-swelling", "--out", scratch.path().string()});
     // 0 or 1 (a check of the small sample may fail); never bad input or
     // a stage that is missing.
-    ASSERT_TRUE(result.status == exit_status::success || result.status == exit_status::failure)
+    ASSERT_TRUE(result.status == rundir::exit_status::success || result.status == rundir::exit_status::failure)
       << result.status << "\n" << result.err;
     const auto scene   = scratch / "small-swelling";
     const auto summary = nlohmann::json::parse(read_file(scene / "summary.json"));
@@ -176,7 +176,7 @@ namespace swellcheck::reports
     std::filesystem::remove(scratch / "index.html");
     std::filesystem::remove(scene / "report" / "index.html");
     const auto again = run_swellcheck({"report", scratch.path().string()});
-    EXPECT_EQ(again.status, exit_status::success) << again.err;
+    EXPECT_EQ(again.status, rundir::exit_status::success) << again.err;
     EXPECT_TRUE(std::filesystem::exists(scratch / "index.html"));
     const std::regex surface_id("surface[0-9]+");
     EXPECT_EQ(std::regex_replace(read_file(scene / "report" / "index.html"), surface_id, "surface"),
@@ -195,7 +195,7 @@ namespace swellcheck::reports
       std::filesystem::path(SWELLCHECK_BINARY_DIR) / "tests/reports/report-in-chromium";
     std::filesystem::remove_all(kept);
     const auto result = run_swellcheck({"verify", "small-swelling", "--out", kept.string()});
-    ASSERT_TRUE(result.status == exit_status::success || result.status == exit_status::failure)
+    ASSERT_TRUE(result.status == rundir::exit_status::success || result.status == rundir::exit_status::failure)
       << result.err;
     const auto page = kept / "small-swelling" / "report" / "index.html";
     const auto png  = kept / "small-swelling" / "report" / "screenshot.png";

@@ -1,0 +1,174 @@
+#include "app/command_line.h"
+
+#include "rundir/errors.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/scene.h"
+#include "studies/studies.h"
+#include "rundir/version.h"
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace swellcheck::app
+{
+  namespace
+  {
+    const std::vector<std::string> study_names = {"work-precision", "stability", "adequacy",
+                                                  "ensemble"};
+
+    std::string scenes_footer()
+    {
+      std::string text = "Built-in scenes:\n";
+      for (const auto &scene : pipeline::Scene::builtin_scenes())
+        text += "  " + scene.name + std::string(18 - std::min<std::size_t>(17, scene.name.size()), ' ') +
+                scene.summary + "\n";
+      text += "SCENE may also be a path to a deal.II parameter file (.prm or .json).\n"
+              "Exit status: 0 every check passed, 1 a check or a run failed, 2 bad input,\n"
+              "3 a stage that is not built yet.";
+      return text;
+    }
+
+    // Positional SCENE and --out DIR, shared by prepare, dem and continuum.
+    struct SceneArguments
+    {
+      std::string scene;
+      std::string out = "runs";
+    };
+
+    void add_scene_arguments(CLI::App *command, SceneArguments &arguments)
+    {
+      command->add_option("SCENE", arguments.scene, "Built-in scene name or scene file")->required();
+      command->add_option("--out", arguments.out, "Run directory; results go to DIR/SCENE/")
+        ->capture_default_str();
+    }
+  } // namespace
+
+  int run_command_line(const int argc, const char *const *argv, std::ostream &out, std::ostream &err)
+  {
+    CLI::App app{"swellcheck: verification of a bonded-disk DEM against continuum theory "
+                 "for particle swelling and shrinkage (El Youssoufi, Delenne & Radjai 2005)",
+                 "swellcheck"};
+    app.footer(scenes_footer());
+    app.set_version_flag("--version", rundir::version_text());
+    app.require_subcommand(1, 1);
+
+    std::string format = "prm";
+    auto *params = app.add_subcommand(
+      "params", "Print every parameter of a scene with its value, default, range and documentation");
+    std::string params_scene;
+    params->add_option("SCENE", params_scene, "Built-in scene name or scene file")->required();
+    params->add_option("--format", format, "Output format")
+      ->check(CLI::IsMember({"prm", "json"}))
+      ->capture_default_str();
+
+    SceneArguments prepare_arguments, dem_arguments, continuum_arguments;
+    auto *prepare = app.add_subcommand("prepare", "Build the bonded sample of a scene");
+    add_scene_arguments(prepare, prepare_arguments);
+    auto *dem = app.add_subcommand("dem", "Run the discrete-element simulation of a scene");
+    add_scene_arguments(dem, dem_arguments);
+    auto *continuum =
+      app.add_subcommand("continuum", "Solve the continuum models: closed forms and FE solve");
+    add_scene_arguments(continuum, continuum_arguments);
+
+    std::string compare_dir, report_dir;
+    auto *compare = app.add_subcommand("compare", "Fits and checks on a finished run; writes summary.json");
+    compare->add_option("DIR", compare_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
+      ->required();
+    auto *report = app.add_subcommand("report", "Write the HTML report of a finished run");
+    report->add_option("DIR", report_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
+      ->required();
+
+    std::vector<std::string> verify_scenes;
+    std::string              verify_out = "runs";
+    auto *verify = app.add_subcommand(
+      "verify", "Run every stage for each scene (default: paper-swelling, paper-shrinkage and single-particle, the paper Fig. 2)");
+    verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
+    verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
+
+    std::string study_name, study_out = "runs";
+    auto *study = app.add_subcommand("study", "Sweeps: accuracy against cost, stability maps, "
+                                              "model adequacy, ensembles");
+    study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names));
+    study->add_option("--out", study_out, "Run directory")->capture_default_str();
+    std::vector<unsigned> study_sizes;
+    study->add_option("--sizes", study_sizes,
+                      "Sample sizes (disks) of work-precision's and ensemble's size sweeps "
+                      "(defaults 300,1133,4000,20000 and 300,1133,4000)")
+      ->delimiter(',')
+      ->check(CLI::Range(2u, 10000000u));
+
+    try
+      {
+        app.parse(argc, argv);
+      }
+    catch (const CLI::ParseError &error)
+      {
+        const int status = app.exit(error, out, err);
+        return status == 0 ? rundir::exit_status::success : rundir::exit_status::bad_input;
+      }
+
+    try
+      {
+        if (params->parsed())
+          {
+            const pipeline::Scene scene = pipeline::Scene::load(params_scene);
+            scene.print(out, format == "json" ? pipeline::ParameterFormat::json : pipeline::ParameterFormat::prm);
+          }
+        else if (prepare->parsed())
+          pipeline::run_prepare_stage(pipeline::begin_scene_run(prepare_arguments.scene, prepare_arguments.out, err));
+        else if (dem->parsed())
+          pipeline::run_dem_stage(pipeline::begin_scene_run(dem_arguments.scene, dem_arguments.out, err));
+        else if (continuum->parsed())
+          pipeline::run_continuum_stage(
+            pipeline::begin_scene_run(continuum_arguments.scene, continuum_arguments.out, err));
+        else if (compare->parsed())
+          {
+            bool pass = true;
+            for (const auto &dir : pipeline::scene_directories(compare_dir))
+              pass = pipeline::run_compare_stage(dir, err) && pass;
+            return pass ? rundir::exit_status::success : rundir::exit_status::failure;
+          }
+        else if (report->parsed())
+          pipeline::run_reports(report_dir);
+        else if (verify->parsed())
+          {
+            if (verify_scenes.empty())
+              verify_scenes = {"paper-swelling", "paper-shrinkage", "single-particle"};
+            return pipeline::run_verify(verify_scenes, verify_out, err);
+          }
+        else if (study->parsed())
+          {
+            if (study_name == "work-precision")
+              return study_sizes.empty() ? studies::run_work_precision_study(study_out, err)
+                                         : studies::run_work_precision_study(study_out, err, study_sizes);
+            if (study_name == "stability")
+              return studies::run_stability_study(study_out, err);
+            if (study_name == "ensemble")
+              return study_sizes.empty() ? studies::run_ensemble_study(study_out, err)
+                                         : studies::run_ensemble_study(study_out, err, study_sizes);
+            if (study_name == "adequacy")
+              return studies::run_adequacy_study(study_out, err);
+            throw rundir::NotBuiltYet("study " + study_name + " is not built yet (issue 8: studies)");
+          }
+        return rundir::exit_status::success;
+      }
+    catch (const rundir::InputError &error)
+      {
+        err << "swellcheck: error: " << error.what() << '\n';
+        return rundir::exit_status::bad_input;
+      }
+    catch (const rundir::NotBuiltYet &error)
+      {
+        err << "swellcheck: " << error.what() << '\n';
+        return rundir::exit_status::not_built_yet;
+      }
+    catch (const std::exception &error)
+      {
+        err << "swellcheck: failed: " << error.what() << '\n';
+        return rundir::exit_status::failure;
+      }
+  }
+} // namespace swellcheck::app

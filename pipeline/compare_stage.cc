@@ -1,0 +1,295 @@
+// The compare stage: a finished run's DEM snapshots against the continuum,
+// the fits of E, failure and cracks, and the checks; writes DIR/SCENE/
+// compare/*.csv and summary.json (DESIGN.md section 3).
+#include "rundir/csv_reader.h"
+#include "rundir/csv_writer.h"
+#include "rundir/dem_data.h"
+#include "rundir/errors.h"
+#include "pipeline/pipeline.h"
+#include "rundir/sample_files.h"
+
+#include "compare/sample_checks.h"
+#include "compare/field_checks.h"
+#include "compare/scene_analysis.h"
+#include "continuum/paper_solution.h"
+#include "continuum/rate_exact_solution.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <ostream>
+
+namespace swellcheck::pipeline
+{
+  namespace
+  {
+    nlohmann::json check_json(const compare::Check &check)
+    {
+      return {{"name", check.name},           {"value", check.value},
+              {"reference", check.reference}, {"tolerance", check.tolerance},
+              {"kind", compare::to_string(check.kind)}, {"pass", check.pass},
+              {"advisory", check.advisory}, {"note", check.note}};
+    }
+
+    nlohmann::json read_json_if_exists(const std::filesystem::path &path)
+    {
+      if (!std::filesystem::exists(path))
+        return nlohmann::json::object();
+      try
+        {
+          return nlohmann::json::parse(rundir::read_text_file(path));
+        }
+      catch (const nlohmann::json::exception &error)
+        {
+          throw rundir::InputError(path.string() + ": " + error.what());
+        }
+    }
+
+    void write_analysis_tables(const rundir::RunDirectory &run, const compare::SceneAnalysis &a)
+    {
+      run.write("compare/profiles.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"t", "R", "r_inner", "r_outer", "r_over_R", "sigma_rr", "sigma_tt",
+                            "sigma_rt", "error_rr", "error_tt", "error_rt", "used_in_fit"});
+        for (std::size_t k = 0; k < a.profiles.size(); ++k)
+          {
+            const auto &p    = a.profiles[k];
+            const bool  used = std::count(a.fit_snapshots.begin(), a.fit_snapshots.end(), k) > 0;
+            for (std::size_t i = 0; i < p.annuli.size(); ++i)
+              {
+                const auto &s = p.annuli[i];
+                csv.row({p.time, p.radius, s.r_inner, s.r_outer, s.r_mean / p.radius, s.polar.xx,
+                         s.polar.yy, 0.5 * (s.polar.xy + s.polar.yx), s.error_rr, s.error_tt,
+                         s.error_rt, used && i + 1 < p.annuli.size()});
+              }
+          }
+      });
+      run.write("compare/radius.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"t", "R_over_R0_dem", "R_over_R0_dem_second_moment",
+                            "R_over_R0_prediction"});
+        for (const auto &r : a.radius)
+          csv.row({r.time, r.measured_ratio, r.second_moment_ratio, r.predicted_ratio});
+      });
+      run.write("compare/stress_growth.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"t", "sigma_max_dem", "E_t", "tension_direct", "sigma_max_model_unit_E"});
+        for (const auto &g : a.stress_growth)
+          csv.row({g.time, g.measured, g.E_t, g.direct, g.model_unit});
+      });
+      run.write("compare/crack_front.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"t", "front_r_over_R", "breaks"});
+        for (const auto &f : a.crack_front)
+          csv.row({f.time, f.r_over_R, f.breaks});
+      });
+    }
+    nlohmann::json timing_with_compare(const std::filesystem::path            &dir,
+                                       const std::chrono::steady_clock::time_point start)
+    {
+      nlohmann::json timing = read_json_if_exists(dir / "timing.json");
+      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+      timing["compare_s"] = wall.count();
+      double total        = 0.0;
+      for (const auto &[key, value] : timing.items())
+        if (key != "wall_s" && value.is_number())
+          total += value.get<double>();
+      timing["wall_s"] = total;
+      return timing;
+    }
+
+    nlohmann::json sample_summary(const nlohmann::json &sample)
+    {
+      return {{"n_particles", sample.at("n_particles")},
+              {"solid_fraction", sample.value("solid_fraction", 0.0)},
+              {"coordination", sample.value("coordination", 0.0)},
+              {"R0", sample.at("R0")},
+              {"paper",
+               {{"solid_fraction", compare::paper_solid_fraction},
+                {"coordination", compare::paper_coordination}}}};
+    }
+
+    void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
+    {
+      for (const auto &c : checks)
+        log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
+            << c.name << " = " << c.value
+            << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
+            << compare::to_string(c.kind) << ")\n";
+    }
+
+    // The uniform and single-particle scenes: their own checks, no fits.
+    bool compare_field_scene(const std::filesystem::path &dir, const rundir::RunDirectory &run,
+                             const dem::Parameters &dem_parameters,
+                             const nlohmann::json &sample,
+                             const std::chrono::steady_clock::time_point start, std::ostream &log)
+    {
+      const auto snapshots = rundir::read_dem_snapshots(dir / "dem");
+      std::vector<compare::Check> checks;
+      std::optional<std::uint64_t> swelling_particle;
+      if (dem_parameters.loading.field == dem::SwellingField::uniform)
+        {
+          compare::UniformFieldInput in;
+          in.snapshots          = snapshots;
+          in.swelling_rate      = dem_parameters.loading.swelling_rate;
+          in.initial_radius     = sample.at("R0").get<double>();
+          in.density            = dem_parameters.sample.density;
+          in.solid_fraction     = sample.value("solid_fraction", 0.85);
+          in.youngs_modulus     = rundir::read_elastic_test(dir / "dem").moduli.youngs;
+          in.normal_yield_force = dem_parameters.contact.normal_yield_force;
+          checks                = compare::uniform_field_checks(in);
+        }
+      else
+        {
+          // The particle the DEM swelled, as the DEM chose it.
+          swelling_particle = rundir::read_swelling_particle(dir / "dem");
+          checks            = compare::single_particle_checks(snapshots.back(), *swelling_particle,
+                                                              dem_parameters.loading.swelling_rate);
+        }
+      nlohmann::json json_checks = nlohmann::json::array();
+      for (const auto &c : checks)
+        json_checks.push_back(check_json(c));
+      const bool pass = compare::all_pass(checks);
+      nlohmann::json summary = {{"scene", dir.filename().string()},
+                                {"verdict", pass ? "pass" : "fail"},
+                                {"field", dem::to_string(dem_parameters.loading.field)},
+                                {"sample", sample_summary(sample)},
+                                {"checks", json_checks},
+                                {"timing", timing_with_compare(dir, start)}};
+      if (swelling_particle)
+        summary["swelling_particle"] = *swelling_particle;
+      run.write_text("summary.json", summary.dump(2) + "\n");
+      log << "  compare (" << dem::to_string(dem_parameters.loading.field) << " field):\n";
+      log_checks(log, checks);
+      return pass;
+    }
+  } // namespace
+
+  bool run_compare_stage(const std::filesystem::path &dir, std::ostream &log)
+  {
+    const auto   start = std::chrono::steady_clock::now();
+    const Scene  scene = Scene::load((dir / "used.prm").string());
+    const rundir::RunDirectory run(dir.parent_path(), dir.filename().string());
+    run.invalidate_summary();
+    const dem::Parameters dem_parameters = scene.dem_parameters();
+    const nlohmann::json sample = rundir::read_sample_information(
+      rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
+    if (dem_parameters.loading.field != dem::SwellingField::gradient)
+      return compare_field_scene(dir, run, dem_parameters, sample, start, log);
+    compare::SceneInput in;
+    in.swelling_rate      = dem_parameters.loading.swelling_rate;
+    in.initial_radius     = sample.at("R0").get<double>();
+    in.centre             = {sample.at("centre")[0].get<double>(), sample.at("centre")[1].get<double>()};
+    in.normal_yield_force = dem_parameters.contact.normal_yield_force;
+    in.minimum_diameter   = dem_parameters.sample.minimum_diameter;
+    in.parameters         = scene.compare_parameters();
+    in.snapshots          = rundir::read_dem_snapshots(dir / "dem");
+    in.breaks             = rundir::read_dem_breaks(dir / "dem");
+    const rundir::ElasticTest elastic = rundir::read_elastic_test(dir / "dem");
+    in.independent            = elastic.moduli;
+
+    // The continuum at E = 1 with the sample's R0 and nu.
+    continuum::Parameters unit = scene.continuum_parameters();
+    unit.youngs_modulus        = 1.0;
+    unit.poisson_ratio         = elastic.moduli.poisson;
+    unit.initial_radius        = in.initial_radius;
+    double first_break         = std::numeric_limits<double>::infinity();
+    for (const auto &b : in.breaks)
+      first_break = std::min(first_break, b.time);
+    std::vector<double> times;
+    for (const auto &s : in.snapshots)
+      if (s.time > 0.0)
+        times.push_back(s.time);
+    if (std::isfinite(first_break))
+      times.push_back(first_break);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    const continuum::RateExactSolution reference = continuum::solve_rate_exact(unit, times);
+    std::map<double, const continuum::RateExactSnapshot *> at_time;
+    for (std::size_t k = 0; k < times.size(); ++k)
+      at_time[times[k]] = &reference.snapshots[k];
+    in.rate_exact = [&at_time](const double t, const double x) {
+      const auto found = at_time.find(t);
+      if (found == at_time.end())
+        throw std::logic_error("compare: no rate-exact solution at t = " + std::to_string(t));
+      const auto s = found->second->stress_at_r_over_R(std::clamp(x, 0.0, 1.0));
+      return compare::UnitStress{s.sigma_rr, s.sigma_tt};
+    };
+    in.paper = [&unit](const double t, const double x) {
+      const auto s = continuum::paper_stress(unit, t, x);
+      return compare::UnitStress{s.sigma_rr, s.sigma_tt};
+    };
+    in.radius_ratio_prediction = [&unit](const double t) {
+      return continuum::paper_radius(unit, t) / unit.initial_radius;
+    };
+    if (std::isfinite(first_break))
+      std::tie(in.strongest_tensile_force_at_failure, in.mean_tensile_force_at_failure) =
+        rundir::tensile_forces_before(dir / "dem", first_break);
+
+    compare::SceneAnalysis a = compare::analyse_scene(in);
+    write_analysis_tables(run, a);
+    // The paper's sample statistics: checked where the paper's figures are
+    // reproduced (the gradient scenes).
+    for (const auto &c : compare::sample_checks(sample.value("solid_fraction", NAN),
+                                                sample.value("coordination", NAN)))
+      a.checks.push_back(c);
+
+    // summary.json, last.
+    nlohmann::json checks = nlohmann::json::array();
+    for (const auto &c : a.checks)
+      checks.push_back(check_json(c));
+    nlohmann::json findings = nlohmann::json::array();
+    for (const auto &f : a.findings)
+      findings.push_back({{"name", f.name}, {"value", f.value}, {"explanation", f.explanation}});
+    const nlohmann::json timing = timing_with_compare(dir, start);
+    const bool      pass    = compare::all_pass(a.checks);
+    nlohmann::json  summary = {
+      {"scene", dir.filename().string()},
+      {"verdict", pass ? "pass" : "fail"},
+      {"field", dem::to_string(dem_parameters.loading.field)},
+      {"sample", sample_summary(sample)},
+      {"fit",
+       {{"E", a.fit_rate_exact.E},
+        {"E_ci95", {a.fit_rate_exact.ci95_low, a.fit_rate_exact.ci95_high}},
+        {"E_paper", a.fit_paper.E},
+        {"E_paper_ci95", {a.fit_paper.ci95_low, a.fit_paper.ci95_high}},
+        {"E_independent", elastic.moduli.youngs},
+        {"nu_independent", elastic.moduli.poisson},
+        {"relative_rms_residual", a.fit_rate_exact.relative_rms_residual},
+        {"fit_times", [&] {
+           std::vector<double> t;
+           for (const auto k : a.fit_snapshots)
+             t.push_back(a.profiles[k].time);
+           return t;
+         }()}}},
+      {"radius",
+       {{"max_relative_error", a.radius_max_relative_error},
+        {"predicted_strain", a.radius_predicted_strain}}},
+      {"checks", checks},
+      {"findings", findings},
+      {"continuum", read_json_if_exists(dir / "continuum/findings.json").value("findings", nlohmann::json::array())},
+      {"timing", timing}};
+    if (a.failed)
+      {
+        summary["strength"] = {{"sigma_y", a.strength.sigma_y},
+                               {"sigma_th", a.strength.sigma_th},
+                               {"ratio", a.strength.ratio},
+                               {"force_ratio", a.strength.force_ratio},
+                               {"n_c", a.control_volume.contacts_per_area},
+                               {"mean_branch_length", a.control_volume.mean_branch_length},
+                               {"paper", {{"ratio", 4.3}, {"force_ratio", 5.0}}}};
+        summary["crack"] = {{"initiation", a.crack.place},
+                            {"initiation_r_over_R", a.crack.r_over_R},
+                            {"initiation_time", a.crack.time},
+                            {"breaks", in.breaks.size()}};
+      }
+    run.write_text("summary.json", summary.dump(2) + "\n");
+
+    log << "  compare: E = " << a.fit_rate_exact.E << " [" << a.fit_rate_exact.ci95_low << ", "
+        << a.fit_rate_exact.ci95_high << "] against rate-exact, E_paper = " << a.fit_paper.E
+        << ", E_independent = " << elastic.moduli.youngs << '\n';
+    log_checks(log, a.checks);
+    return pass;
+  }
+} // namespace swellcheck::pipeline

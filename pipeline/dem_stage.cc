@@ -1,0 +1,88 @@
+// The DEM stage: the scene's discrete simulation on its sample, written to
+// DIR/SCENE/dem/.
+#include "rundir/dem_data.h"
+#include "rundir/dem_files.h"
+#include "rundir/errors.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/sample_moduli.h"
+
+#include "dem/simulation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <optional>
+#include <ostream>
+
+namespace swellcheck::pipeline
+{
+  void run_dem_stage(const SceneRun &run)
+  {
+    const dem::Sample     sample     = read_run_sample(run); // read and checked once
+    const dem::Parameters parameters = run.scene.dem_parameters();
+    const std::size_t     particles  = sample.particles.size();
+    std::optional<dem::Simulation> simulation;
+    try
+      {
+        simulation.emplace(sample, parameters);
+      }
+    catch (const std::invalid_argument &error)
+      {
+        throw rundir::InputError(run.scene.source() + ": " + error.what());
+      }
+    const auto start = std::chrono::steady_clock::now();
+    if (run.progress_bar)
+      {
+        // Fraction of the end time simulated, and the time left at the rate so far.
+        const double end_time = parameters.integration.end_time;
+        simulation->set_observer({[&run, start, end_time](const dem::SeriesRow &row) {
+                                    const double fraction = std::min(1.0, row.time / end_time);
+                                    const std::chrono::duration<double> wall =
+                                      std::chrono::steady_clock::now() - start;
+                                    const int filled = int(30 * fraction);
+                                    *run.log << "\r  dem [" << std::string(filled, '#')
+                                             << std::string(30 - filled, '.') << "] "
+                                             << int(100 * fraction) << "%, t = " << int(row.time)
+                                             << ", about "
+                                             << (fraction > 0 ? int(wall.count() * (1 - fraction) / fraction) : 0)
+                                             << " s left   " << std::flush;
+                                  },
+                                  {}, {}});
+      }
+    const dem::RunResult result = simulation->run(); // NumericalInstability: nothing is written
+    if (run.progress_bar)
+      *run.log << '\r' << std::string(72, ' ') << '\r';
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+
+    rundir::write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);
+
+    // The separate elastic test of the same sample (compare's E_independent).
+    const auto elastic_start = std::chrono::steady_clock::now();
+    const rundir::ElasticTest elastic = measure_sample_moduli(
+      sample, parameters.contact, run.scene.compare_parameters().independent_test_strain);
+    rundir::write_elastic_test(run.directory, elastic);
+    const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
+    *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson
+             << " (" << elastic_wall.count() << " s)\n";
+    const double particle_steps = double(result.steps) * double(particles);
+    nlohmann::json info = {
+      {"stop_reason", dem::to_string(result.stop_reason)},
+      {"end_time", result.final_state.time},
+      {"time_step", result.time_step},
+      {"critical_time_step", result.critical_time_step},
+      {"steps", result.steps},
+      {"breaks", result.breaks.size()},
+      {"snapshots", result.snapshots.size() + 1},
+      {"wall_s", wall.count()},
+      {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
+    if (result.swelling_particle >= 0)
+      info["swelling_particle"] = result.swelling_particle;
+    run.directory.write_text("dem/run.json", info.dump(2) + "\n");
+    *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
+             << result.time_step / result.critical_time_step << " of critical), stopped at t = "
+             << result.final_state.time << " (" << dem::to_string(result.stop_reason) << "), "
+             << result.breaks.size() << " broken bonds, " << wall.count() << " s\n";
+  }
+} // namespace swellcheck::pipeline

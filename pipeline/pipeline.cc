@@ -1,0 +1,148 @@
+#include "pipeline/pipeline.h"
+
+#include "rundir/errors.h"
+#include "reports/run_index.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+#include <unistd.h>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <set>
+
+namespace swellcheck::pipeline
+{
+  SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out,
+                           std::ostream &log)
+  {
+    Scene        scene = Scene::load(scene_name);
+    rundir::RunDirectory directory(out, scene.name());
+    directory.invalidate_summary();
+    directory.write_text("used.prm", scene.used_prm());
+    // A progress bar only where a person watches: standard error on a terminal.
+    const bool terminal = &log == &std::cerr && ::isatty(STDERR_FILENO) == 1;
+    return SceneRun{std::move(scene), std::move(directory), &log, terminal};
+  }
+
+
+
+  void run_reports(const std::filesystem::path &dir)
+  {
+    const auto scenes = scene_directories(dir);
+    for (const auto &scene_directory : scenes)
+      run_report_stage(scene_directory);
+    if (scenes.size() != 1 || scenes.front() != dir)
+      reports::write_run_index(dir, scenes);
+  }
+
+  std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir)
+  {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(dir))
+      throw rundir::InputError(dir.string() + ": no such run directory (expected DIR/used.prm, "
+                                      "or DIR/SCENE/used.prm for each scene)");
+    if (fs::is_regular_file(dir / "used.prm"))
+      return {dir};
+    std::vector<fs::path> found;
+    for (const auto &entry : fs::directory_iterator(dir))
+      if (entry.is_directory() && fs::is_regular_file(entry.path() / "used.prm"))
+        found.push_back(entry.path());
+    std::sort(found.begin(), found.end());
+    if (found.empty())
+      throw rundir::InputError(dir.string() + ": not a run directory (no used.prm in it or in any "
+                                      "subdirectory; run `swellcheck dem SCENE --out DIR` first)");
+    return found;
+  }
+
+  int run_verify(const std::vector<std::string> &scene_names,
+                 const std::filesystem::path    &out,
+                 std::ostream                   &log)
+  {
+    // Every scene is read before anything runs: bad input stops the whole
+    // verification at once, with nothing written.
+    for (const auto &name : scene_names)
+      Scene::load(name);
+
+    bool all_checks_pass = true;
+    struct Stage
+    {
+      std::string                            name;
+      std::vector<std::string>               needs;
+      std::function<void(const SceneRun &)> run;
+    };
+    const std::vector<Stage> stages = {
+      {"sample", {}, run_sample_stage},
+      {"dem", {"sample"}, run_dem_stage},
+      {"continuum", {}, run_continuum_stage},
+      {"compare", {"dem", "continuum"},
+       [&all_checks_pass](const SceneRun &run) {
+         if (!run_compare_stage(run.directory.root(), *run.log))
+           all_checks_pass = false;
+       }},
+      {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
+    };
+
+    std::map<std::string, std::string> not_built; // stage -> why
+    std::size_t                        index = 0;
+    for (const auto &name : scene_names)
+      {
+        ++index;
+        const SceneRun        run = begin_scene_run(name, out, log);
+        std::set<std::string> unavailable;
+        nlohmann::json timing = nlohmann::json::object();
+        for (const auto &stage : stages)
+          {
+            const std::string prefix = "[" + std::to_string(index) + "/" +
+                                       std::to_string(scene_names.size()) + " " +
+                                       run.scene.name() + "] " + stage.name;
+            std::string missing;
+            for (const auto &need : stage.needs)
+              if (unavailable.count(need))
+                missing += (missing.empty() ? "" : ", ") + need;
+            if (!missing.empty())
+              {
+                unavailable.insert(stage.name);
+                log << prefix << ": skipped (needs " << missing << ")\n";
+                continue;
+              }
+            log << prefix << " ...\n" << std::flush;
+            const auto start = std::chrono::steady_clock::now();
+            try
+              {
+                stage.run(run);
+                const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+                log << prefix << ": done in " << wall.count() << " s\n";
+                timing[stage.name + "_s"] = wall.count();
+                if (stage.name != "compare" && stage.name != "report")
+                  run.directory.write_text("timing.json", timing.dump(2) + "\n");
+              }
+            catch (const rundir::NotBuiltYet &error)
+              {
+                unavailable.insert(stage.name);
+                not_built[stage.name] = error.what();
+                log << prefix << ": not built yet\n";
+              }
+          }
+      }
+
+    // The pages over every scene of DIR, those of earlier runs included.
+    const auto all_scenes = scene_directories(out);
+    if (all_scenes.size() != 1 || all_scenes.front() != out)
+      reports::write_run_index(out, all_scenes);
+
+    if (!not_built.empty())
+      {
+        log << "verify: incomplete, these stages are not built yet:\n";
+        for (const auto &[stage, why] : not_built)
+          log << "  " << stage << ": " << why << '\n';
+        log << "verify: parameters written to " << out.string() << "/SCENE/used.prm\n";
+        return rundir::exit_status::not_built_yet;
+      }
+    return all_checks_pass ? rundir::exit_status::success : rundir::exit_status::failure;
+  }
+} // namespace swellcheck::pipeline

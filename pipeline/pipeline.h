@@ -1,0 +1,65 @@
+// The stages of a run (sample, dem, continuum, compare, report) and the
+// verification that runs them in order for each scene.
+#pragma once
+
+#include "rundir/run_directory.h"
+#include "pipeline/scene.h"
+
+#include "continuum/parameters.h"
+#include "dem/sample.h"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace swellcheck::pipeline
+{
+  /// A scene loaded for a run, with its directory DIR/SCENE.
+  struct SceneRun
+  {
+    Scene         scene;
+    rundir::RunDirectory  directory;
+    std::ostream *log; ///< progress and statistics
+    bool progress_bar = false; ///< the log is a terminal: long stages draw a progress bar
+  };
+
+  /// Loads the scene, and readies DIR/SCENE for a stage that changes its
+  /// results: removes a stale summary.json and writes used.prm.
+  SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out,
+                           std::ostream &log);
+
+  // One function per stage. Each throws NotBuiltYet while its machinery
+  // does not exist, InputError on bad input.
+
+  /// Prepares the scene's sample (dem/sample_preparation.h) into DIR/SCENE/sample/.
+  void run_prepare_stage(const SceneRun &run);
+  /// DIR/SCENE/sample/ from Sample/directory, the embedded default sample
+  /// (when made with the scene's Sample parameters), or prepared.
+  void run_sample_stage(const SceneRun &run);
+  /// The run's sample, acquired by run_sample_stage() if it has none yet.
+  dem::Sample read_run_sample(const SceneRun &run);
+  void run_dem_stage(const SceneRun &run);
+  void run_continuum_stage(const SceneRun &run);
+  /// The continuum parameters of a run: the scene's, with the sample's R0,
+  /// E and nu when the run has them and Continuum/use sample moduli is set.
+  /// `source` (if given) says where E came from.
+  continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source);
+  /// Returns true if every check passed.
+  bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log);
+  /// DIR/SCENE/report/index.html from a compared run (report_stage.cc).
+  void run_report_stage(const std::filesystem::path &scene_directory);
+  /// `swellcheck report DIR`: the report of each scene of DIR, and, when DIR
+  /// holds scenes, DIR/index.html and DIR/checks.xml (run_index.h).
+  void run_reports(const std::filesystem::path &dir);
+
+  /// The scene directories a `compare` or `report` DIR stands for: DIR itself
+  /// if it holds used.prm, else each of its subdirectories that does.
+  std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir);
+
+  /// Runs every stage for each scene; returns the exit status (0 only if
+  /// every stage ran and every check passed). Progress goes to `log`.
+  int run_verify(const std::vector<std::string> &scenes,
+                 const std::filesystem::path    &out,
+                 std::ostream                   &log);
+} // namespace swellcheck::pipeline

@@ -1,0 +1,172 @@
+// The report stage: reads a finished run (summary.json and the tables of
+// DIR/SCENE/), draws the figures and writes DIR/SCENE/report/index.html.
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
+#include "reports/particle_pictures.h"
+#include "pipeline/pipeline.h"
+#include "reports/report_inputs.h"
+#include "reports/scene_report.h"
+#include "reports/stress_charts.h"
+#include "rundir/version.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+namespace swellcheck::pipeline
+{
+  namespace
+  {
+    nlohmann::json read_summary(const std::filesystem::path &scene_directory)
+    {
+      const auto path = scene_directory / "summary.json";
+      if (!std::filesystem::is_regular_file(path))
+        throw rundir::InputError(path.string() + ": missing; the report needs a compared run "
+                                         "(run `swellcheck compare " +
+                         scene_directory.string() + "` first)");
+      try
+        {
+          return nlohmann::json::parse(rundir::read_text_file(path));
+        }
+      catch (const nlohmann::json::exception &error)
+        {
+          throw rundir::InputError(path.string() + ": not valid JSON: " + error.what());
+        }
+    }
+
+    double independent_modulus(const nlohmann::json &summary, const std::filesystem::path &path)
+    {
+      const auto fit = summary.find("fit");
+      if (fit == summary.end() || !fit->is_object() || !fit->contains("E_independent") ||
+          !fit->at("E_independent").is_number())
+        throw rundir::InputError(path.string() + ": no fit.E_independent (the continuum curves are "
+                                         "drawn at it)");
+      return fit->at("E_independent").get<double>();
+    }
+
+    double first_break_time(const nlohmann::json &summary)
+    {
+      const auto crack = summary.find("crack");
+      if (crack != summary.end() && crack->is_object() && crack->contains("initiation_time") &&
+          crack->at("initiation_time").is_number())
+        return crack->at("initiation_time").get<double>();
+      return std::numeric_limits<double>::infinity();
+    }
+  } // namespace
+
+  namespace
+  {
+    // The disks within `radius` of the swelling disk `particle` (its id), with
+    // the contacts among them.
+    reports::SnapshotPicture around_disk(const reports::SnapshotPicture &last, const std::uint64_t particle,
+                                const double radius, const std::string &where)
+    {
+      const auto found = std::find_if(last.disks.begin(), last.disks.end(),
+                                      [&](const reports::Disk &d) { return d.id == particle; });
+      if (found == last.disks.end())
+        throw rundir::InputError(where + ": the swelling particle " + std::to_string(particle) +
+                         " is not in the final snapshot");
+      const double cx = found->x, cy = found->y;
+      const auto   inside = [&](const double x, const double y) {
+        return std::hypot(x - cx, y - cy) <= radius;
+      };
+      reports::SnapshotPicture out;
+      out.time = last.time;
+      for (const auto &d : last.disks)
+        if (inside(d.x, d.y))
+          out.disks.push_back(d);
+      for (const auto &c : last.contacts)
+        if (inside(c.x0, c.y0) && inside(c.x1, c.y1))
+          out.contacts.push_back(c);
+      return out;
+    }
+
+    // The uniform and single-particle scenes: the sample, the final forces.
+    void write_field_report(reports::SceneReport &report, const std::filesystem::path &scene_directory)
+    {
+      const auto            index = reports::read_snapshot_index(scene_directory);
+      const reports::SnapshotPicture first = reports::read_snapshot_picture(index.front());
+      report.figures.sample_time  = first.time;
+      report.figures.sample_svg   = reports::sample_picture_svg(first);
+      reports::SnapshotPicture final_state = reports::read_snapshot_picture(index.back());
+      if (report.summary.value("field", "") == "single-particle")
+        {
+          const auto summary_file = (scene_directory / "summary.json").string();
+          if (!report.summary.contains("swelling_particle") ||
+              !report.summary["swelling_particle"].is_number_unsigned())
+            throw rundir::InputError(summary_file +
+                             ": key 'swelling_particle' missing or not a particle id (an integer >= 0); "
+                             "expected the single-particle run's swelling particle (written by "
+                             "`swellcheck compare`: run it again)");
+          final_state = around_disk(final_state, report.summary["swelling_particle"].get<std::uint64_t>(),
+                                    7.0, summary_file + " against " + index.back().particles.string());
+        }
+      report.figures.forces_time          = final_state.time;
+      report.figures.largest_normal_force = reports::largest_normal_force(final_state);
+      report.figures.forces_svg           = reports::normal_force_picture_svg(final_state);
+      const rundir::RunDirectory run(scene_directory.parent_path(), report.scene);
+      run.write_text("report/index.html", reports::scene_report_html(report));
+    }
+  } // namespace
+
+  void run_report_stage(const std::filesystem::path &given_directory)
+  {
+    // DIR/SCENE/ and ./ have a name only once made absolute and normal.
+    std::filesystem::path scene_directory = std::filesystem::absolute(given_directory).lexically_normal();
+    if (scene_directory.filename().empty())
+      scene_directory = scene_directory.parent_path();
+    reports::SceneReport report;
+    report.scene    = scene_directory.filename().string();
+    report.summary  = read_summary(scene_directory);
+    report.used_prm = rundir::read_text_file(scene_directory / "used.prm");
+    report.version  = rundir::version_text();
+    if (report.summary.value("field", "gradient") != "gradient")
+      return write_field_report(report, scene_directory);
+    const double E_independent = independent_modulus(report.summary, scene_directory / "summary.json");
+    const double first_break   = first_break_time(report.summary);
+
+    reports::SceneFigures &figures = report.figures;
+    const auto    index   = reports::read_snapshot_index(scene_directory);
+    {
+      const reports::SnapshotPicture first = reports::read_snapshot_picture(index.front());
+      figures.sample_time         = first.time;
+      figures.sample_svg          = reports::sample_picture_svg(first);
+    }
+    {
+      const reports::SnapshotPicture before = reports::read_snapshot_picture(last_snapshot_before(index, first_break));
+      figures.forces_time          = before.time;
+      figures.largest_normal_force = reports::largest_normal_force(before);
+      figures.forces_svg           = reports::normal_force_picture_svg(before);
+    }
+    {
+      const reports::SnapshotPicture final_state = reports::read_snapshot_picture(index.back());
+      figures.crack_time                = final_state.time;
+      figures.crack_svg = reports::crack_picture_svg(final_state, reports::read_broken_bonds(scene_directory));
+    }
+
+    const rundir::CsvTable stress_growth = rundir::CsvTable::read(scene_directory / "compare/stress_growth.csv");
+    {
+      const reports::ProfileChart profiles =
+        reports::stress_profile_chart(rundir::CsvTable::read(scene_directory / "compare/profiles.csv"),
+                             rundir::CsvTable::read(scene_directory / "continuum/profiles.csv"),
+                             stress_growth, E_independent);
+      figures.profiles_continuum_time = profiles.continuum_time;
+      if (profiles.fit_times > 0)
+        figures.profiles_svg = reports::render_chart_svg(profiles.chart);
+    }
+    figures.radius_svg =
+      reports::render_chart_svg(reports::radius_chart(rundir::CsvTable::read(scene_directory / "compare/radius.csv"), first_break));
+    {
+      const reports::GrowthChart growth  = reports::stress_growth_chart(stress_growth, E_independent);
+      figures.growth_slope      = growth.slope;
+      figures.growth_intercept  = growth.intercept;
+      figures.growth_r_squared  = growth.r_squared;
+      figures.growth_svg        = reports::render_chart_svg(growth.chart);
+    }
+
+    const std::string html = reports::scene_report_html(report);
+    const rundir::RunDirectory run(scene_directory.parent_path(), report.scene);
+    run.write_text("report/index.html", html);
+  }
+} // namespace swellcheck::pipeline

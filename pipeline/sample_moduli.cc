@@ -1,0 +1,44 @@
+#include "pipeline/sample_moduli.h"
+
+#include "compare/coarse_grained_stress.h"
+#include "compare/elastic_moduli.h"
+#include "dem/elastic_test.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace swellcheck::pipeline
+{
+  rundir::ElasticTest measure_sample_moduli(const dem::Sample &sample,
+                                            const dem::ContactParameters &contact,
+                                            const double strain,
+                                            const std::optional<double> relaxation_tolerance)
+  {
+    double d_min = std::numeric_limits<double>::infinity();
+    for (const double D : sample.particles.diameter)
+      d_min = std::min(d_min, D);
+    rundir::ElasticTest test;
+    test.strain         = strain;
+    test.boundary_width = elastic_test_boundary_width_diameters * d_min;
+    const auto stress = [&](const dem::HomogeneousStrain &imposed) {
+      const auto outcome =
+        relaxation_tolerance
+          ? dem::strained_equilibrium(sample, contact, imposed, test.boundary_width,
+                                      *relaxation_tolerance)
+          : dem::linear_strained_equilibrium(sample, contact, imposed, test.boundary_width);
+      std::vector<compare::ContactForce> contacts;
+      for (const auto &record : outcome.relaxation.contacts)
+        contacts.push_back(rundir::to_contact_force(record));
+      compare::AnnulusGrid grid;
+      grid.centre         = {sample.centre_x, sample.centre_y};
+      test.control_radius = outcome.interior_radius - elastic_test_control_margin_diameters * d_min;
+      grid.inner_radius   = test.control_radius;
+      grid.width          = d_min;
+      grid.outer_radius   = sample.initial_radius + d_min;
+      return compare::annulus_stress_profile(contacts, grid).front().cartesian;
+    };
+    test.moduli = compare::moduli_from_strain_tests(stress({strain, 0.0, strain}),
+                                                    stress({strain, 0.0, -strain}), strain);
+    return test;
+  }
+} // namespace swellcheck::pipeline

@@ -1,0 +1,126 @@
+// The sample stage: the bonded sample of a scene in DIR/SCENE/sample/,
+// from Sample/directory, from the embedded default sample when it was made
+// with the scene's Sample parameters, or prepared on the spot.
+#include "rundir/csv_reader.h"
+#include "pipeline/embedded_data.h"
+#include "rundir/errors.h"
+#include "pipeline/pipeline.h"
+#include "rundir/sample_files.h"
+
+#include "dem/sample_preparation.h"
+
+#include <chrono>
+#include <filesystem>
+#include <ostream>
+
+namespace swellcheck::pipeline
+{
+  namespace
+  {
+    nlohmann::json statistics_json(const dem::PreparedSample &prepared, const double wall_seconds)
+    {
+      const auto    &s = prepared.statistics;
+      nlohmann::json stages = nlohmann::json::array();
+      for (const auto &stage : prepared.stages)
+        stages.push_back({{"name", stage.name},
+                          {"criterion", stage.criterion},
+                          {"steps", stage.steps},
+                          {"time", stage.time},
+                          {"unbalanced_ratio", stage.unbalanced_ratio},
+                          {"kinetic_energy", stage.kinetic_energy}});
+      return {{"solid_fraction", s.solid_fraction},
+              {"solid_fraction_whole_circle", s.solid_fraction_whole},
+              {"coordination", s.coordination},
+              {"coordination_without_rattlers", s.coordination_without_rattlers},
+              {"rattlers", s.rattlers},
+              {"diameter_histogram",
+               {{"edges", s.diameter_histogram_edges}, {"counts", s.diameter_histogram_counts}}},
+              {"residual_unbalanced_force_ratio", prepared.residual_unbalanced_ratio},
+              {"preparation_stages", stages},
+              {"preparation_wall_s", wall_seconds}};
+    }
+
+    void print_statistics(std::ostream &log, const nlohmann::json &info)
+    {
+      log << "  sample: " << info.at("n_particles") << " disks, " << info.at("n_bonds")
+          << " bonds, R0 = " << info.at("R0").get<double>()
+          << ", solid fraction " << info.at("solid_fraction").get<double>()
+          << " (whole circle " << info.at("solid_fraction_whole_circle").get<double>() << ")"
+          << ", coordination " << info.at("coordination").get<double>() << " ("
+          << info.at("coordination_without_rattlers").get<double>() << " without "
+          << info.at("rattlers") << " rattlers), residual unbalanced force "
+          << info.at("residual_unbalanced_force_ratio").get<double>() << " of the mean";
+      if (info.contains("preparation_wall_s"))
+        log << ", prepared in " << info.at("preparation_wall_s").get<double>() << " s";
+      log << '\n';
+    }
+  } // namespace
+
+  void run_prepare_stage(const SceneRun &run)
+  {
+    const dem::Parameters parameters = run.scene.dem_parameters();
+    const auto            start      = std::chrono::steady_clock::now();
+    dem::PreparedSample   prepared;
+    try
+      {
+        prepared = dem::SamplePreparation(parameters.sample, parameters.contact).run();
+      }
+    catch (const std::invalid_argument &error)
+      {
+        throw rundir::InputError(run.scene.source() + ": " + error.what());
+      }
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+    rundir::write_sample_directory(run.directory, prepared.sample, parameters.sample,
+                           statistics_json(prepared, wall.count()));
+    print_statistics(*run.log, rundir::read_sample_information(
+                                 rundir::read_text_file(run.directory.path("sample/sample.json")),
+                                 run.directory.path("sample").string()));
+  }
+
+  void run_sample_stage(const SceneRun &run)
+  {
+    const dem::SampleParameters wanted    = run.scene.dem_parameters().sample;
+    const std::string           directory = run.scene.get("Sample", "directory");
+    rundir::SampleTexts                 texts;
+    std::string                 origin;
+    if (!directory.empty())
+      {
+        texts  = {rundir::read_text_file(std::filesystem::path(directory) / "particles.csv"),
+                  rundir::read_text_file(std::filesystem::path(directory) / "bonds.csv"),
+                  rundir::read_text_file(std::filesystem::path(directory) / "sample.json")};
+        rundir::read_sample(texts, directory, wanted); // refuses a bad or mismatched sample
+        origin = directory;
+      }
+    else
+      {
+        const auto json = embedded_file("paper-sample/sample.json");
+        const bool matches =
+          json && rundir::read_sample_information(std::string(*json), "embedded sample")
+                      .value("parameters", nlohmann::json{}) == rundir::sample_parameters_json(wanted);
+        if (!matches)
+          {
+            *run.log << "  no embedded sample for these Sample parameters: preparing one\n";
+            run_prepare_stage(run);
+            return;
+          }
+        texts  = {std::string(*embedded_file("paper-sample/particles.csv")),
+                  std::string(*embedded_file("paper-sample/bonds.csv")), std::string(*json)};
+        origin = "the embedded default sample";
+        rundir::read_sample(texts, origin, wanted); // the embedded files are checked like any
+      }
+    // Copied verbatim, so that the hash still holds.
+    run.directory.write_text("sample/particles.csv", texts.particles_csv);
+    run.directory.write_text("sample/bonds.csv", texts.bonds_csv);
+    run.directory.write_text("sample/sample.json", texts.sample_json);
+    *run.log << "  sample from " << origin << '\n';
+    print_statistics(*run.log, rundir::read_sample_information(texts.sample_json, origin));
+  }
+
+  dem::Sample read_run_sample(const SceneRun &run)
+  {
+    const auto directory = run.directory.path("sample");
+    if (!std::filesystem::exists(directory / "sample.json"))
+      run_sample_stage(run);
+    return rundir::read_sample_directory(directory, run.scene.dem_parameters().sample);
+  }
+} // namespace swellcheck::pipeline

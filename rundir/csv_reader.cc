@@ -1,0 +1,122 @@
+#include "rundir/csv_reader.h"
+
+#include "rundir/errors.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace swellcheck::rundir
+{
+  namespace
+  {
+    std::vector<std::string> split(const std::string &line)
+    {
+      std::vector<std::string> cells;
+      std::string              cell;
+      std::istringstream       in(line);
+      while (std::getline(in, cell, ','))
+        cells.push_back(cell);
+      if (!line.empty() && line.back() == ',')
+        cells.emplace_back();
+      return cells;
+    }
+  } // namespace
+
+  std::string read_text_file(const std::filesystem::path &path)
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw InputError(path.string() + ": cannot be read (missing file?)");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  CsvTable CsvTable::read(const std::filesystem::path &path)
+  {
+    return CsvTable(read_text_file(path), path.string());
+  }
+
+  CsvTable::CsvTable(const std::string &text, const std::string &file)
+    : file_(file)
+  {
+    std::istringstream in(text);
+    std::string        line;
+    if (!std::getline(in, line) || line.empty())
+      throw InputError(file + ": empty, expected a header line of column names");
+    const auto header = split(line);
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (!columns_.emplace(header[i], i).second)
+        throw InputError(file + ": line 1: column '" + header[i] + "' appears twice");
+    std::size_t number = 1;
+    while (std::getline(in, line))
+      {
+        ++number;
+        if (!line.empty() && line.back() == '\r')
+          line.pop_back();
+        if (line.empty())
+          continue;
+        auto cells = split(line);
+        if (cells.size() != header.size())
+          throw InputError(file + ": line " + std::to_string(number) + ": " +
+                           std::to_string(cells.size()) + " values, expected " +
+                           std::to_string(header.size()) + " (one per column of the header)");
+        cells_.push_back(std::move(cells));
+      }
+  }
+
+  void CsvTable::require_columns(const std::vector<std::string> &columns) const
+  {
+    std::string missing;
+    for (const auto &name : columns)
+      if (!columns_.count(name))
+        missing += (missing.empty() ? "" : ", ") + name;
+    if (!missing.empty())
+      throw InputError(file_ + ": missing column(s) " + missing + " (expected columns: " + [&] {
+                         std::string all;
+                         for (const auto &name : columns)
+                           all += (all.empty() ? "" : ",") + name;
+                         return all;
+                       }() + ")");
+  }
+
+  std::size_t CsvTable::column(const std::string &name) const
+  {
+    const auto found = columns_.find(name);
+    if (found == columns_.end())
+      throw InputError(file_ + ": no column '" + name + "'");
+    return found->second;
+  }
+
+  const std::string &CsvTable::text(const std::size_t row, const std::string &name) const
+  {
+    return cells_.at(row).at(column(name));
+  }
+
+  double CsvTable::number(const std::size_t row, const std::string &name) const
+  {
+    const std::string &cell = text(row, name);
+    char              *end  = nullptr;
+    errno                   = 0;
+    const double value      = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+      throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
+                       ": '" + cell + "' is not a finite number");
+    return value;
+  }
+
+  std::uint64_t CsvTable::unsigned_integer(const std::size_t row, const std::string &name) const
+  {
+    const std::string &cell = text(row, name);
+    char              *end  = nullptr;
+    errno                   = 0;
+    const auto value        = std::strtoull(cell.c_str(), &end, 10);
+    if (cell.empty() || *end != '\0' || errno == ERANGE || cell[0] == '-')
+      throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
+                       ": '" + cell + "' is not a non-negative integer");
+    return value;
+  }
+} // namespace swellcheck::rundir

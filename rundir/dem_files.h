@@ -1,0 +1,37 @@
+// A DEM run's records written into DIR/SCENE/dem/: series.csv, breaks.csv,
+// snapshots as CSV at full precision (the machine-readable truth) and the
+// same snapshots as VTU + PVD for ParaView, and run.json.
+#pragma once
+
+#include "rundir/run_directory.h"
+
+#include "dem/records.h"
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace swellcheck::rundir
+{
+  void write_series(std::ostream &out, const std::vector<dem::SeriesRow> &series);
+  void write_breaks(std::ostream &out, const std::vector<dem::BreakRecord> &breaks);
+  void write_snapshot_particles(std::ostream &out, const dem::Snapshot &snapshot);
+  void write_snapshot_contacts(std::ostream &out, const dem::Snapshot &snapshot);
+
+  /// VTU of the disks (points with radius, velocity, ...) and of the
+  /// contacts (segments between the centres with forces), by DataOutBase.
+  void write_particles_vtu(std::ostream &out, const dem::Snapshot &snapshot, unsigned cycle);
+  void write_contacts_vtu(std::ostream &out, const dem::Snapshot &snapshot, unsigned cycle);
+  void write_pvd(std::ostream &out, const std::vector<std::pair<double, std::string>> &records);
+
+  /// Everything above for one run: dem/series.csv, dem/breaks.csv,
+  /// dem/snapshots/snapshot-NNNN-{particles,contacts}.csv (the requested
+  /// snapshots, then the final state) listed with their times in
+  /// dem/snapshots.csv, and with `vtu` the .vtu files and dem/particles.pvd,
+  /// dem/contacts.pvd.
+  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result, bool vtu);
+
+  /// The snapshot file names, shared by the writer and the readers.
+  std::string snapshot_file(std::size_t index, const std::string &what, const std::string &extension);
+} // namespace swellcheck::rundir

@@ -1,0 +1,44 @@
+// The run directory DIR/SCENE/ (DESIGN.md section 3). Every file is written
+// under a temporary name and renamed into place only once complete, so a
+// run that fails or is interrupted never leaves a file that looks finished.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace swellcheck::rundir
+{
+  /// Writes `path` atomically: `write` fills a stream on a temporary file in
+  /// the same directory, which replaces `path` only if `write` returns and
+  /// the data reached the disk. On an exception the temporary file is
+  /// removed and any earlier `path` is left as it was. Parent directories
+  /// are created. SIGINT and SIGTERM during the write remove the temporary
+  /// file before the process ends.
+  void write_file_atomically(const std::filesystem::path                &path,
+                             const std::function<void(std::ostream &)> &write);
+
+  /// The name under which `path` is written while incomplete.
+  std::filesystem::path temporary_name(const std::filesystem::path &path);
+
+  class RunDirectory
+  {
+  public:
+    /// DIR/SCENE; nothing is created until something is written.
+    RunDirectory(const std::filesystem::path &out, const std::string &scene);
+
+    const std::filesystem::path &root() const { return root_; }
+    std::filesystem::path        path(const std::string &relative) const { return root_ / relative; }
+
+    void write(const std::string &relative, const std::function<void(std::ostream &)> &write) const;
+    void write_text(const std::string &relative, const std::string &text) const;
+
+    /// Removes summary.json: called when a stage starts, so a stale verdict
+    /// of an earlier run never stands beside new, possibly partial, results.
+    void invalidate_summary() const;
+
+  private:
+    std::filesystem::path root_;
+  };
+} // namespace swellcheck::rundir

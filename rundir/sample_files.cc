@@ -1,0 +1,192 @@
+#include "rundir/sample_files.h"
+
+#include "rundir/csv_reader.h"
+#include "rundir/csv_writer.h"
+#include "rundir/errors.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+#include <unordered_map>
+
+namespace swellcheck::rundir
+{
+  namespace
+  {
+    const std::vector<std::string> particle_columns = {"id", "x", "y", "D"};
+    const std::vector<std::string> bond_columns     = {"i",       "j",       "arm_i_x",
+                                                   "arm_i_y", "arm_j_x", "arm_j_y",
+                                                   "rotation_reference"};
+
+    std::string particles_text(const dem::Sample &sample)
+    {
+      std::ostringstream out;
+      CsvWriter          csv(out, particle_columns);
+      const auto        &p = sample.particles;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        csv.row({p.id[k], p.x[k], p.y[k], p.diameter[k]});
+      return out.str();
+    }
+
+    std::string bonds_text(const dem::Sample &sample)
+    {
+      std::ostringstream out;
+      CsvWriter          csv(out, bond_columns);
+      const auto        &b = sample.bonds;
+      const auto        &p = sample.particles;
+      for (std::size_t k = 0; k < b.size(); ++k)
+        csv.row({p.id[b.i[k]], p.id[b.j[k]], b.arm_i_x[k], b.arm_i_y[k], b.arm_j_x[k],
+                 b.arm_j_y[k], b.rotation_reference[k]});
+      return out.str();
+    }
+  } // namespace
+
+  std::string sample_content_hash(const std::string &particles_csv, const std::string &bonds_csv)
+  {
+    std::uint64_t hash  = 14695981039346656037ull;
+    const auto    mix   = [&hash](const std::string &text) {
+      for (const unsigned char c : text)
+        {
+          hash ^= c;
+          hash *= 1099511628211ull;
+        }
+    };
+    mix(particles_csv);
+    mix("\n--bonds--\n");
+    mix(bonds_csv);
+    char buffer[17];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+    return std::string("fnv1a64:") + buffer;
+  }
+
+  nlohmann::json sample_parameters_json(const dem::SampleParameters &p)
+  {
+    return {{"particles", p.particles},
+            {"minimum diameter", p.minimum_diameter},
+            {"diameter ratio", p.diameter_ratio},
+            {"compaction friction", p.compaction_friction},
+            {"density", p.density},
+            {"seed", p.seed},
+            {"equilibrium tolerance", p.equilibrium_tolerance}};
+  }
+
+  void write_sample_directory(const RunDirectory &directory, const dem::Sample &sample,
+                              const dem::SampleParameters &parameters,
+                              const nlohmann::json        &information)
+  {
+    const std::string particles = particles_text(sample);
+    const std::string bonds     = bonds_text(sample);
+    nlohmann::json    json      = information;
+    json["n_particles"]         = sample.particles.size();
+    json["n_bonds"]             = sample.bonds.size();
+    json["R0"]                  = sample.initial_radius;
+    json["centre"]              = {sample.centre_x, sample.centre_y};
+    json["seed"]                = parameters.seed;
+    json["parameters"]          = sample_parameters_json(parameters);
+    json["hash"]                = sample_content_hash(particles, bonds);
+    // sample.json last: a directory without it is not a sample.
+    directory.write_text("sample/particles.csv", particles);
+    directory.write_text("sample/bonds.csv", bonds);
+    directory.write_text("sample/sample.json", json.dump(2) + "\n");
+  }
+
+  nlohmann::json read_sample_information(const std::string &sample_json, const std::string &where)
+  {
+    try
+      {
+        return nlohmann::json::parse(sample_json);
+      }
+    catch (const nlohmann::json::parse_error &error)
+      {
+        throw InputError(where + "/sample.json: not valid JSON (" + error.what() + ")");
+      }
+  }
+
+  dem::Sample read_sample(const SampleTexts &texts, const std::string &where,
+                          const dem::SampleParameters &expected)
+  {
+    const nlohmann::json info = read_sample_information(texts.sample_json, where);
+    const auto           key  = [&](const char *name) -> const nlohmann::json & {
+      if (!info.contains(name))
+        throw InputError(where + "/sample.json: key '" + name + "' is missing");
+      return info.at(name);
+    };
+    const std::string hash = sample_content_hash(texts.particles_csv, texts.bonds_csv);
+    if (!key("hash").is_string() || key("hash").get<std::string>() != hash)
+      throw InputError(where + ": the files do not match the hash in sample.json (expected " +
+                       (key("hash").is_string() ? key("hash").get<std::string>() : "a string") +
+                       ", the files give " + hash +
+                       "): particles.csv or bonds.csv was altered; prepare the sample again");
+    const nlohmann::json wanted = sample_parameters_json(expected);
+    for (const auto &[name, value] : wanted.items())
+      if (!key("parameters").contains(name) || key("parameters").at(name) != value)
+        throw InputError(where + "/sample.json: parameters/" + name + " = " +
+                         (key("parameters").contains(name) ? key("parameters").at(name).dump()
+                                                           : std::string("(missing)")) +
+                         ", but the scene's Sample/" + name + " = " + value.dump() +
+                         ": the sample was made for other parameters");
+
+    dem::Sample sample;
+    const CsvTable particles(texts.particles_csv, where + "/particles.csv");
+    particles.require_columns(particle_columns);
+    std::unordered_map<std::uint64_t, std::uint32_t> local;
+    sample.particles.reserve(particles.rows());
+    for (std::size_t row = 0; row < particles.rows(); ++row)
+      {
+        const std::uint64_t id = particles.unsigned_integer(row, "id");
+        const double        D  = particles.number(row, "D");
+        if (!(D > 0.0))
+          throw InputError(particles.file() + ": line " + std::to_string(particles.line(row)) +
+                           ", column D: expected a positive diameter");
+        if (!local.emplace(id, static_cast<std::uint32_t>(row)).second)
+          throw InputError(particles.file() + ": line " + std::to_string(particles.line(row)) +
+                           ": particle id " + std::to_string(id) + " appears twice");
+        sample.particles.add(id, particles.number(row, "x"), particles.number(row, "y"), D,
+                             expected.density);
+      }
+
+    const CsvTable bonds(texts.bonds_csv, where + "/bonds.csv");
+    bonds.require_columns(bond_columns);
+    auto &b = sample.bonds;
+    for (std::size_t row = 0; row < bonds.rows(); ++row)
+      {
+        std::uint32_t ends[2];
+        for (int e = 0; e < 2; ++e)
+          {
+            const char         *column = e == 0 ? "i" : "j";
+            const std::uint64_t id     = bonds.unsigned_integer(row, column);
+            const auto          found  = local.find(id);
+            if (found == local.end())
+              throw InputError(bonds.file() + ": line " + std::to_string(bonds.line(row)) +
+                               ", column " + column + ": particle id " + std::to_string(id) +
+                               " is not in particles.csv");
+            ends[e] = found->second;
+          }
+        b.add(ends[0], ends[1], bonds.number(row, "arm_i_x"), bonds.number(row, "arm_i_y"),
+              bonds.number(row, "arm_j_x"), bonds.number(row, "arm_j_y"),
+              bonds.number(row, "rotation_reference"));
+      }
+    if (!key("R0").is_number() || !(key("R0").get<double>() > 0.0))
+      throw InputError(where + "/sample.json: R0: expected a positive number");
+    sample.initial_radius = key("R0").get<double>();
+    if (!key("centre").is_array() || key("centre").size() != 2)
+      throw InputError(where + "/sample.json: centre: expected [x, y]");
+    sample.centre_x = key("centre")[0].get<double>();
+    sample.centre_y = key("centre")[1].get<double>();
+    if (sample.particles.size() != expected.particles)
+      throw InputError(where + "/particles.csv: " + std::to_string(sample.particles.size()) +
+                       " particles, but the scene's Sample/particles = " +
+                       std::to_string(expected.particles));
+    return sample;
+  }
+
+  dem::Sample read_sample_directory(const std::filesystem::path &directory,
+                                    const dem::SampleParameters &expected)
+  {
+    SampleTexts texts;
+    texts.particles_csv = read_text_file(directory / "particles.csv");
+    texts.bonds_csv     = read_text_file(directory / "bonds.csv");
+    texts.sample_json   = read_text_file(directory / "sample.json");
+    return read_sample(texts, directory.string(), expected);
+  }
+} // namespace swellcheck::rundir

@@ -1,0 +1,192 @@
+// `swellcheck study ensemble`: independent samples (seeds) of several sizes for
+// the strength ratio, the force ratio and the fitted E, with mean and 95%
+// interval, and how they depend on the sample size (the size effect on the
+// tensile strength). Each member is a full run (prepare, dem, compare) of
+// the paper's swelling scene with another seed and size, in
+// DIR/study/ensemble/runs/; the table and page in DIR/study/ensemble/.
+#include "rundir/csv_reader.h"
+#include "rundir/csv_writer.h"
+#include "rundir/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "pipeline/pipeline.h"
+#include "rundir/run_directory.h"
+#include "studies/studies.h"
+#include "studies/study_runs.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include <cmath>
+#include <map>
+#include <ostream>
+
+namespace swellcheck::studies
+{
+  namespace
+  {
+    struct Member
+    {
+      unsigned particles = 0, seed = 0;
+      double   ratio = NAN, force_ratio = NAN, E = NAN, E_independent = NAN;
+      bool     pass = false;
+    };
+
+    struct Statistic
+    {
+      double mean = NAN, low = NAN, high = NAN;
+    };
+
+    // Mean and Student-t 95% interval of independent samples.
+    Statistic statistic(const std::vector<double> &values)
+    {
+      Statistic s;
+      const std::size_t n = values.size();
+      if (n == 0)
+        return s;
+      s.mean = gsl_stats_mean(values.data(), 1, n);
+      if (n < 2)
+        return s;
+      const double half = gsl_cdf_tdist_Pinv(0.975, double(n - 1)) *
+                          gsl_stats_sd_m(values.data(), 1, n, s.mean) / std::sqrt(double(n));
+      s.low  = s.mean - half;
+      s.high = s.mean + half;
+      return s;
+    }
+  } // namespace
+
+  int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
+                         const std::vector<unsigned> &sizes, const std::vector<unsigned> &seeds)
+  {
+    const auto                  runs  = out / "study" / "ensemble" / "runs";
+    std::vector<Member>         members;
+    log << "study ensemble: " << sizes.size() * seeds.size()
+        << " samples (prepare, dem, compare each; the paper's swelling scene)\n";
+    const auto base = out / "study" / "ensemble" / "base.prm";
+    write_study_base(base, "paper-swelling", "subsection Output\n  set write vtu = false\nend\n");
+    std::size_t index = 0;
+    for (const unsigned particles : sizes)
+      for (const unsigned seed : seeds)
+        {
+          ++index;
+          Member m;
+          m.particles = particles;
+          m.seed      = seed;
+          const std::string name = "swelling-" + std::to_string(particles) + "-seed-" + std::to_string(seed);
+          // The paper's swelling scene with another sample (prepared by the
+          // sample stage; none is embedded for these).
+          const StudyMember run = run_study_member(
+            base, "subsection Sample\n  set particles = " + std::to_string(particles) +
+                    "\n  set seed = " + std::to_string(seed) + "\nend\n",
+            runs, name);
+          if (!run.failure.empty())
+            throw std::runtime_error("study ensemble: " + name + ": " + run.failure);
+          m.pass = run.pass;
+          const auto &summary = run.summary;
+          if (summary.contains("strength"))
+            {
+              m.ratio       = summary["strength"]["ratio"].get<double>();
+              m.force_ratio = summary["strength"]["force_ratio"].get<double>();
+            }
+          m.E             = summary["fit"]["E"].get<double>();
+          m.E_independent = summary["fit"]["E_independent"].get<double>();
+          members.push_back(m);
+          log << "  [" << index << "/" << sizes.size() * seeds.size() << "] " << particles
+              << " disks, seed " << seed << ": strength ratio " << study_number(m.ratio)
+              << ", force ratio " << study_number(m.force_ratio) << ", E " << study_number(m.E) << " (own "
+              << study_number(m.E_independent) << "), checks " << (m.pass ? "pass" : "FAIL") << '\n';
+        }
+
+    const rundir::RunDirectory study(out / "study", "ensemble");
+    study.write("ensemble.csv", [&](std::ostream &o) {
+      rundir::CsvWriter csv(o, {"particles", "seed", "strength_ratio", "force_ratio", "E", "E_independent",
+                        "checks_pass"});
+      for (const auto &m : members)
+        csv.row({m.particles, m.seed, m.ratio, m.force_ratio, m.E, m.E_independent, m.pass});
+    });
+
+    // Statistics per size.
+    struct SizeStatistics
+    {
+      Statistic ratio, force_ratio, E_over_independent;
+    };
+    std::map<unsigned, SizeStatistics> by_size;
+    for (const unsigned particles : sizes)
+      {
+        std::vector<double> ratio, force, E;
+        for (const auto &m : members)
+          if (m.particles == particles)
+            {
+              if (std::isfinite(m.ratio))
+                ratio.push_back(m.ratio), force.push_back(m.force_ratio);
+              E.push_back(m.E / m.E_independent);
+            }
+        by_size[particles] = {statistic(ratio), statistic(force), statistic(E)};
+      }
+
+    reports::GnuplotChart chart;
+    std::string  ratio_data, force_data;
+    for (const auto &[particles, s] : by_size)
+      {
+        ratio_data += std::to_string(particles) + " " + study_number(s.ratio.mean) + " " +
+                      study_number(s.ratio.low) + " " + study_number(s.ratio.high) + "\n";
+        force_data += std::to_string(particles) + " " + study_number(s.force_ratio.mean) + " " +
+                      study_number(s.force_ratio.low) + " " + study_number(s.force_ratio.high) + "\n";
+      }
+    chart.data["ratio.dat"] = ratio_data;
+    chart.data["force.dat"] = force_data;
+    const double smallest = by_size.empty() ? 100.0 : by_size.begin()->first;
+    const double largest  = by_size.empty() ? 10000.0 : by_size.rbegin()->first;
+    chart.script = "set logscale x\nset xrange [" + study_number(smallest / 1.5) + ":" +
+                   study_number(largest * 1.5) + "]\nset yrange [0:*]\nset grid\n"
+                   "set xlabel 'number of disks'\nset ylabel 'ratio (dimensionless)'\n"
+                   "set key outside below\n"
+                   "plot 'ratio.dat' using 1:2:3:4 with yerrorlines title 'sigma_th / sigma_y (mean, 95%)', "
+                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force', "
+                   "4.3 with lines dt 2 title 'paper: 4.3', 5 with lines dt 3 title 'paper: 5'\n";
+    const std::string svg = reports::svg_for_html(reports::render_chart_svg(chart), "en");
+
+    std::string conclusion;
+    for (const auto &[particles, s] : by_size)
+      conclusion += std::to_string(particles) + " disks: strength ratio " + study_number(s.ratio.mean) +
+                    " [" + study_number(s.ratio.low) + ", " + study_number(s.ratio.high) + "], force ratio " +
+                    study_number(s.force_ratio.mean) + " [" + study_number(s.force_ratio.low) + ", " +
+                    study_number(s.force_ratio.high) + "], E / E_independent " +
+                    study_number(s.E_over_independent.mean) + " [" + study_number(s.E_over_independent.low) +
+                    ", " + study_number(s.E_over_independent.high) + "]. ";
+    // The size effect in one sentence, from the smallest and largest size.
+    std::string size_effect = "One size only: no size effect measured.";
+    if (by_size.size() >= 2)
+      {
+        const auto &[n0, s0] = *by_size.begin();
+        const auto &[n1, s1] = *by_size.rbegin();
+        const auto  trend    = [](const double a, const double b) {
+          return std::string(b > a ? "rises" : "falls") + " from " + reports::format_number(a, 3) + " to " +
+                 reports::format_number(b, 3);
+        };
+        size_effect = "From " + std::to_string(n0) + " to " + std::to_string(n1) +
+                      " disks the strength ratio sigma_th / sigma_y " + trend(s0.ratio.mean, s1.ratio.mean) +
+                      " and the force ratio " + trend(s0.force_ratio.mean, s1.force_ratio.mean) +
+                      ": the measured tensile strength depends on the sample size, as the strongest "
+                      "force's excess over the mean does (paper at 1133 disks: 4.3 and 5).";
+      }
+    std::vector<std::vector<std::string>> rows;
+    for (const auto &m : members)
+      rows.push_back({std::to_string(m.particles), std::to_string(m.seed), study_number(m.ratio),
+                      study_number(m.force_ratio), study_number(m.E), study_number(m.E_independent),
+                      m.pass ? "pass" : "FAIL"});
+    const std::string body =
+      "<h1>Ensemble: independent samples and the size effect</h1><p>The paper's swelling scene on " +
+      std::to_string(seeds.size()) +
+      " samples (seeds) of each size; mean and Student-t 95% interval. " + reports::html_escape(conclusion) +
+      "</p><figure>" + svg + "<figcaption>" + reports::html_escape(size_effect) +
+      "</figcaption></figure>" +
+      reports::html_table({"disks", "seed", "sigma_th/sigma_y", "force ratio", "E (fit)", "E (own)", "checks"},
+                 rows);
+    study.write_text("index.html", reports::html_page("swellcheck study: ensemble", body));
+    log << "study ensemble: " << conclusion << "\n  wrote " << study.path("index.html").string() << '\n';
+    return rundir::exit_status::success;
+  }
+} // namespace swellcheck::studies

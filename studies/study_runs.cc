@@ -1,0 +1,111 @@
+#include "studies/study_runs.h"
+
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/html_page.h"
+#include "pipeline/pipeline.h"
+#include "rundir/run_directory.h"
+#include "pipeline/scene.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace swellcheck::studies
+{
+  void write_study_base(const std::filesystem::path &base, const std::string &scene,
+                        const std::string &extra)
+  {
+    rundir::write_file_atomically(base, [&](std::ostream &o) { o << pipeline::Scene::load(scene).used_prm() << extra; });
+  }
+
+  StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
+                               const std::filesystem::path &runs, const std::string &name)
+  {
+    StudyMember member;
+    member.name        = name;
+    member.directory   = runs / name;
+    const auto scene   = runs / (name + ".prm");
+    rundir::write_file_atomically(scene, [&](std::ostream &o) {
+      o << "include " << std::filesystem::absolute(base).string() << '\n' << overrides;
+    });
+    std::ostringstream quiet;
+    const pipeline::SceneRun     run = pipeline::begin_scene_run(scene.string(), runs, quiet);
+    try
+      {
+        pipeline::run_sample_stage(run);
+        const auto start = std::chrono::steady_clock::now();
+        pipeline::run_dem_stage(run);
+        member.dem_wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        member.pass    = pipeline::run_compare_stage(run.directory.root(), quiet);
+        member.summary = nlohmann::json::parse(rundir::read_text_file(run.directory.path("summary.json")));
+      }
+    catch (const rundir::InputError &)
+      {
+        throw; // a study's own scene is wrong: not data
+      }
+    catch (const std::exception &error)
+      {
+        member.failure = error.what();
+      }
+    return member;
+  }
+
+  double radius_error_over_strain(const StudyMember &member)
+  {
+    if (!member.summary.contains("radius"))
+      return NAN;
+    const auto  &radius = member.summary.at("radius");
+    const double strain = radius.at("predicted_strain").get<double>();
+    return strain != 0.0 ? radius.at("max_relative_error").get<double>() / std::abs(strain) : NAN;
+  }
+
+  std::string failed_checks(const StudyMember &m, const std::string &separator)
+  {
+    if (!m.failure.empty())
+      return "stopped: " + m.failure;
+    std::string names;
+    if (m.summary.contains("checks"))
+      for (const auto &c : m.summary.at("checks"))
+        if (!c.at("pass").get<bool>() && !c.value("advisory", false))
+          names += (names.empty() ? "" : separator) + c.at("name").get<std::string>();
+    return names;
+  }
+
+  double modulus_error(const StudyMember &member)
+  {
+    if (!member.summary.contains("fit"))
+      return NAN;
+    const auto &fit = member.summary.at("fit");
+    return std::abs(fit.at("E").get<double>() / fit.at("E_independent").get<double>() - 1.0);
+  }
+
+  std::string study_number(const double value)
+  {
+    return reports::format_number(value, 3);
+  }
+
+  std::string log_log_chart_svg(const std::map<std::string, std::string> &lines,
+                                const std::string &xlabel, const std::string &ylabel,
+                                const std::string &id)
+  {
+    reports::GnuplotChart chart;
+    std::string  plot;
+    int          index = 0;
+    for (const auto &[title, data] : lines)
+      {
+        if (data.empty())
+          continue;
+        const std::string file = "line" + std::to_string(index++) + ".dat";
+        chart.data[file]       = data;
+        plot += (plot.empty() ? "plot " : ", ") + reports::gnuplot_quote(file) +
+                " using 1:2 with linespoints title " + reports::gnuplot_quote(title);
+      }
+    chart.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel " +
+                   reports::gnuplot_quote(xlabel) + "\nset ylabel " + reports::gnuplot_quote(ylabel) +
+                   "\nset key outside below\nset grid\n" + plot + "\n";
+    return reports::svg_for_html(reports::render_chart_svg(chart), id);
+  }
+} // namespace swellcheck::studies

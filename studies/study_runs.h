@@ -1,0 +1,59 @@
+// The members of a study: variants of one base scene, each run through the
+// sample, dem and compare stages in its own directory RUNS/NAME/, with the
+// DEM wall time measured; and the pieces of the study pages. Shared by the
+// studies (studies.h), so that a variant is written, run and read one way.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace swellcheck::studies
+{
+  struct StudyMember
+  {
+    std::string           name;
+    std::filesystem::path directory; ///< RUNS/NAME
+    bool                  pass       = false; ///< every check passed
+    double                dem_wall_s = 0.0;   ///< wall time of the dem stage (s)
+    nlohmann::json        summary;            ///< summary.json, when compared
+    std::string           failure;            ///< why the run stopped; empty if it ran
+  };
+
+  /// Writes BASE: the scene's used.prm (every parameter, so that later
+  /// changes of the built-in defaults do not move a study's base silently)
+  /// with `extra` PRM text after it.
+  void write_study_base(const std::filesystem::path &base, const std::string &scene,
+                        const std::string &extra = "");
+
+  /// Writes RUNS/NAME.prm ("include BASE" and `overrides`, PRM text) and runs
+  /// it: sample, dem (timed), compare. A run that stops with an error (an
+  /// instability, a stage that throws) is a member with `failure` set, not
+  /// an exception: in a sweep a failure is data.
+  StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
+                               const std::filesystem::path &runs, const std::string &name);
+
+  /// The largest deviation of the DEM radius from the continuum's
+  /// parameter-free prediction before failure, over the predicted strain
+  /// (summary.json "radius", from compare/scene_analysis.cc).
+  double radius_error_over_strain(const StudyMember &member);
+
+  /// The names of the counted (not advisory) checks a member failed, joined
+  /// by `separator`; "stopped: WHY" for a member that stopped; empty if it
+  /// passed.
+  std::string failed_checks(const StudyMember &member, const std::string &separator = ", ");
+
+  /// |E fitted (rate-exact) / E of the sample's own elastic test - 1|.
+  double modulus_error(const StudyMember &member);
+
+  /// A number on a study page or in its log: 3 significant digits.
+  std::string study_number(double value);
+
+  /// A log-log chart as inline SVG (ids prefixed with `id`): one line per
+  /// key of `lines`, each "x y" rows; empty lines are left out.
+  std::string log_log_chart_svg(const std::map<std::string, std::string> &lines,
+                                const std::string &xlabel, const std::string &ylabel,
+                                const std::string &id);
+} // namespace swellcheck::studies

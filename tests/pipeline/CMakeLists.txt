@@ -1,0 +1,7 @@
+swellcheck_add_gtest(NAME pipeline_unit_tests LABELS unit
+  SOURCES scene_test.cc independent_modulus_test.cc
+  LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
+# A whole small run (small-swelling, a few seconds each).
+swellcheck_add_gtest(NAME pipeline_regression_tests LABELS regression
+  SOURCES pipeline_test.cc
+  LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)

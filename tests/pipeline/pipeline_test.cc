@@ -1,0 +1,121 @@
+// The pipeline on the small-swelling scene (300 disks, a few seconds):
+// sample, dem, continuum and compare from the command line, the run
+// directory they leave, and the verdict they reach.
+#include "rundir/errors.h"
+
+#include "tests/test_support.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+namespace swellcheck::pipeline
+{
+  using testing::read_file;
+  using testing::run_swellcheck;
+  using testing::ScratchDirectory;
+
+  TEST(Pipeline, SmallSwellingRunsAndItsChecksPass)
+  {
+    const ScratchDirectory dir;
+    const std::string      out = dir.path().string();
+    for (const auto *stage : {"dem", "continuum"})
+      {
+        const auto result = run_swellcheck({stage, "small-swelling", "--out", out});
+        ASSERT_EQ(result.status, rundir::exit_status::success) << stage << ": " << result.err;
+      }
+    const auto run = dir / "small-swelling";
+    for (const auto *file : {"used.prm", "sample/particles.csv", "sample/bonds.csv",
+                             "sample/sample.json", "dem/series.csv", "dem/breaks.csv",
+                             "dem/snapshots.csv", "dem/particles.pvd", "dem/contacts.pvd",
+                             "dem/run.json", "dem/elastic_test.json", "continuum/profiles.csv",
+                             "continuum/radius.csv", "continuum/findings.json"})
+      EXPECT_TRUE(std::filesystem::is_regular_file(run / file)) << file;
+    EXPECT_FALSE(std::filesystem::exists(run / "summary.json"));
+
+    const auto compare = run_swellcheck({"compare", run.string()});
+    EXPECT_EQ(compare.status, rundir::exit_status::success) << compare.err;
+    const auto s = nlohmann::json::parse(read_file(run / "summary.json"));
+    EXPECT_EQ(s.at("scene"), "small-swelling");
+    for (const auto *key : {"n_particles", "solid_fraction", "coordination", "R0"})
+      EXPECT_TRUE(s.at("sample").contains(key)) << key;
+    EXPECT_EQ(s.at("sample").at("n_particles"), 300);
+    const auto &fit = s.at("fit");
+    EXPECT_EQ(fit.at("E_ci95").size(), 2u);
+    EXPECT_LT(fit.at("E_ci95")[0].get<double>(), fit.at("E").get<double>());
+    EXPECT_GT(fit.at("E_ci95")[1].get<double>(), fit.at("E").get<double>());
+    // Eq. 8's amplitude is twice the rate solution's at first order, so the
+    // E fitted against it is half (to O(alpha t) ~ 1e-3, plus the different
+    // weighting of the two shapes in the fit: 2%).
+    EXPECT_NEAR(fit.at("E_paper").get<double>() / fit.at("E").get<double>(), 0.5, 0.01);
+    EXPECT_GT(fit.at("E_independent").get<double>(), 0.0);
+    ASSERT_GE(s.at("checks").size(), 8u);
+    for (const auto &check : s.at("checks"))
+      {
+        for (const auto *key : {"name", "value", "reference", "tolerance", "pass"})
+          EXPECT_TRUE(check.contains(key)) << key;
+        // Every check passes but the advisory one (the paper's solid
+        // fraction, out of reach of its diameters: compare/sample_checks.cc).
+        if (check.value("advisory", false))
+          {
+            EXPECT_EQ(check.at("name"), "sample.solid_fraction");
+            EXPECT_FALSE(check.at("pass").get<bool>()) << check.dump();
+          }
+        else
+          {
+            EXPECT_TRUE(check.at("pass").get<bool>()) << check.dump();
+          }
+      }
+    EXPECT_EQ(s.at("verdict"), "pass");
+    for (const auto *key : {"sigma_y", "sigma_th", "ratio", "force_ratio"})
+      EXPECT_GT(s.at("strength").at(key).get<double>(), 0.0) << key;
+    EXPECT_EQ(s.at("crack").at("initiation"), "center");
+    EXPECT_GT(s.at("timing").at("wall_s").get<double>(), 0.0);
+  }
+
+  TEST(Pipeline, AnUnstableTimeStepIsRefusedAndWritesNoResults)
+  {
+    const ScratchDirectory dir;
+    const auto scene = dir.write("fast.prm", "subsection Sample\n  set particles = 300\nend\n"
+                                             "subsection Integration\n  set time step fraction = 1.5\nend\n");
+    const auto result = run_swellcheck({"dem", scene.string(), "--out", dir.path().string()});
+    EXPECT_EQ(result.status, rundir::exit_status::bad_input) << result.err;
+    EXPECT_NE(result.err.find("time step fraction"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "fast/dem"));
+  }
+
+  TEST(Pipeline, TheSingleParticleChecksAndReportUseTheDemsChoiceOfParticle)
+  {
+    // The DEM chooses the swelling particle (Loading/particle, or the one
+    // nearest the centre) and records its id in dem/run.json; compare and
+    // report take it from there instead of choosing again.
+    const ScratchDirectory dir;
+    const auto scene = dir.write(
+      "chosen.prm",
+      "subsection Sample\n  set particles = 300\nend\n"
+      "subsection Loading\n  set swelling field = single-particle\n  set swelling rate = 1e-4\n"
+      "  set particle = 7\nend\n"
+      "subsection Integration\n  set end condition = end time\n  set end time = 20\nend\n"
+      "subsection Continuum\n  set end time = 20\nend\n");
+    const auto result = run_swellcheck({"verify", scene.string(), "--out", dir.path().string()});
+    ASSERT_EQ(result.status, rundir::exit_status::success) << result.err;
+    const auto run     = dir / "chosen";
+    const auto dem_run = nlohmann::json::parse(read_file(run / "dem/run.json"));
+    EXPECT_EQ(dem_run.at("swelling_particle").get<std::uint64_t>(), 7u);
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    EXPECT_EQ(summary.at("swelling_particle").get<std::uint64_t>(), 7u);
+    EXPECT_TRUE(std::filesystem::is_regular_file(run / "report/index.html"));
+
+    // A run directory without the DEM's record: one message naming the file
+    // and the key, exit 2, and no verdict left standing (compare removes the
+    // earlier summary.json when it starts: run_directory.h).
+    auto stripped = dem_run;
+    stripped.erase("swelling_particle");
+    dir.write("chosen/dem/run.json", stripped.dump(2));
+    const auto compare = run_swellcheck({"compare", run.string()});
+    EXPECT_EQ(compare.status, rundir::exit_status::bad_input) << compare.err;
+    EXPECT_NE(compare.err.find("dem/run.json"), std::string::npos) << compare.err;
+    EXPECT_NE(compare.err.find("swelling_particle"), std::string::npos) << compare.err;
+    EXPECT_FALSE(std::filesystem::exists(run / "summary.json"));
+  }
+} // namespace swellcheck::pipeline

@@ -1,0 +1,224 @@
+// The studies: work-precision, stability, ensemble, adequacy.
+//   work-precision: every continuum setting runs, the adaptive ones keep
+//     their error within their tolerance; the DEM time step converges and its
+//     error is far below the model's, the fastest swelling rate loses the
+//     agreement; every chart has a caption.
+//   stability: every DEM run either completes or is stopped by the
+//     instability detection; up to the critical step every run is stable,
+//     and each damping finds its limit above it; the swelling rate map loses
+//     the quasi-static agreement at the fast end; the continuum integrators
+//     stop at the blow-up of R(t).
+//   ensemble, adequacy: small runs of each; a sample that cannot be prepared
+//     is a stopped point of the size sweep.
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
+#include "studies/studies.h"
+#include "studies/study_dem_sweeps.h"
+
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace swellcheck::studies
+{
+  using testing::read_file;
+  using testing::run_swellcheck;
+  using testing::ScratchDirectory;
+
+  TEST(Study, WorkPrecision)
+  {
+    const ScratchDirectory dir;
+    const auto result = run_swellcheck(
+      {"study", "work-precision", "--sizes", "300", "--out", dir.path().string()});
+    EXPECT_EQ(result.status, rundir::exit_status::success) << result.err;
+    const auto table = rundir::CsvTable::read(dir / "study/work-precision/continuum.csv");
+    ASSERT_EQ(table.rows(), 20u);
+    std::size_t adaptive = 0;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      {
+        EXPECT_EQ(table.number(r, "failed"), 0.0) << table.text(r, "method");
+        if (table.text(r, "method").rfind("mesh sweep", 0) == 0)
+          continue;
+        ++adaptive;
+        // Adaptive error control at rtol keeps the global error of this
+        // smooth problem within ten times rtol (SUNDIALS controls the local
+        // error; the helper's convergence tests measured below rtol).
+        EXPECT_LE(table.number(r, "R_error"), 10.0 * table.number(r, "rtol"))
+          << table.text(r, "method") << " rtol " << table.number(r, "rtol");
+      }
+    EXPECT_EQ(adaptive, 12u);
+
+    // The DEM part: 5 time steps, 5 swelling rates, 1 size.
+    const auto dem = rundir::CsvTable::read(dir / "study/work-precision/dem.csv");
+    ASSERT_EQ(dem.rows(), 11u);
+    for (std::size_t r = 0; r < 5; ++r)
+      {
+        ASSERT_EQ(dem.text(r, "sweep"), "time step");
+        // The time step's own error stays far below the tolerances (0.1 of
+        // the strain for R): the scenes' default fraction is not what limits
+        // the agreement.
+        EXPECT_LT(dem.number(r, "E_error_vs_reference"), 1e-3) << dem.number(r, "value");
+        EXPECT_LT(dem.number(r, "R_error_vs_reference"), 1e-3) << dem.number(r, "value");
+        EXPECT_EQ(dem.number(r, "checks_pass"), 1.0) << dem.number(r, "value");
+      }
+    // Convergence: the smallest step (row 4, 0.0625) is closer to the
+    // reference than the largest (row 0, 1).
+    EXPECT_LT(dem.number(4, "R_error_vs_reference"), dem.number(0, "R_error_vs_reference"));
+    EXPECT_LT(dem.number(4, "E_error_vs_reference"), dem.number(0, "E_error_vs_reference"));
+    // The swelling rate (rows 5..9, 1e-4 down to 1e-6): the fastest loses
+    // the quasi-static agreement (a check fails, R drifts), the slowest
+    // keeps it.
+    ASSERT_EQ(dem.text(5, "sweep"), "swelling rate");
+    EXPECT_EQ(dem.number(5, "checks_pass"), 0.0);
+    EXPECT_EQ(dem.number(9, "checks_pass"), 1.0);
+    EXPECT_GT(dem.number(5, "R_error_over_strain"), 2.0 * dem.number(9, "R_error_over_strain"));
+    EXPECT_EQ(dem.text(10, "sweep"), "sample size");
+
+    const std::string html = read_file(dir / "study/work-precision/index.html");
+    std::size_t       svgs = 0, captions = 0;
+    for (auto at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+      ++svgs;
+    for (auto at = html.find("<figcaption>"); at != std::string::npos; at = html.find("<figcaption>", at + 1))
+      ++captions;
+    EXPECT_EQ(svgs, 5u);
+    EXPECT_EQ(captions, 5u) << "every chart has its caption";
+    EXPECT_NE(html.find("The cheapest setting reaching"), std::string::npos);
+    EXPECT_NE(html.find("observed order"), std::string::npos);
+  }
+
+  TEST(Study, StabilityMaps)
+  {
+    const ScratchDirectory dir;
+    const auto result = run_swellcheck({"study", "stability", "--out", dir.path().string()});
+    EXPECT_EQ(result.status, rundir::exit_status::success) << result.err;
+    const auto dem = rundir::CsvTable::read(dir / "study/stability/dem_time_step.csv");
+    ASSERT_EQ(dem.rows(), 55u);
+    std::map<double, bool> diverged; // damping ratio -> some fraction was unstable
+    for (std::size_t r = 0; r < dem.rows(); ++r)
+      {
+        const double fraction = dem.number(r, "time_step_fraction");
+        const double damping  = dem.number(r, "damping_ratio");
+        const bool   stable   = dem.number(r, "stable") != 0.0;
+        // The critical step is a bound (dem/time_step.h): every fraction up
+        // to 1 is stable at every damping; above it, every damping finds its
+        // limit within the map, and the instability is detected.
+        if (fraction <= 1.0)
+          {
+            EXPECT_TRUE(stable) << "fraction " << fraction << ", damping " << damping;
+          }
+        if (!stable)
+          {
+            diverged[damping] = true;
+            EXPECT_NE(dem.text(r, "detected"), "completed");
+          }
+      }
+    EXPECT_EQ(diverged.size(), 5u) << "every damping ratio has an unstable fraction in the map";
+    // The swelling rate map: 5 rates on 300 disks, 4 on 1133; for each size
+    // the slowest rate keeps the quasi-static agreement and the fastest
+    // loses it.
+    const auto rates = rundir::CsvTable::read(dir / "study/stability/swelling_rate.csv");
+    ASSERT_EQ(rates.rows(), 9u);
+    EXPECT_EQ(rates.number(0, "checks_pass"), 0.0);
+    EXPECT_EQ(rates.number(4, "checks_pass"), 1.0);
+    EXPECT_EQ(rates.number(5, "checks_pass"), 0.0);
+    EXPECT_EQ(rates.number(8, "checks_pass"), 1.0);
+    // The larger sample has the longer wave transit time.
+    EXPECT_GT(rates.number(5, "transit_time"), 1.5 * rates.number(0, "transit_time"));
+    for (std::size_t r = 0; r < rates.rows(); ++r)
+      {
+        EXPECT_NEAR(rates.number(r, "alpha_R0_over_c"),
+                    std::abs(rates.number(r, "value")) * rates.number(r, "transit_time"),
+                    1e-12 * rates.number(r, "alpha_R0_over_c"));
+        // A point that fails names the checks it failed (a stopped one has
+        // its reason under "stopped" instead).
+        if (!rates.text(r, "stopped").empty())
+          continue;
+        EXPECT_EQ(rates.text(r, "failed_checks").empty(), rates.number(r, "checks_pass") == 1.0)
+          << rates.text(r, "failed_checks");
+      }
+    EXPECT_NE(rates.text(0, "failed_checks").find("sigma_max.linearity_r_squared"), std::string::npos)
+      << rates.text(0, "failed_checks");
+    const auto continuum = rundir::CsvTable::read(dir / "study/stability/continuum_blowup.csv");
+    ASSERT_EQ(continuum.rows(), 18u);
+    for (std::size_t r = 0; r < continuum.rows(); ++r)
+      {
+        const double alpha_t   = continuum.number(r, "alpha_t");
+        const bool   completed = continuum.number(r, "completed") != 0.0;
+        // R(t) of the rate equations blows up near alpha t = 1.43
+        // (continuum/rate_exact.md): below 1.4 every integrator completes,
+        // at the paper's 1.5 every one stops.
+        if (alpha_t <= 1.4)
+          {
+            EXPECT_TRUE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          }
+        if (alpha_t >= 1.5)
+          {
+            EXPECT_FALSE(completed) << continuum.text(r, "integrator") << " " << alpha_t;
+          }
+      }
+    EXPECT_NE(read_file(dir / "study/stability/index.html").find("<svg"), std::string::npos);
+  }
+
+  TEST(Study, EnsembleOfTwoSmallSamples)
+  {
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    EXPECT_EQ(run_ensemble_study(dir.path(), log, {300}, {1, 2}), rundir::exit_status::success) << log.str();
+    const auto table = rundir::CsvTable::read(dir / "study/ensemble/ensemble.csv");
+    ASSERT_EQ(table.rows(), 2u);
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      {
+        // The paper's point: the measured tensile strength lies well below
+        // the theoretical n_c <l> f_n^y, and the strongest tensile force
+        // well above the mean.
+        EXPECT_GT(table.number(r, "strength_ratio"), 1.5);
+        EXPECT_GT(table.number(r, "force_ratio"), 1.5);
+        EXPECT_GT(table.number(r, "E"), 0.0);
+      }
+    // Two seeds give two samples.
+    EXPECT_NE(table.number(0, "E_independent"), table.number(1, "E_independent"));
+    EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("<svg"), std::string::npos);
+  }
+
+  TEST(Study, AdequacyOnTheSmallScene)
+  {
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    EXPECT_EQ(run_adequacy_study(dir.path(), log, {"small-swelling"}), rundir::exit_status::success) << log.str();
+    const auto table = rundir::CsvTable::read(dir / "study/adequacy/adequacy.csv");
+    ASSERT_GT(table.rows(), 5u * 8u); // five variants, every check and fit.E
+    std::size_t mass_following = 0;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      if (table.text(r, "variant") == "mass-follows-diameter" && table.number(r, "tolerance") > 0.0)
+        {
+          ++mass_following;
+          // Whether mass follows the diameter is invisible quasi-statically
+          // (the DEM's own test: 3e-7 of the largest force): no check moves
+          // by half its tolerance.
+          EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
+        }
+    EXPECT_GE(mass_following, 8u);
+    EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
+  }
+
+  TEST(Study, ASampleThatCannotBePreparedIsAStoppedPointNotTheEndOfTheSweep)
+  {
+    // Two disks: the preparation's relaxation does not reach equilibrium
+    // within its step budget. The size sweep records that point as stopped
+    // (with the reason, no errors) instead of losing the whole study.
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    const auto points = sample_size_sweep(dir.path(), {2}, log);
+    ASSERT_EQ(points.size(), 1u);
+    EXPECT_NE(points[0].member.failure.find("sample preparation"), std::string::npos)
+      << points[0].member.failure;
+    EXPECT_NE(points[0].member.failure.find("did not reach equilibrium"), std::string::npos);
+    EXPECT_TRUE(std::isnan(points[0].E_error));
+    EXPECT_TRUE(std::isnan(points[0].R_error));
+    EXPECT_NE(log.str().find("stopped: sample preparation"), std::string::npos) << log.str();
+  }
+} // namespace swellcheck::studies

@@ -1,0 +1,74 @@
+// Helpers of the reports tests: a scratch directory and a way to run the
+// command line and keep what it printed.
+#pragma once
+
+#include "app/command_line.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace swellcheck::testing
+{
+  /// A fresh directory, removed when the test ends.
+  class ScratchDirectory
+  {
+  public:
+    ScratchDirectory()
+    {
+      const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+      path_ = std::filesystem::temp_directory_path() /
+              ("swellcheck-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
+               std::to_string(::getpid()));
+      std::filesystem::remove_all(path_);
+      std::filesystem::create_directories(path_);
+    }
+    ~ScratchDirectory() { std::filesystem::remove_all(path_); }
+    const std::filesystem::path &path() const { return path_; }
+    std::filesystem::path        operator/(const std::string &name) const { return path_ / name; }
+
+    std::filesystem::path write(const std::string &name, const std::string &text) const
+    {
+      std::ofstream(path_ / name) << text;
+      return path_ / name;
+    }
+
+  private:
+    std::filesystem::path path_;
+  };
+
+  struct CommandResult
+  {
+    int         status = -1;
+    std::string out;
+    std::string err;
+  };
+
+  /// Runs `swellcheck ARGS...` in this process.
+  inline CommandResult run_swellcheck(const std::vector<std::string> &arguments)
+  {
+    std::vector<const char *> argv{"swellcheck"};
+    for (const auto &argument : arguments)
+      argv.push_back(argument.c_str());
+    std::ostringstream out, err;
+    CommandResult      result;
+    result.status = app::run_command_line(static_cast<int>(argv.size()), argv.data(), out, err);
+    result.out    = out.str();
+    result.err    = err.str();
+    return result;
+  }
+
+  inline std::string read_file(const std::filesystem::path &path)
+  {
+    std::ifstream      in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+} // namespace swellcheck::testing
