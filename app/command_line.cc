@@ -8,6 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+#include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,8 +19,42 @@ namespace swellcheck::app
 {
   namespace
   {
-    const std::vector<std::string> study_names = {"work-precision", "stability", "adequacy",
-                                                  "ensemble"};
+    // Every study by name: the names CLI11 accepts and the dispatch are one
+    // table. Empty sizes: the study's own defaults.
+    using StudyRunner = std::function<int(const std::filesystem::path &out, std::ostream &log,
+                                          const std::vector<unsigned> &sizes)>;
+    const std::map<std::string, StudyRunner> &studies_by_name()
+    {
+      static const std::map<std::string, StudyRunner> table = {
+        {"work-precision",
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes) {
+           return sizes.empty() ? studies::run_work_precision_study(out, log)
+                                : studies::run_work_precision_study(out, log, sizes);
+         }},
+        {"stability",
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+           return studies::run_stability_study(out, log);
+         }},
+        {"adequacy",
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+           return studies::run_adequacy_study(out, log);
+         }},
+        {"ensemble",
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes) {
+           return sizes.empty() ? studies::run_ensemble_study(out, log)
+                                : studies::run_ensemble_study(out, log, sizes);
+         }},
+      };
+      return table;
+    }
+
+    std::vector<std::string> study_names()
+    {
+      std::vector<std::string> names;
+      for (const auto &[name, runner] : studies_by_name())
+        names.push_back(name);
+      return names;
+    }
 
     std::string scenes_footer()
     {
@@ -91,7 +128,7 @@ namespace swellcheck::app
     std::string study_name, study_out = "runs";
     auto *study = app.add_subcommand("study", "Sweeps: accuracy against cost, stability maps, "
                                               "model adequacy, ensembles");
-    study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names));
+    study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names()));
     study->add_option("--out", study_out, "Run directory")->capture_default_str();
     std::vector<unsigned> study_sizes;
     study->add_option("--sizes", study_sizes,
@@ -141,17 +178,8 @@ namespace swellcheck::app
           }
         else if (study->parsed())
           {
-            if (study_name == "work-precision")
-              return study_sizes.empty() ? studies::run_work_precision_study(study_out, err)
-                                         : studies::run_work_precision_study(study_out, err, study_sizes);
-            if (study_name == "stability")
-              return studies::run_stability_study(study_out, err);
-            if (study_name == "ensemble")
-              return study_sizes.empty() ? studies::run_ensemble_study(study_out, err)
-                                         : studies::run_ensemble_study(study_out, err, study_sizes);
-            if (study_name == "adequacy")
-              return studies::run_adequacy_study(study_out, err);
-            throw rundir::NotBuiltYet("study " + study_name + " is not built yet (issue 8: studies)");
+            // CLI11 has restricted the name to the table's.
+            return studies_by_name().at(study_name)(study_out, err, study_sizes);
           }
         return rundir::exit_status::success;
       }

@@ -1,5 +1,5 @@
 // The plain data the comparison layer reads from a DEM snapshot: disks and
-// contact forces with their branch vectors. Filled by the reports layer
+// contact forces with their branch vectors. Filled by rundir/ (dem_data.h)
 // from dem/ snapshots; nothing here runs a simulation.
 #pragma once
 
@@ -21,15 +21,18 @@ namespace swellcheck::compare
     double diameter = 0.0;
   };
 
-  /// One contact. The branch vector l runs from the centre of the first
-  /// particle (at `start`) to the centre of the second; f is the force the
-  /// first particle exerts on the second. With this pairing f . l > 0 for a
+  /// One contact. The branch vector l is the vector from the centre of the
+  /// first particle to the centre of the second; f is the force the first
+  /// particle exerts on the second. With this pairing f . l > 0 for a
   /// compressive contact, so the stress sum_c f_i l_j / V is compression
-  /// positive, as everywhere in swellcheck.
+  /// positive, as everywhere in swellcheck. The segment [start, start + l]
+  /// along which the contribution is shared between annuli is l centred on
+  /// the contact point (start = position - l/2): it runs between the two
+  /// centres only when the contact point is their midpoint (equal disks).
   struct ContactForce
   {
     Point  position;   ///< the contact point: where the contribution is rotated to polar axes
-    Point  start;      ///< centre of the first particle
+    Point  start;      ///< position - l/2: start of the segment l centred on the contact point
     double lx = 0.0;   ///< branch vector, first centre -> second centre
     double ly = 0.0;
     double fx = 0.0;   ///< force on the second particle from the first

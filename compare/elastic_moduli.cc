@@ -1,5 +1,7 @@
 #include "compare/elastic_moduli.h"
 
+#include <cmath>
+
 #include <stdexcept>
 
 namespace swellcheck::compare
@@ -16,5 +18,10 @@ namespace swellcheck::compare
     m.youngs  = 4.0 * m.bulk * m.shear / (m.bulk + m.shear);
     m.poisson = (m.bulk - m.shear) / (m.bulk + m.shear);
     return m;
+  }
+
+  double wave_speed(const double youngs_modulus, const double areal_density)
+  {
+    return std::sqrt(youngs_modulus / areal_density);
   }
 } // namespace swellcheck::compare

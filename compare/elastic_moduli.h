@@ -15,6 +15,11 @@ namespace swellcheck::compare
     double poisson = 0.0; ///< nu = (K - mu) / (K + mu)
   };
 
+  /// The elastic wave speed c = sqrt(E / rho) of a 2D medium of modulus E and
+  /// areal density rho (the disks' density times the solid fraction): the
+  /// scale of the dynamic lag of a loading (R0 / c is the transit time).
+  double wave_speed(double youngs_modulus, double areal_density);
+
   /// Moduli from the stress under the isotropic strain `strain` I and under
   /// the pure shear diag(strain, -strain).
   ElasticModuli moduli_from_strain_tests(const Tensor2 &isotropic_stress,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace swellcheck::compare
@@ -35,6 +36,14 @@ namespace swellcheck::compare
     return front;
   }
 
+  double first_break_time(const std::vector<BreakEvent> &breaks)
+  {
+    double first = std::numeric_limits<double>::infinity();
+    for (const auto &b : breaks)
+      first = std::min(first, b.time);
+    return first;
+  }
+
   ContactStatistics contact_statistics(const std::vector<ContactForce> &contacts,
                                        const Point &centre, const double inner, const double outer)
   {
@@ -42,7 +51,7 @@ namespace swellcheck::compare
       throw std::invalid_argument("contact_statistics: need 0 <= inner < outer");
     ContactStatistics s;
     s.area            = 3.14159265358979323846 * (outer * outer - inner * inner);
-    double sum_length = 0.0, sum_tension = 0.0;
+    double sum_length = 0.0;
     for (const auto &c : contacts)
       {
         const double r = std::hypot(c.position.x - centre.x, c.position.y - centre.y);
@@ -50,27 +59,20 @@ namespace swellcheck::compare
           continue;
         ++s.contacts;
         sum_length += std::hypot(c.lx, c.ly);
-        if (c.normal_force < 0.0)
-          {
-            ++s.tensile_contacts;
-            sum_tension += -c.normal_force;
-            s.strongest_tensile_force = std::max(s.strongest_tensile_force, -c.normal_force);
-          }
       }
     s.contacts_per_area  = s.contacts / s.area;
     s.mean_branch_length = s.contacts > 0 ? sum_length / s.contacts : 0.0;
-    s.mean_tensile_force = s.tensile_contacts > 0 ? sum_tension / s.tensile_contacts : 0.0;
     return s;
   }
 
   Strength tensile_strength(const double sigma_y, const ContactStatistics &statistics,
-                            const double normal_yield_force)
+                            const double normal_yield_force, const TensileForces &at_failure)
   {
     Strength s;
     s.sigma_y     = sigma_y;
     s.sigma_th    = statistics.contacts_per_area * statistics.mean_branch_length * normal_yield_force;
     s.ratio       = s.sigma_th / sigma_y;
-    s.force_ratio = statistics.strongest_tensile_force / statistics.mean_tensile_force;
+    s.force_ratio = at_failure.strongest / at_failure.mean;
     return s;
   }
 

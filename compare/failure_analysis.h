@@ -37,9 +37,6 @@ namespace swellcheck::compare
     std::size_t contacts                = 0; ///< bonded contacts with their contact point inside
     double      contacts_per_area       = 0.0; ///< n_c
     double      mean_branch_length      = 0.0; ///< <l>
-    std::size_t tensile_contacts        = 0;
-    double      mean_tensile_force      = 0.0; ///< mean of -f_n over bonded contacts with f_n < 0
-    double      strongest_tensile_force = 0.0; ///< max of -f_n
   };
   ContactStatistics contact_statistics(const std::vector<ContactForce> &contacts,
                                        const Point &centre, double inner, double outer);
@@ -49,13 +46,25 @@ namespace swellcheck::compare
     double sigma_y     = 0.0; ///< measured tensile strength: the largest tensile stress at failure
     double sigma_th    = 0.0; ///< n_c <l> f_n^y
     double ratio       = 0.0; ///< sigma_th / sigma_y (paper: about 4.3)
-    double force_ratio = 0.0; ///< strongest / mean tensile force at failure (paper: about 5)
+    double force_ratio = 0.0; ///< strongest / mean tensile force before the first break (paper: about 5)
   };
 
+  /// The strongest and the mean tensile normal force (-f_n) of the intact
+  /// bonds, as the DEM measures them over the whole sample (dem/series.csv
+  /// max_tensile_force, mean_tensile_force): their one producer.
+  struct TensileForces
+  {
+    double strongest = 0.0, mean = 0.0;
+  };
+
+  /// The first break's time: infinity if no bond broke.
+  double first_break_time(const std::vector<BreakEvent> &breaks);
+
   /// The theoretical strength of the paper's Eq. 10 from the statistics of
-  /// the control volume, set against a measured sigma_y.
+  /// the control volume, set against a measured sigma_y, and the force ratio
+  /// of the DEM's tensile forces just before the first break.
   Strength tensile_strength(double sigma_y, const ContactStatistics &statistics,
-                            double normal_yield_force);
+                            double normal_yield_force, const TensileForces &at_failure);
 
   /// A straight line y = intercept + slope t by least squares (GSL), with
   /// the coefficient of determination.

@@ -1,5 +1,7 @@
 #include "compare/field_checks.h"
 
+#include "compare/elastic_moduli.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -23,7 +25,7 @@ namespace swellcheck::compare
     // rest, which sends a stress rho_eff c v through the sample (rho_eff the
     // areal density, c = sqrt(E / rho_eff)); on a contact of width D_max.
     const double rho     = in.density * in.solid_fraction;
-    const double c       = std::sqrt(in.youngs_modulus / rho);
+    const double c       = wave_speed(in.youngs_modulus, rho);
     const double impulse = rho * c * std::abs(in.swelling_rate) * in.initial_radius * d_max;
     return {make_check("uniform.max_force_over_startup_impulse", largest / impulse, 0.0, 3.0,
                        ToleranceKind::at_most,

@@ -3,15 +3,12 @@
 #pragma once
 
 #include "compare/check.h"
+#include "compare/paper_numbers.h"
 
 #include <vector>
 
 namespace swellcheck::compare
 {
-  /// The paper's values (its section on the sample).
-  inline constexpr double paper_solid_fraction = 0.89;
-  inline constexpr double paper_coordination   = 3.8;
-
   /// sample.coordination (counted) and sample.solid_fraction (advisory: the
   /// paper's 0.89 is out of reach of its own diameters, see the note).
   std::vector<Check> sample_checks(double solid_fraction, double coordination);

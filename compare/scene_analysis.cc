@@ -1,5 +1,6 @@
 #include "compare/scene_analysis.h"
 
+#include "compare/paper_numbers.h"
 #include "compare/sample_radius.h"
 
 #include <algorithm>
@@ -46,87 +47,127 @@ namespace swellcheck::compare
             }
         }
     }
+
+    void validate(const SceneInput &in)
+    {
+      if (in.swelling_rate == 0.0)
+        throw std::invalid_argument("compare: the swelling rate is zero: nothing to compare");
+      if (in.snapshots.size() < 2)
+        throw std::invalid_argument("compare: at least two DEM snapshots are needed (t = 0 and later)");
+      if (in.snapshots.front().time != 0.0)
+        throw std::invalid_argument("compare: the first DEM snapshot must be at t = 0 (the "
+                                    "reference of R(t)); it is at t = " +
+                                    number(in.snapshots.front().time));
+      if (!in.rate_exact || !in.paper || !in.radius_ratio_prediction)
+        throw std::invalid_argument("compare: the continuum models are missing");
+    }
   } // namespace
 
-  SceneAnalysis analyse_scene(const SceneInput &in)
+  /// The comparison of one scene, step by step: run() reads as the
+  /// algorithm, and each step fills its part of the SceneAnalysis.
+  class SceneComparison
   {
-    if (in.swelling_rate == 0.0)
-      throw std::invalid_argument("compare: the swelling rate is zero: nothing to compare");
-    if (in.snapshots.size() < 2)
-      throw std::invalid_argument("compare: at least two DEM snapshots are needed (t = 0 and later)");
-    if (in.snapshots.front().time != 0.0)
-      throw std::invalid_argument("compare: the first DEM snapshot must be at t = 0 (the "
-                                  "reference of R(t)); it is at t = " +
-                                  number(in.snapshots.front().time));
-    if (!in.rate_exact || !in.paper || !in.radius_ratio_prediction)
-      throw std::invalid_argument("compare: the continuum models are missing");
+  public:
+    explicit SceneComparison(const SceneInput &input)
+      : in(input)
+    {
+      validate(in);
+      out.swelling    = in.swelling_rate > 0.0;
+      out.independent = in.independent;
+    }
 
-    SceneAnalysis out;
-    out.swelling    = in.swelling_rate > 0.0;
-    out.independent = in.independent;
-    const Parameters &par = in.parameters;
+    SceneAnalysis run()
+    {
+      measure_profiles_and_radius();
+      select_snapshots_before_failure();
+      fit_modulus_against_closed_forms();
+      locate_sigma_tt_zero_crossing();
+      follow_growth_of_tension();
+      analyse_failure();
+      check_radius();
+      check_symmetry();
+      check_modulus();
+      check_sigma_tt_zero_crossing();
+      check_growth_of_tension();
+      check_crack_and_strength();
+      state_findings();
+      return std::move(out);
+    }
 
-    // --- Radius and profiles of every snapshot.
-    const auto &disks0  = in.snapshots.front().disks;
-    const Point centre0 = area_centroid(disks0);
-    const double R_J0   = second_moment_radius(disks0, centre0);
-    double d_max0       = 0.0;
-    for (const auto &d : disks0)
-      d_max0 = std::max(d_max0, d.diameter);
-    const auto   ring   = edge_ring(disks0, centre0, in.initial_radius, d_max0);
-    const double ring0  = edge_ring_radius(disks0, centre0, ring);
-    for (const auto &snapshot : in.snapshots)
-      {
-        const Point  centre = area_centroid(snapshot.disks);
-        if (snapshot.disks.size() != disks0.size())
-          throw std::invalid_argument("compare: the snapshots do not hold the same disks");
-        const double ratio  = edge_ring_radius(snapshot.disks, centre, ring) / ring0;
-        ProfileSnapshot profile;
-        profile.time   = snapshot.time;
-        profile.radius = in.initial_radius * ratio;
-        if (snapshot.time > 0.0)
-          {
-            AnnulusGrid grid;
-            grid.centre       = centre;
-            grid.inner_radius = par.inner_radius;
-            grid.width        = par.annulus_width;
-            grid.outer_radius = profile.radius;
-            profile.annuli    = annulus_stress_profile(snapshot.contacts, grid, sectors);
-          }
-        out.profiles.push_back(std::move(profile));
-        out.radius.push_back({snapshot.time, ratio,
-                              second_moment_radius(snapshot.disks, centre) / R_J0,
-                              in.radius_ratio_prediction(snapshot.time)});
-      }
+  private:
+    const SceneInput        &in;
+    SceneAnalysis            out;
+    double                   first_break = std::numeric_limits<double>::infinity();
+    std::vector<std::size_t> before; ///< profiles after t = 0 and before the first break
 
-    // --- The first break and the snapshots before it.
-    double first_break = std::numeric_limits<double>::infinity();
-    for (const auto &b : in.breaks)
-      first_break = std::min(first_break, b.time);
-    out.failed = !in.breaks.empty();
-    std::vector<std::size_t> before;
-    for (std::size_t k = 0; k < out.profiles.size(); ++k)
-      if (out.profiles[k].time > 0.0 && out.profiles[k].time < first_break)
-        before.push_back(k);
-    if (before.empty())
-      throw std::invalid_argument("compare: no DEM snapshot between t = 0 and the first break "
-                                  "at t = " + number(first_break) +
-                                  " (lower Output/snapshot interval)");
-    const std::size_t n_fit = std::min<std::size_t>(par.fit_times, before.size());
-    out.fit_snapshots.assign(before.end() - n_fit, before.end());
+    /// The radius and the stress profiles of every snapshot.
+    void measure_profiles_and_radius()
+    {
+      const auto &disks0  = in.snapshots.front().disks;
+      const Point centre0 = area_centroid(disks0);
+      const double R_J0   = second_moment_radius(disks0, centre0);
+      double d_max0       = 0.0;
+      for (const auto &d : disks0)
+        d_max0 = std::max(d_max0, d.diameter);
+      const auto   ring   = edge_ring(disks0, centre0, in.initial_radius, d_max0);
+      const double ring0  = edge_ring_radius(disks0, centre0, ring);
+      for (const auto &snapshot : in.snapshots)
+        {
+          const Point  centre = area_centroid(snapshot.disks);
+          if (snapshot.disks.size() != disks0.size())
+            throw std::invalid_argument("compare: the snapshots do not hold the same disks");
+          const double ratio  = edge_ring_radius(snapshot.disks, centre, ring) / ring0;
+          ProfileSnapshot profile;
+          profile.time   = snapshot.time;
+          profile.radius = in.initial_radius * ratio;
+          if (snapshot.time > 0.0)
+            {
+              AnnulusGrid grid;
+              grid.centre       = centre;
+              grid.inner_radius = in.parameters.inner_radius;
+              grid.width        = in.parameters.annulus_width;
+              grid.outer_radius = profile.radius;
+              profile.annuli    = annulus_stress_profile(snapshot.contacts, grid, sectors);
+            }
+          out.profiles.push_back(std::move(profile));
+          out.radius.push_back({snapshot.time, ratio,
+                                second_moment_radius(snapshot.disks, centre) / R_J0,
+                                in.radius_ratio_prediction(snapshot.time)});
+        }
+    }
 
-    // --- The fits of E against both closed forms.
-    std::vector<ProfilePoint> rate_points, paper_points;
-    for (const std::size_t k : out.fit_snapshots)
-      {
-        add_points(out.profiles[k], in.rate_exact, rate_points);
-        add_points(out.profiles[k], in.paper, paper_points);
-      }
-    out.fit_rate_exact = fit_modulus(rate_points, sectors);
-    out.fit_paper      = fit_modulus(paper_points, sectors);
+    /// The first break, the snapshots before it, and the last of them for the fits.
+    void select_snapshots_before_failure()
+    {
+      first_break = first_break_time(in.breaks);
+      out.failed = !in.breaks.empty();
+      for (std::size_t k = 0; k < out.profiles.size(); ++k)
+        if (out.profiles[k].time > 0.0 && out.profiles[k].time < first_break)
+          before.push_back(k);
+      if (before.empty())
+        throw std::invalid_argument("compare: no DEM snapshot between t = 0 and the first break "
+                                    "at t = " + number(first_break) +
+                                    " (lower Output/snapshot interval)");
+      const std::size_t n_fit = std::min<std::size_t>(in.parameters.fit_times, before.size());
+      out.fit_snapshots.assign(before.end() - n_fit, before.end());
+    }
 
-    // --- Where sigma_tt changes sign: sigma_tt / t against r/R, one line
-    // through the fit snapshots' annuli (the outermost left out as above).
+    /// The fits of E against both closed forms.
+    void fit_modulus_against_closed_forms()
+    {
+      std::vector<ProfilePoint> rate_points, paper_points;
+      for (const std::size_t k : out.fit_snapshots)
+        {
+          add_points(out.profiles[k], in.rate_exact, rate_points);
+          add_points(out.profiles[k], in.paper, paper_points);
+        }
+      out.fit_rate_exact = fit_modulus(rate_points, sectors);
+      out.fit_paper      = fit_modulus(paper_points, sectors);
+    }
+
+    /// Where sigma_tt changes sign: sigma_tt / t against r/R, one line through
+    /// the fit snapshots' annuli (the outermost left out, as in the fits).
+    void locate_sigma_tt_zero_crossing()
     {
       std::vector<double> x, y;
       for (const std::size_t k : out.fit_snapshots)
@@ -142,49 +183,50 @@ namespace swellcheck::compare
       out.sigma_tt_zero_crossing = -line.intercept / line.slope;
     }
 
-    // --- The largest tension against time: each snapshot's own fit of E
-    // times the rate-exact maximum at E = 1 (at the centre on swelling, at
-    // the edge on shrinkage), and the tension read directly where the
-    // continuum puts it.
-    std::vector<double> times, measured, model;
-    for (const std::size_t k : before)
-      {
-        const auto &p = out.profiles[k];
-        std::vector<ProfilePoint> points;
-        add_points(p, in.rate_exact, points);
-        const double      E_t     = fit_modulus(points, sectors).E;
-        const UnitStress  peak    = in.rate_exact(p.time, out.swelling ? 0.0 : 1.0);
-        const double      unit    = out.swelling ? -peak.sigma_rr : -peak.sigma_tt;
-        const std::size_t a       = out.swelling ? 0 : p.annuli.size() - 2;
-        const double      direct  = out.swelling ? -p.annuli[a].polar.xx : -p.annuli[a].polar.yy;
-        out.stress_growth.push_back({p.time, E_t * unit, E_t, direct, unit});
-        times.push_back(p.time);
-        measured.push_back(E_t * unit);
-        model.push_back(unit);
-      }
+    /// The largest tension against time.
+    void follow_growth_of_tension()
+    {
+      // times the rate-exact maximum at E = 1 (at the centre on swelling, at
+      // the edge on shrinkage), and the tension read directly where the
+      // continuum puts it.
+      for (const std::size_t k : before)
+        {
+          const auto &p = out.profiles[k];
+          std::vector<ProfilePoint> points;
+          add_points(p, in.rate_exact, points);
+          const double      E_t     = fit_modulus(points, sectors).E;
+          const UnitStress  peak    = in.rate_exact(p.time, out.swelling ? 0.0 : 1.0);
+          const double      unit    = out.swelling ? -peak.sigma_rr : -peak.sigma_tt;
+          const std::size_t a       = out.swelling ? 0 : p.annuli.size() - 2;
+          const double      direct  = out.swelling ? -p.annuli[a].polar.xx : -p.annuli[a].polar.yy;
+          out.stress_growth.push_back({p.time, E_t * unit, E_t, direct, unit});
+        }
+    }
 
-    // --- Failure.
-    const auto &last_before = in.snapshots[before.back()];
-    if (out.failed)
-      {
-        out.crack       = crack_initiation(in.breaks);
-        out.crack_front = crack_front(in.breaks, out.swelling);
-        double d_max    = 0.0;
-        for (const auto &d : last_before.disks)
-          d_max = std::max(d_max, d.diameter);
-        out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
-                                                0.0, out.profiles[before.back()].radius - d_max);
-        const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
-                                               : in.rate_exact(first_break, 1.0);
-        const double sigma_y = out.fit_rate_exact.E *
-                               (out.swelling ? -at_max.sigma_rr : -at_max.sigma_tt);
-        out.strength = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force);
-        out.strength.force_ratio =
-          in.strongest_tensile_force_at_failure / in.mean_tensile_force_at_failure;
-      }
+    /// Where the first bond broke, the crack front, the control volume and the strength.
+    void analyse_failure()
+    {
+      const auto &last_before = in.snapshots[before.back()];
+      if (out.failed)
+        {
+          out.crack       = crack_initiation(in.breaks);
+          out.crack_front = crack_front(in.breaks, out.swelling);
+          double d_max    = 0.0;
+          for (const auto &d : last_before.disks)
+            d_max = std::max(d_max, d.diameter);
+          out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
+                                                  0.0, out.profiles[before.back()].radius - d_max);
+          const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
+                                                 : in.rate_exact(first_break, 1.0);
+          const double sigma_y = out.fit_rate_exact.E *
+                                 (out.swelling ? -at_max.sigma_rr : -at_max.sigma_tt);
+          out.strength = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force,
+                                          in.tensile_forces_at_failure);
+        }
+    }
 
-    // --- Checks, each with its justification.
-    auto &checks = out.checks;
+    /// R(t) against its parameter-free prediction.
+    void check_radius()
     {
       // R(t): the continuum predicts R(t)/R0 without any parameter, and to
       // first order in alpha t independently of E and nu (the integral of
@@ -199,12 +241,15 @@ namespace swellcheck::compare
       const double strain           = out.radius[before.back()].predicted_ratio - 1.0;
       out.radius_max_relative_error = largest;
       out.radius_predicted_strain   = strain;
-      checks.push_back(make_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain),
+      out.checks.push_back(make_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain),
                                   ToleranceKind::at_most,
                                   "max over snapshots before the first break of |R/R(0) - 1/(1 - "
                                   "2 alpha t/3)| / prediction; tolerance 10% of the predicted "
                                   "radial strain at the last of them"));
     }
+
+    /// sigma_rt vanishes by symmetry.
+    void check_symmetry()
     {
       // sigma_rt vanishes by symmetry: its mean over an annulus should be
       // zero within the sector spread. Value: rms over annuli and fit
@@ -220,11 +265,14 @@ namespace swellcheck::compare
               sum += z * z;
               ++n;
             }
-      checks.push_back(make_check("profile.sigma_rt_z_rms", n ? std::sqrt(sum / n) : NAN, 0.0, 2.0,
+      out.checks.push_back(make_check("profile.sigma_rt_z_rms", n ? std::sqrt(sum / n) : NAN, 0.0, 2.0,
                                   ToleranceKind::at_most,
                                   "rms of sigma_rt / standard error over annuli: zero within "
                                   "the statistical uncertainty (symmetry)"));
     }
+
+    /// The fitted E against the independent elastic test.
+    void check_modulus()
     {
       // The fitted E against the independent elastic test: the closed form
       // that describes the sample gives an E that agrees with the sample's
@@ -233,92 +281,119 @@ namespace swellcheck::compare
       // packing (the independent test's region choice moves it by 0.3%).
       const double E_ind = in.independent.youngs;
       const double half  = 0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low);
-      checks.push_back(make_check("fit.E_rate_exact_vs_independent",
+      out.checks.push_back(make_check("fit.E_rate_exact_vs_independent",
                                   (out.fit_rate_exact.E - E_ind) / E_ind, 0.0, half / E_ind + 0.05,
                                   ToleranceKind::absolute,
                                   "(E fitted against rate-exact - E_independent) / E_independent; "
                                   "tolerance: the fit's 95% half-width plus 5%"));
     }
+
+    /// The zero crossing of sigma_tt at R/2.
+    void check_sigma_tt_zero_crossing()
     {
       // Zero crossing of sigma_tt at R/2 (paper): the continuum's linear
       // profile crosses at exactly 1/2; 0.1 allows for the scatter of the
       // annuli (about 10% of the profile's range in the DEM).
-      checks.push_back(make_check("profile.sigma_tt_zero_crossing_r_over_R",
+      out.checks.push_back(make_check("profile.sigma_tt_zero_crossing_r_over_R",
                                   out.sigma_tt_zero_crossing, 0.5, 0.1, ToleranceKind::absolute,
                                   "r/R where a line through sigma_tt/t changes sign"));
     }
-    if (times.size() >= 3)
-      {
-        const LinearFit measured_line = fit_line(times, measured);
-        const LinearFit model_line    = fit_line(times, model);
-        out.stress_growth_line        = measured_line;
-        // Linear in t up to failure: the elastic response is linear to
-        // O(alpha t) ~ 1e-3, and each snapshot's E_t scatters by its sector
-        // spread (a few per cent): R^2 >= 0.95.
-        checks.push_back(make_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0,
-                                    0.05, ToleranceKind::at_least,
-                                    "R^2 of a line through sigma_max(t) (snapshot fits) before "
-                                    "the first break"));
-        // Its slope against the continuum with the independent E. Two
-        // uncertainties: the scatter of the snapshots' E_t in time (three
-        // standard errors of the fitted slope), and the sample's frozen
-        // disorder, which moves every E_t alike and which the time scatter
-        // cannot see: the fit of E's sector-ensemble half-width, relative.
-        // Plus the 5% allowed the continuum, as in the fit of E.
-        const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
-        const double frozen =
-          0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
-        checks.push_back(make_check(
-          "sigma_max.slope_ratio", slope_ratio, 1.0,
-          3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +
-            frozen + 0.05,
-          ToleranceKind::absolute,
-          "slope of sigma_max(t) / (E_independent x the rate-exact slope at E = 1)"));
-      }
-    if (out.failed)
-      {
-        // Where cracks start: the continuum's tension peaks at the centre
-        // on swelling and at the edge on shrinkage; the first bond breaks
-        // where the stress is at least 70% (swelling, r/R <= 0.3) or 40%
-        // (shrinkage, r/R >= 0.7) of that peak.
-        if (out.swelling)
-          checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.3, 0.0,
-                                      ToleranceKind::at_most, "swelling: cracks start at the centre"));
-        else
-          checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.7, 0.0,
-                                      ToleranceKind::at_least, "shrinkage: cracks start at the edge"));
-        // They run outward (swelling) or inward (shrinkage): by a fifth of
-        // the radius at least before the run ends.
-        const double advance = out.swelling
-                                 ? out.crack_front.back().r_over_R - out.crack.r_over_R
-                                 : out.crack.r_over_R - out.crack_front.back().r_over_R;
-        checks.push_back(make_check("crack.propagation_r_over_R", advance, 0.2, 0.0,
-                                    ToleranceKind::at_least,
-                                    out.swelling ? "the crack front moves outward"
-                                                 : "the crack front moves inward"));
-        // The paper's strength numbers, from one sample and a contact law
-        // whose f_t^y, M^y, E_t and E_gamma it does not give: a factor 1.5
-        // either way is the band within which we call them reproduced.
-        checks.push_back(make_check("strength.ratio", out.strength.ratio, 4.3, 0.5,
-                                    ToleranceKind::relative,
-                                    "sigma_th / sigma_y; paper about 4.3"));
-        checks.push_back(make_check("strength.force_ratio", out.strength.force_ratio, 5.0, 0.5,
-                                    ToleranceKind::relative,
-                                    "strongest / mean tensile force at failure; paper about 5"));
-      }
 
-    // --- Findings: what the numbers say about the closed forms.
-    out.findings.push_back({"E_paper_over_E_independent",
-                            out.fit_paper.E / in.independent.youngs,
-                            "E fitted against the paper's Eq. 8 over the sample's own modulus: "
-                            "about 1/2 if Eq. 8 doubles the stress of the rate equations"});
-    out.findings.push_back({"E_rate_exact_over_E_independent",
-                            out.fit_rate_exact.E / in.independent.youngs,
-                            "E fitted against the solution of the rate equations over the "
-                            "sample's own modulus: about 1 if that solution describes the DEM"});
-    out.findings.push_back({"fit_relative_rms_residual", out.fit_rate_exact.relative_rms_residual,
-                            "rms residual of the rate-exact fit over the rms model stress "
-                            "(sector resolution: the force-chain disorder)"});
-    return out;
+    /// sigma_max(t): linear up to failure, with the continuum's slope.
+    void check_growth_of_tension()
+    {
+      std::vector<double> times, measured, model;
+      for (const auto &g : out.stress_growth)
+        {
+          times.push_back(g.time);
+          measured.push_back(g.measured);
+          model.push_back(g.model_unit);
+        }
+      if (times.size() >= 3)
+        {
+          const LinearFit measured_line = fit_line(times, measured);
+          const LinearFit model_line    = fit_line(times, model);
+          out.stress_growth_line        = measured_line;
+          // Linear in t up to failure: the elastic response is linear to
+          // O(alpha t) ~ 1e-3, and each snapshot's E_t scatters by its sector
+          // spread (a few per cent): R^2 >= 0.95.
+          out.checks.push_back(make_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0,
+                                      0.05, ToleranceKind::at_least,
+                                      "R^2 of a line through sigma_max(t) (snapshot fits) before "
+                                      "the first break"));
+          // Its slope against the continuum with the independent E. Two
+          // uncertainties: the scatter of the snapshots' E_t in time (three
+          // standard errors of the fitted slope), and the sample's frozen
+          // disorder, which moves every E_t alike and which the time scatter
+          // cannot see: the fit of E's sector-ensemble half-width, relative.
+          // Plus the 5% allowed the continuum, as in the fit of E.
+          const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
+          const double frozen =
+            0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
+          out.checks.push_back(make_check(
+            "sigma_max.slope_ratio", slope_ratio, 1.0,
+            3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +
+              frozen + 0.05,
+            ToleranceKind::absolute,
+            "slope of sigma_max(t) / (E_independent x the rate-exact slope at E = 1)"));
+        }
+    }
+
+    /// Where cracks start and where they run; the paper's strength numbers.
+    void check_crack_and_strength()
+    {
+      if (out.failed)
+        {
+          // Where cracks start: the continuum's tension peaks at the centre
+          // on swelling and at the edge on shrinkage; the first bond breaks
+          // where the stress is at least 70% (swelling, r/R <= 0.3) or 40%
+          // (shrinkage, r/R >= 0.7) of that peak.
+          if (out.swelling)
+            out.checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.3, 0.0,
+                                        ToleranceKind::at_most, "swelling: cracks start at the centre"));
+          else
+            out.checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.7, 0.0,
+                                        ToleranceKind::at_least, "shrinkage: cracks start at the edge"));
+          // They run outward (swelling) or inward (shrinkage): by a fifth of
+          // the radius at least before the run ends.
+          const double advance = out.swelling
+                                   ? out.crack_front.back().r_over_R - out.crack.r_over_R
+                                   : out.crack.r_over_R - out.crack_front.back().r_over_R;
+          out.checks.push_back(make_check("crack.propagation_r_over_R", advance, 0.2, 0.0,
+                                      ToleranceKind::at_least,
+                                      out.swelling ? "the crack front moves outward"
+                                                   : "the crack front moves inward"));
+          // The paper's strength numbers, from one sample and a contact law
+          // whose f_t^y, M^y, E_t and E_gamma it does not give: a factor 1.5
+          // either way is the band within which we call them reproduced.
+          out.checks.push_back(make_check("strength.ratio", out.strength.ratio, paper::strength_ratio, 0.5,
+                                      ToleranceKind::relative,
+                                      "sigma_th / sigma_y; paper about 4.3"));
+          out.checks.push_back(make_check("strength.force_ratio", out.strength.force_ratio, paper::force_ratio, 0.5,
+                                      ToleranceKind::relative,
+                                      "strongest / mean tensile force at failure; paper about 5"));
+        }
+    }
+
+    /// What the numbers say about the closed forms.
+    void state_findings()
+    {
+      out.findings.push_back({"E_paper_over_E_independent",
+                              out.fit_paper.E / in.independent.youngs,
+                              "E fitted against the paper's Eq. 8 over the sample's own modulus: "
+                              "about 1/2 if Eq. 8 doubles the stress of the rate equations"});
+      out.findings.push_back({"E_rate_exact_over_E_independent",
+                              out.fit_rate_exact.E / in.independent.youngs,
+                              "E fitted against the solution of the rate equations over the "
+                              "sample's own modulus: about 1 if that solution describes the DEM"});
+      out.findings.push_back({"fit_relative_rms_residual", out.fit_rate_exact.relative_rms_residual,
+                              "rms residual of the rate-exact fit over the rms model stress "
+                              "(sector resolution: the force-chain disorder)"});
+    }
+  };
+
+  SceneAnalysis analyse_scene(const SceneInput &input)
+  {
+    return SceneComparison(input).run();
   }
 } // namespace swellcheck::compare

@@ -1,6 +1,6 @@
 // The comparison of one scene: the DEM's coarse-grained stress profiles,
 // radius, failure and cracks against the continuum, the fits of E, and the
-// checks that make the verdict. Reads plain data only: the reports layer
+// checks that make the verdict. Reads plain data only: the pipeline
 // fills SceneInput from the run directory and the continuum module.
 #pragma once
 
@@ -46,8 +46,7 @@ namespace swellcheck::compare
     std::vector<BreakEvent>  breaks;
     /// Strongest and mean tensile normal force of the intact bonds just before
     /// the first break (dem/series.csv).
-    double strongest_tensile_force_at_failure = 0.0;
-    double mean_tensile_force_at_failure      = 0.0;
+    TensileForces tensile_forces_at_failure;
     UnitStressModel              rate_exact; ///< the solution of the rate equations, E = 1
     UnitStressModel              paper;      ///< the paper's Eq. 8, E = 1
     std::function<double(double)> radius_ratio_prediction; ///< R(t) / R0, parameter-free
@@ -58,7 +57,7 @@ namespace swellcheck::compare
   struct ProfileSnapshot
   {
     double                     time = 0.0;
-    double                     radius = 0.0; ///< R(t): R0 times the second-moment radius ratio
+    double                     radius = 0.0; ///< R(t): R0 times the edge ring's radius ratio (sample_radius.h)
     std::vector<AnnulusStress> annuli;
   };
 

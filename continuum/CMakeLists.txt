@@ -1,7 +1,8 @@
 # The elastic continuum with metric change: closed forms and the deal.II
 # radial finite-element solve with SUNDIALS time integration.
-# Only radial_fe_solver.cc includes deal.II (each deal.II translation unit
-# costs ~30 s and ~1.4 GB to compile); the rest is plain C++ and GSL.
+# Of the continuum's sources only radial_fe_solver.cc includes deal.II (each
+# deal.II translation unit costs ~30 s and ~1.4 GB to compile); the rest is
+# plain C++ and GSL.
 add_library(swellcheck_continuum STATIC
   parameters.cc
   plane_moduli.cc

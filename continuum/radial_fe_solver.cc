@@ -1,6 +1,6 @@
 // The deal.II radial finite-element solve of the rate problem (see
 // continuum/rate_exact.md for the equations). The only deal.II translation
-// unit of the project.
+// unit of the continuum library.
 //
 // Formulation (updated Lagrangian, the mesh follows the material):
 //   state y = [sigma_rr at the quadrature points, sigma_tt at the quadrature
@@ -47,14 +47,101 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace swellcheck::continuum
 {
   namespace
   {
+    // The stop handler of both time-integration drivers, ARKode
+    // (RadialFESolver::integrate) and IDA (RadialFESolver::integrate_ida).
+    // A right-hand-side or residual evaluation that finds the state unusable
+    // records why with stop() and hands its status back to SUNDIALS; each
+    // driver's solver_should_restart callback calls stop_if_short(), which
+    // turns a recorded stop, or a solve that ended short of its target, into
+    // the std::runtime_error the run reports.
+    struct StopHandler
+    {
+      // How blowup_reason() prints R and the guard ratio, as each caller
+      // always has: std::to_string (fixed, 6 decimals; evaluate_rates) or the
+      // stream default (6 significant digits; dae_residual).
+      enum class NumberFormat
+      {
+        fixed,
+        general
+      };
+
+      const Parameters &parameters;
+      std::string       failure; ///< why the run stopped; empty while it goes on
+
+      // Empty while R is finite and within blowup_radius_ratio * R0,
+      // otherwise the reason to stop.
+      std::string blowup_reason(double R, NumberFormat format) const;
+
+      // Records the stop at time t in `failure`; returns the status that is
+      // unrecoverable for ARKode and IDA.
+      int stop(double t, const std::string &why);
+
+      // For solver_should_restart: false (no restart) if nothing was recorded
+      // and the solve reached target; otherwise throws std::runtime_error with
+      // the recorded reason or, failing that, "fe: <driver> stopped at t = ...
+      // before t = <target>" followed by what `detail` writes.
+      bool stop_if_short(const char *driver, double t, double target,
+                         const std::function<void(std::ostream &)> &detail) const;
+    };
+
+    std::string StopHandler::blowup_reason(const double R, const NumberFormat format) const
+    {
+      if (std::isfinite(R) && !(R > parameters.blowup_radius_ratio * parameters.initial_radius))
+        return {};
+      const auto number = [format](const double x) {
+        if (format == NumberFormat::fixed)
+          return std::to_string(x);
+        std::ostringstream text;
+        text << x;
+        return text.str();
+      };
+      return "the sample radius R = " + number(R) + " exceeds the blow-up guard " +
+             number(parameters.blowup_radius_ratio) +
+             " R0: R(t) blows up at a finite time for swelling";
+    }
+
+    int StopHandler::stop(const double t, const std::string &why)
+    {
+      std::ostringstream message;
+      message.precision(10);
+      message << "fe: integration stopped at t = " << t
+              << " (alpha t = " << parameters.swelling_rate * t << "): " << why;
+      failure = message.str();
+      return -1; // unrecoverable for ARKode and IDA
+    }
+
+    bool StopHandler::stop_if_short(const char *driver, const double t, const double target,
+                                    const std::function<void(std::ostream &)> &detail) const
+    {
+      if (failure.empty() && t >= target * (1.0 - 1e-12))
+        return false;
+      std::ostringstream message;
+      message.precision(10);
+      if (!failure.empty())
+        message << failure;
+      else
+        {
+          message << "fe: " << driver << " stopped at t = " << t
+                  << " (alpha t = " << parameters.swelling_rate * t << ") before t = " << target;
+          detail(message);
+        }
+      if (parameters.swelling_rate > 0.0)
+        message << " (swelling: the paper's R(t) blows up at t* = 3/(2 alpha) = "
+                << paper_blowup_time(parameters) << ")";
+      throw std::runtime_error(message.str());
+    }
+
     class RadialFESolver
     {
     public:
@@ -72,6 +159,11 @@ namespace swellcheck::continuum
       bool assemble_rate_system(const dealii::Vector<double>        &state,
                                 const ManufacturedVelocityProblem *manufactured);
       void solve_velocity();
+      // The stop checks of evaluate_rates and dae_residual: the blow-up guard
+      // on R, then assemble_rate_system (false: the mesh folded). 0, or
+      // stop_handler.stop()'s status.
+      int  check_state(double t, const dealii::Vector<double> &state,
+                       StopHandler::NumberFormat format);
       int  evaluate_rates(double t, const dealii::Vector<double> &state,
                           dealii::Vector<double> &rates);
       void rates_from_velocity(const dealii::Vector<double> &state,
@@ -114,7 +206,7 @@ namespace swellcheck::continuum
 
       long        velocity_solves = 0;
       long        residual_evaluations = 0;
-      std::string failure;
+      StopHandler stop_handler{parameters, {}};
       dealii::LAPACKFullMatrix<double> dae_jacobian; // IDA: dense difference-quotient Jacobian
     };
 
@@ -286,30 +378,28 @@ namespace swellcheck::continuum
       ++velocity_solves;
     }
 
+    int RadialFESolver::check_state(const double t, const dealii::Vector<double> &state,
+                                    const StopHandler::NumberFormat format)
+    {
+      const auto   outer_dof = cell_dofs[(n_cells - 1) * dofs_per_cell + 1];
+      const double R         = state[position_index(outer_dof)];
+      if (const std::string why = stop_handler.blowup_reason(R, format); !why.empty())
+        return stop_handler.stop(t, why);
+      if (!assemble_rate_system(state, nullptr))
+        return stop_handler.stop(t, "the mesh folded over (dr/dX <= 0 at a quadrature point)");
+      return 0;
+    }
+
     int RadialFESolver::evaluate_rates(const double t, const dealii::Vector<double> &state,
                                        dealii::Vector<double> &rates)
     {
-      const auto fail = [&](const std::string &why) {
-        std::ostringstream message;
-        message.precision(10);
-        message << "fe: integration stopped at t = " << t
-                << " (alpha t = " << parameters.swelling_rate * t << "): " << why;
-        failure = message.str();
-        return -1; // unrecoverable for ARKode
-      };
-      const auto outer_dof = cell_dofs[(n_cells - 1) * dofs_per_cell + 1];
-      const double R = state[position_index(outer_dof)];
-      if (!std::isfinite(R) || R > parameters.blowup_radius_ratio * parameters.initial_radius)
-        return fail("the sample radius R = " + std::to_string(R) + " exceeds the blow-up guard " +
-                    std::to_string(parameters.blowup_radius_ratio) +
-                    " R0: R(t) blows up at a finite time for swelling");
-      if (!assemble_rate_system(state, nullptr))
-        return fail("the mesh folded over (dr/dX <= 0 at a quadrature point)");
+      if (const int status = check_state(t, state, StopHandler::NumberFormat::fixed); status != 0)
+        return status;
       solve_velocity();
       rates_from_velocity(state, velocity, rates);
       for (const double rate : rates)
         if (!std::isfinite(rate))
-          return fail("the rates are not finite");
+          return stop_handler.stop(t, "the rates are not finite");
       return 0;
     }
 
@@ -421,26 +511,13 @@ namespace swellcheck::continuum
       // exception that says why and when.
       double target = 0.0;
       ode.solver_should_restart = [&](const double t, dealii::Vector<double> &) -> bool {
-        if (failure.empty() && t >= target * (1.0 - 1e-12))
-          return false;
-        std::ostringstream message;
-        message.precision(10);
-        if (!failure.empty())
-          message << failure;
-        else
-          {
-            double last_step = 0.0;
-            ARKStepGetLastStep(ode.get_arkode_memory(), &last_step);
-            message << "fe: ARKode stopped at t = " << t
-                    << " (alpha t = " << parameters.swelling_rate * t << ") before t = " << target
-                    << ", last step size " << last_step << ": "
-                    << (sundials_message.empty() ? std::string("step size collapse or too many steps")
-                                                 : sundials_message);
-          }
-        if (parameters.swelling_rate > 0.0)
-          message << " (swelling: the paper's R(t) blows up at t* = 3/(2 alpha) = "
-                  << paper_blowup_time(parameters) << ")";
-        throw std::runtime_error(message.str());
+        return stop_handler.stop_if_short("ARKode", t, target, [&](std::ostream &message) {
+          double last_step = 0.0;
+          ARKStepGetLastStep(ode.get_arkode_memory(), &last_step);
+          message << ", last step size " << last_step << ": "
+                  << (sundials_message.empty() ? std::string("step size collapse or too many steps")
+                                               : sundials_message);
+        });
       };
 
       dealii::Vector<double> state = initial_state();
@@ -481,22 +558,8 @@ namespace swellcheck::continuum
         state[k] = y[k];
       for (std::size_t k = 0; k < v.size(); ++k)
         v[k] = y[n_state + k];
-      const double R = state[position_index(cell_dofs[(n_cells - 1) * dofs_per_cell + 1])];
-      std::ostringstream why;
-      if (!std::isfinite(R) || R > parameters.blowup_radius_ratio * parameters.initial_radius)
-        why << "the sample radius R = " << R << " exceeds the blow-up guard "
-            << parameters.blowup_radius_ratio << " R0: R(t) blows up at a finite time for swelling";
-      else if (!assemble_rate_system(state, nullptr))
-        why << "the mesh folded over (dr/dX <= 0 at a quadrature point)";
-      if (!why.str().empty())
-        {
-          std::ostringstream message;
-          message.precision(10);
-          message << "fe: integration stopped at t = " << t
-                  << " (alpha t = " << parameters.swelling_rate * t << "): " << why.str();
-          failure = message.str();
-          return -1;
-        }
+      if (const int status = check_state(t, state, StopHandler::NumberFormat::general); status != 0)
+        return status;
       rates_from_velocity(state, v, rates);
       dealii::Vector<double> equilibrium(v.size());
       rate_matrix.vmult(equilibrium, v);
@@ -518,7 +581,7 @@ namespace swellcheck::continuum
       // Consistent initial values: v from the rate problem, y' from the rates.
       dealii::Vector<double> state = initial_state(), rates(n_state);
       if (evaluate_rates(0.0, state, rates) != 0)
-        throw std::runtime_error(failure);
+        throw std::runtime_error(stop_handler.failure);
       dealii::Vector<double> y(n), y_dot(n);
       for (std::size_t k = 0; k < n_state; ++k)
         {
@@ -607,20 +670,9 @@ namespace swellcheck::continuum
           // and would loop; a stop short of the target becomes an exception.
           ida.solver_should_restart = [&](const double t, dealii::Vector<double> &,
                                           dealii::Vector<double> &) -> bool {
-            if (failure.empty() && t >= target * (1.0 - 1e-12))
-              return false;
-            std::ostringstream message;
-            message.precision(10);
-            if (!failure.empty())
-              message << failure;
-            else
-              message << "fe: IDA stopped at t = " << t
-                      << " (alpha t = " << parameters.swelling_rate * t << ") before t = " << target
-                      << ": step size collapse, Newton failure or too many steps";
-            if (parameters.swelling_rate > 0.0)
-              message << " (swelling: the paper's R(t) blows up at t* = 3/(2 alpha) = "
-                      << paper_blowup_time(parameters) << ")";
-            throw std::runtime_error(message.str());
+            return stop_handler.stop_if_short("IDA", t, target, [](std::ostream &message) {
+              message << ": step size collapse, Newton failure or too many steps";
+            });
           };
           ida.solve_dae(y, y_dot);
           for (std::size_t k = 0; k < n_state; ++k)

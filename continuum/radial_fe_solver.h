@@ -1,9 +1,9 @@
 // The finite-element model `fe`: a deal.II radial (axisymmetric, r dr
 // weighting, hoop strain u/r) updated-Lagrangian solve of the rate problem,
-// integrated in time by SUNDIALS ARKode through deal.II's wrapper.
+// integrated in time by SUNDIALS ARKode or IDA through deal.II's wrappers.
 // This header is plain C++ on purpose (no deal.II): the deal.II class
-// RadialFESolver lives in radial_fe_solver.cc, the only deal.II translation
-// unit of the project.
+// RadialFESolver lives in radial_fe_solver.cc, the continuum library's only
+// deal.II translation unit.
 #pragma once
 
 #include "continuum/paper_solution.h"

@@ -1,5 +1,5 @@
 // Plain results of the continuum module, read by the comparison and report
-// layers. No deal.II here on purpose: compare/ and reports/ must be able to
+// layers. No deal.II here on purpose: compare/ and the layers above must be able to
 // include this header without depending on deal.II (DESIGN.md section 2).
 #pragma once
 

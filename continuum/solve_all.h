@@ -1,6 +1,6 @@
 // Entry point of `swellcheck continuum SCENE --out DIR`: the three models
 // (paper, rate-exact, fe), the findings where they disagree, and the cost
-// of every integrator setting run. No file I/O here: the reports layer
+// of every integrator setting run. No file I/O here: the pipeline
 // writes continuum/profiles.csv and continuum/radius.csv from Results.
 #pragma once
 

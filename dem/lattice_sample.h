@@ -1,6 +1,10 @@
-// A small bonded sample generator that serves until the sample-preparation
-// issue lands: the `particles` sites of a triangular lattice nearest its
-// centre (a disk-shaped cut), every lattice neighbour bonded.
+// A small bonded sample generator, quick and deterministic, with a known
+// structure: the `particles` sites of a triangular lattice nearest its
+// centre (a disk-shaped cut), every lattice neighbour bonded. Not the
+// paper's sample: the scenes run on prepared samples
+// (dem/sample_preparation.h). The lattice serves the tests (e.g. its
+// closed-form moduli), the DEM benchmark and the stability study's
+// time-step sweep.
 //
 // The lattice spacing is the mean diameter (D_min + D_max)/2 with
 // D_max = diameter_ratio D_min. With diameter_ratio = 1 the disks touch;

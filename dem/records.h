@@ -1,5 +1,5 @@
-// Plain records a DEM run hands to the reports and compare layers. Nothing
-// here writes files: reports/ writes dem/series.csv, dem/breaks.csv and the
+// Plain records a DEM run hands to the layers above (rundir/, compare/). Nothing
+// here writes files: rundir/ writes dem/series.csv, dem/breaks.csv and the
 // snapshots from these.
 #pragma once
 

@@ -8,6 +8,7 @@
 #include "pipeline/pipeline.h"
 #include "rundir/sample_files.h"
 
+#include "compare/paper_numbers.h"
 #include "compare/sample_checks.h"
 #include "compare/field_checks.h"
 #include "compare/scene_analysis.h"
@@ -106,8 +107,8 @@ namespace swellcheck::pipeline
               {"coordination", sample.value("coordination", 0.0)},
               {"R0", sample.at("R0")},
               {"paper",
-               {{"solid_fraction", compare::paper_solid_fraction},
-                {"coordination", compare::paper_coordination}}}};
+               {{"solid_fraction", compare::paper::solid_fraction},
+                {"coordination", compare::paper::coordination}}}};
     }
 
     void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
@@ -194,9 +195,7 @@ namespace swellcheck::pipeline
     unit.youngs_modulus        = 1.0;
     unit.poisson_ratio         = elastic.moduli.poisson;
     unit.initial_radius        = in.initial_radius;
-    double first_break         = std::numeric_limits<double>::infinity();
-    for (const auto &b : in.breaks)
-      first_break = std::min(first_break, b.time);
+    const double first_break   = compare::first_break_time(in.breaks);
     std::vector<double> times;
     for (const auto &s : in.snapshots)
       if (s.time > 0.0)
@@ -224,8 +223,7 @@ namespace swellcheck::pipeline
       return continuum::paper_radius(unit, t) / unit.initial_radius;
     };
     if (std::isfinite(first_break))
-      std::tie(in.strongest_tensile_force_at_failure, in.mean_tensile_force_at_failure) =
-        rundir::tensile_forces_before(dir / "dem", first_break);
+      in.tensile_forces_at_failure = rundir::tensile_forces_before(dir / "dem", first_break);
 
     compare::SceneAnalysis a = compare::analyse_scene(in);
     write_analysis_tables(run, a);
@@ -278,7 +276,7 @@ namespace swellcheck::pipeline
                                {"force_ratio", a.strength.force_ratio},
                                {"n_c", a.control_volume.contacts_per_area},
                                {"mean_branch_length", a.control_volume.mean_branch_length},
-                               {"paper", {{"ratio", 4.3}, {"force_ratio", 5.0}}}};
+                               {"paper", {{"ratio", compare::paper::strength_ratio}, {"force_ratio", compare::paper::force_ratio}}}};
         summary["crack"] = {{"initiation", a.crack.place},
                             {"initiation_r_over_R", a.crack.r_over_R},
                             {"initiation_time", a.crack.time},

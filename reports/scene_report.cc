@@ -3,6 +3,8 @@
 #include "reports/html_page.h"
 #include "reports/particle_pictures.h"
 
+#include "compare/paper_numbers.h"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -227,8 +229,10 @@ namespace swellcheck::reports
         "<p>σ<sup>y</sup>: the largest tension at the first break; σ<sub>th</sub><sup>y</sup> = "
         "n<sub>c</sub> ⟨l⟩ f<sub>n</sub><sup>y</sup>, the theoretical strength if every bond "
         "carried the yield force; the force ratio: the strongest over the mean tensile force at "
-        "failure. The paper finds the theoretical strength about 4.3 times the measured one and "
-        "explains it by the force ratio, about 5: failure starts in the strongest chains.</p>\n" +
+        "failure. The paper finds the theoretical strength about " +
+          format_number(compare::paper::strength_ratio) +
+          " times the measured one and explains it by the force ratio, about " +
+          format_number(compare::paper::force_ratio) + ": failure starts in the strongest chains.</p>\n" +
           html_table({"quantity", "this run", "paper"},
                      {{"σ<sup>y</sup> (E<sub>n</sub> = 1)", number_cell(number_at(strength, "sigma_y")), "<td>—</td>"},
                       {"σ<sub>th</sub><sup>y</sup> = n<sub>c</sub> ⟨l⟩ f<sub>n</sub><sup>y</sup>",

@@ -89,13 +89,13 @@ namespace swellcheck::rundir
     return breaks;
   }
 
-  std::pair<double, double> tensile_forces_before(const std::filesystem::path &dem_directory,
-                                                  const double                 time)
+  compare::TensileForces tensile_forces_before(const std::filesystem::path &dem_directory,
+                                               const double                 time)
   {
     const CsvTable table = CsvTable::read(dem_directory / "series.csv");
     table.require_columns({"t", "max_tensile_force", "mean_tensile_force"});
-    std::pair<double, double> forces{std::numeric_limits<double>::quiet_NaN(),
-                                     std::numeric_limits<double>::quiet_NaN()};
+    compare::TensileForces forces{std::numeric_limits<double>::quiet_NaN(),
+                                  std::numeric_limits<double>::quiet_NaN()};
     for (std::size_t r = 0; r < table.rows() && table.number(r, "t") < time; ++r)
       forces = {table.number(r, "max_tensile_force"), table.number(r, "mean_tensile_force")};
     return forces;

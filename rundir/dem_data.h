@@ -29,8 +29,8 @@ namespace swellcheck::rundir
 
   /// Strongest and mean tensile force of the intact bonds in the last row of
   /// dem/series.csv before `time`.
-  std::pair<double, double> tensile_forces_before(const std::filesystem::path &dem_directory,
-                                                  double                       time);
+  compare::TensileForces tensile_forces_before(const std::filesystem::path &dem_directory,
+                                               double                       time);
 
   /// The sample's independent elastic test (pipeline/sample_moduli.h), as
   /// dem/elastic_test.json holds it.

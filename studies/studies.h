@@ -8,7 +8,7 @@
 
 namespace swellcheck::studies
 {
-  /// work-precision (reports/study_work_precision.cc, its DEM part in
+  /// work-precision (studies/study_work_precision.cc, its DEM part in
   /// study_work_precision_dem.cc): the continuum integrators and meshes, and
   /// the DEM time step, swelling rate and sample `sizes`; writes
   /// DIR/study/work-precision/. With the default sizes it runs in about 7
@@ -16,20 +16,19 @@ namespace swellcheck::studies
   int run_work_precision_study(const std::filesystem::path &out, std::ostream &log,
                                const std::vector<unsigned> &sizes = {300, 1133, 4000, 20000});
 
-  /// stability (reports/study_stability.cc): the DEM time-step/damping map
-  /// and the continuum integrators towards the blow-up of R(t); writes
-  /// DIR/study/stability/; returns exit_status::not_built_yet while its
-  /// swelling-rate map is not built.
+  /// stability (studies/study_stability.cc): the DEM time-step/damping map,
+  /// the swelling rate against the wave transit time, and the continuum
+  /// integrators towards the blow-up of R(t); writes DIR/study/stability/.
   int run_stability_study(const std::filesystem::path &out, std::ostream &log);
 
-  /// ensemble (reports/study_ensemble.cc): seeds and sizes of the paper's
+  /// ensemble (studies/study_ensemble.cc): seeds and sizes of the paper's
   /// swelling scene; writes DIR/study/ensemble/. The default sizes (4 seeds
   /// of 300, 1133 and 4000 disks) run in about 3 minutes.
   int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
                          const std::vector<unsigned> &sizes = {300, 1133, 4000},
                          const std::vector<unsigned> &seeds = {1, 2, 3, 4});
 
-  /// adequacy (reports/study_adequacy.cc): each scene with each part of the
+  /// adequacy (studies/study_adequacy.cc): each scene with each part of the
   /// model the paper calls irrelevant switched off or varied; writes
   /// DIR/study/adequacy/. About a minute per paper scene.
   int run_adequacy_study(const std::filesystem::path &out, std::ostream &log,

@@ -1,5 +1,7 @@
 #include "studies/study_dem_sweeps.h"
 
+#include "compare/elastic_moduli.h"
+
 #include "rundir/csv_reader.h"
 #include "rundir/csv_writer.h"
 #include "rundir/errors.h"
@@ -68,12 +70,12 @@ namespace swellcheck::studies
       const StudyMember &m = p.member;
       if (!m.summary.contains("fit") || !m.summary.contains("sample"))
         return;
-      const pipeline::Scene  used    = pipeline::Scene::load((m.directory / "used.prm").string());
-      const double density = std::stod(used.get("Sample", "density"));
-      const double areal   = density * m.summary["sample"]["solid_fraction"].get<double>();
-      const double E       = m.summary["fit"]["E_independent"].get<double>();
-      p.transit_time = m.summary["sample"]["R0"].get<double>() / std::sqrt(E / areal);
-      p.swelling_rate        = std::stod(used.get("Loading", "swelling rate"));
+      const dem::Parameters used =
+        pipeline::Scene::load((m.directory / "used.prm").string()).dem_parameters();
+      const double areal = used.sample.density * m.summary["sample"]["solid_fraction"].get<double>();
+      const double E     = m.summary["fit"]["E_independent"].get<double>();
+      p.transit_time     = m.summary["sample"]["R0"].get<double>() / compare::wave_speed(E, areal);
+      p.swelling_rate    = used.loading.swelling_rate;
       p.rate_transit_product = std::abs(p.swelling_rate) * p.transit_time;
     }
 

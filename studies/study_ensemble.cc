@@ -4,6 +4,7 @@
 // tensile strength). Each member is a full run (prepare, dem, compare) of
 // the paper's swelling scene with another seed and size, in
 // DIR/study/ensemble/runs/; the table and page in DIR/study/ensemble/.
+#include "compare/paper_numbers.h"
 #include "rundir/csv_reader.h"
 #include "rundir/csv_writer.h"
 #include "rundir/errors.h"
@@ -139,13 +140,16 @@ namespace swellcheck::studies
     chart.data["force.dat"] = force_data;
     const double smallest = by_size.empty() ? 100.0 : by_size.begin()->first;
     const double largest  = by_size.empty() ? 10000.0 : by_size.rbegin()->first;
+    const std::string paper_strength = study_number(compare::paper::strength_ratio);
+    const std::string paper_force    = study_number(compare::paper::force_ratio);
     chart.script = "set logscale x\nset xrange [" + study_number(smallest / 1.5) + ":" +
                    study_number(largest * 1.5) + "]\nset yrange [0:*]\nset grid\n"
                    "set xlabel 'number of disks'\nset ylabel 'ratio (dimensionless)'\n"
                    "set key outside below\n"
                    "plot 'ratio.dat' using 1:2:3:4 with yerrorlines title 'sigma_th / sigma_y (mean, 95%)', "
-                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force', "
-                   "4.3 with lines dt 2 title 'paper: 4.3', 5 with lines dt 3 title 'paper: 5'\n";
+                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force', " +
+                   paper_strength + " with lines dt 2 title 'paper: " + paper_strength + "', " + paper_force +
+                   " with lines dt 3 title 'paper: " + paper_force + "'\n";
     const std::string svg = reports::svg_for_html(reports::render_chart_svg(chart), "en");
 
     std::string conclusion;
@@ -170,7 +174,9 @@ namespace swellcheck::studies
                       " disks the strength ratio sigma_th / sigma_y " + trend(s0.ratio.mean, s1.ratio.mean) +
                       " and the force ratio " + trend(s0.force_ratio.mean, s1.force_ratio.mean) +
                       ": the measured tensile strength depends on the sample size, as the strongest "
-                      "force's excess over the mean does (paper at 1133 disks: 4.3 and 5).";
+                      "force's excess over the mean does (paper at 1133 disks: " +
+                      study_number(compare::paper::strength_ratio) + " and " +
+                      study_number(compare::paper::force_ratio) + ").";
       }
     std::vector<std::vector<std::string>> rows;
     for (const auto &m : members)

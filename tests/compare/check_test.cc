@@ -48,7 +48,7 @@ namespace swellcheck::compare
   TEST(SampleChecks, CoordinationIsCountedSolidFractionIsAdvisory)
   {
     // The paper's own numbers pass both.
-    auto paper = sample_checks(paper_solid_fraction, paper_coordination);
+    auto paper = sample_checks(paper::solid_fraction, paper::coordination);
     ASSERT_EQ(paper.size(), 2u);
     EXPECT_TRUE(paper[0].pass && paper[1].pass);
     EXPECT_FALSE(paper[0].advisory);

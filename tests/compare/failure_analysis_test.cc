@@ -61,11 +61,8 @@ namespace swellcheck::compare
     EXPECT_EQ(stats.contacts, 4u);
     EXPECT_NEAR(stats.contacts_per_area, 4.0 / (4.0 * M_PI), 1e-15);
     EXPECT_NEAR(stats.mean_branch_length, 1.5, 1e-15);
-    EXPECT_EQ(stats.tensile_contacts, 2u);
-    EXPECT_NEAR(stats.mean_tensile_force, 2.0, 1e-15);
-    EXPECT_NEAR(stats.strongest_tensile_force, 3.0, 1e-15);
 
-    const auto strength = tensile_strength(0.01, stats, 3.0);
+    const auto strength = tensile_strength(0.01, stats, 3.0, {3.0, 2.0});
     EXPECT_NEAR(strength.sigma_th, 1.0 / M_PI * 1.5 * 3.0, 1e-14);
     EXPECT_NEAR(strength.ratio, strength.sigma_th / 0.01, 1e-12);
     EXPECT_NEAR(strength.force_ratio, 1.5, 1e-15);

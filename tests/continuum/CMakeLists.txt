@@ -8,7 +8,7 @@ swellcheck_add_gtest(NAME continuum_property_tests LABELS property TEST_PREFIX c
 swellcheck_add_gtest(NAME continuum_convergence_tests LABELS convergence TEST_PREFIX continuum.
   SOURCES fe_convergence_test.cc
   LIBRARIES swellcheck_continuum)
-# Every continuum header is plain C++ (deal.II lives in radial_fe_solver.cc only).
+# Every continuum header is plain C++ (deal.II lives in radial_fe_solver.cc, the continuum's only deal.II translation unit).
 add_test(NAME continuum.PlainHeaders.NoDealII
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_dealii.cmake)
