@@ -27,14 +27,10 @@ include(SwellcheckTargets)
 
 enable_testing()
 
-add_subdirectory(dem)
-add_subdirectory(continuum)
-add_subdirectory(compare)
-add_subdirectory(rundir)
-add_subdirectory(reports)
-add_subdirectory(pipeline)
-add_subdirectory(studies)
-add_subdirectory(app)
+# The folders in their one-way order (SWELLCHECK_FOLDERS, SwellcheckTargets.cmake).
+foreach(folder IN LISTS SWELLCHECK_FOLDERS)
+  add_subdirectory(${folder})
+endforeach()
 add_subdirectory(tests)
 
 # DESIGN.md section 2: dem/ and compare/ stay free of deal.II, and the

@@ -1,6 +1,7 @@
 # The comparison layer: reads DEM and continuum results as plain data, never
 # runs them. No deal.II here (DESIGN.md section 2).
-add_library(swellcheck_compare STATIC
+swellcheck_add_library(swellcheck_compare
+  SOURCES
   check.cc
   coarse_grained_stress.cc
   elastic_moduli.cc
@@ -10,7 +11,4 @@ add_library(swellcheck_compare STATIC
   modulus_fit.cc
   sample_radius.cc
   scene_analysis.cc
-)
-target_include_directories(swellcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swellcheck_compare PUBLIC Eigen3::Eigen GSL::gsl)
-swellcheck_target_defaults(swellcheck_compare)
+  PUBLIC Eigen3::Eigen GSL::gsl)

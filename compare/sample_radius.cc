@@ -34,25 +34,4 @@ namespace swellcheck::compare
       throw std::invalid_argument("second_moment_radius: no disk with a positive diameter");
     return std::sqrt(2.0 * moment / area);
   }
-  std::vector<std::size_t> edge_ring(const std::vector<Disk> &disks, const Point &centre,
-                                     const double radius, const double width)
-  {
-    std::vector<std::size_t> ring;
-    for (std::size_t k = 0; k < disks.size(); ++k)
-      if (std::hypot(disks[k].x - centre.x, disks[k].y - centre.y) + 0.5 * disks[k].diameter >=
-          radius - width)
-        ring.push_back(k);
-    return ring;
-  }
-
-  double edge_ring_radius(const std::vector<Disk> &disks, const Point &centre,
-                          const std::vector<std::size_t> &ring)
-  {
-    if (ring.empty())
-      throw std::invalid_argument("edge_ring_radius: the ring holds no disk");
-    double sum = 0.0;
-    for (const std::size_t k : ring)
-      sum += std::hypot(disks.at(k).x - centre.x, disks.at(k).y - centre.y) + 0.5 * disks[k].diameter;
-    return sum / double(ring.size());
-  }
 } // namespace swellcheck::compare

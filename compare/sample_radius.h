@@ -1,13 +1,14 @@
 // The radius of a disk sample from the second moment of area of its disks.
 //
 // Two definitions:
-// - the edge ring (what the checks use): the disks whose edge lies within
-//   D_max of R0 at t = 0, and R(t)/R(0) the ratio of the mean distance of
-//   their edges r_i + D_i/2 to the centre. Why: the continuum's R is the
-//   position of the boundary, and this is the boundary, averaged over some
-//   hundred disks so that its noise is small; it moves exactly with a
-//   homothety.
-// - the second moment: with A = sum of the disks' areas and J = sum of
+// - the edge ring (what the checks use), measured by the DEM itself
+//   (dem/simulation.cc, its one producer; compare reads it as
+//   DemSnapshot::radius): the disks whose edge lies within D_max of R0 at
+//   t = 0, and R(t)/R(0) the ratio of the mean distance of their edges
+//   r_i + D_i/2 to the sample centre. Why: the continuum's R is the position
+//   of the boundary, and this is the boundary, averaged over some hundred
+//   disks so that its noise is small; it moves exactly with a homothety.
+// - the second moment (here): with A = sum of the disks' areas and J = sum of
 //   their polar second moments about the centre (A_i |x_i - c|^2 + A_i
 //   D_i^2/8), R = sqrt(2 J / A), the uniform disk with the same A and J. It
 //   uses every disk, but a swelling gradient changes the disks' areas, its
@@ -26,13 +27,4 @@ namespace swellcheck::compare
 
   /// R = sqrt(2 J / A) about `centre` (see above).
   double second_moment_radius(const std::vector<Disk> &disks, const Point &centre);
-
-  /// Indices of the disks whose edge is within `width` of `radius` about
-  /// `centre` (the edge ring; see above).
-  std::vector<std::size_t> edge_ring(const std::vector<Disk> &disks, const Point &centre,
-                                     double radius, double width);
-
-  /// Mean distance of the ring's disk edges r_i + D_i/2 to `centre`.
-  double edge_ring_radius(const std::vector<Disk> &disks, const Point &centre,
-                          const std::vector<std::size_t> &ring);
 } // namespace swellcheck::compare

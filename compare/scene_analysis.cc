@@ -103,20 +103,20 @@ namespace swellcheck::compare
     /// The radius and the stress profiles of every snapshot.
     void measure_profiles_and_radius()
     {
-      const auto &disks0  = in.snapshots.front().disks;
-      const Point centre0 = area_centroid(disks0);
-      const double R_J0   = second_moment_radius(disks0, centre0);
-      double d_max0       = 0.0;
-      for (const auto &d : disks0)
-        d_max0 = std::max(d_max0, d.diameter);
-      const auto   ring   = edge_ring(disks0, centre0, in.initial_radius, d_max0);
-      const double ring0  = edge_ring_radius(disks0, centre0, ring);
+      const auto  &disks0  = in.snapshots.front().disks;
+      const Point  centre0 = area_centroid(disks0);
+      const double R_J0    = second_moment_radius(disks0, centre0);
+      const double R_0     = in.snapshots.front().radius;
+      if (!(R_0 > 0.0))
+        throw std::invalid_argument("compare: the DEM's radius R at t = 0 is not positive (" +
+                                    number(R_0) + ")");
       for (const auto &snapshot : in.snapshots)
         {
           const Point  centre = area_centroid(snapshot.disks);
           if (snapshot.disks.size() != disks0.size())
             throw std::invalid_argument("compare: the snapshots do not hold the same disks");
-          const double ratio  = edge_ring_radius(snapshot.disks, centre, ring) / ring0;
+          // The edge ring's R(t)/R(0), as the DEM measured it.
+          const double ratio  = snapshot.radius / R_0;
           ProfileSnapshot profile;
           profile.time   = snapshot.time;
           profile.radius = in.initial_radius * ratio;

@@ -28,6 +28,11 @@ namespace swellcheck::compare
   struct DemSnapshot
   {
     double                     time = 0.0;
+    /// R(t) as the DEM measures it (its one producer, dem/simulation.cc):
+    /// the mean edge distance r_i + D_i/2 to the sample centre of the outer
+    /// ring (the disks whose edge is within D_max of R0 at t = 0), scaled to
+    /// R0 at t = 0 (dem/snapshots.csv, column R).
+    double                     radius = 0.0;
     std::vector<Disk>          disks;
     std::vector<std::uint64_t> ids; ///< the disks' global ids
     std::vector<ContactForce> contacts;

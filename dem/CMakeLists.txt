@@ -1,5 +1,6 @@
 # The discrete-element model: no deal.II here (DESIGN.md section 2).
-add_library(swellcheck_dem STATIC
+swellcheck_add_library(swellcheck_dem
+  SOURCES
   bonds.cc
   contact_forces.cc
   crack_tracker.cc
@@ -19,9 +20,6 @@ add_library(swellcheck_dem STATIC
   time_step.cc
   velocity_verlet.cc
   yield_surface.cc
-)
-target_include_directories(swellcheck_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swellcheck_dem PUBLIC Eigen3::Eigen GSL::gsl)
-swellcheck_target_defaults(swellcheck_dem)
+  PUBLIC Eigen3::Eigen GSL::gsl)
 # sqrt and friends need not set errno: lets the inner loop inline them.
 target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)

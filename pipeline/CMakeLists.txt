@@ -23,7 +23,8 @@ add_custom_command(
   DEPENDS ${embedded_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding the default sample")
 
-add_library(swellcheck_pipeline STATIC
+swellcheck_add_library(swellcheck_pipeline
+  SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
   builtin_scenes.cc
   compare_stage.cc
@@ -37,8 +38,4 @@ add_library(swellcheck_pipeline STATIC
   scene_mapping.cc
   scene_parsing.cc
   scene_schema.cc
-)
-target_include_directories(swellcheck_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swellcheck_pipeline PUBLIC
-  swellcheck_dem swellcheck_continuum swellcheck_compare swellcheck_rundir swellcheck_reports)
-swellcheck_target_defaults(swellcheck_pipeline)
+  PUBLIC swellcheck_dem swellcheck_continuum swellcheck_compare swellcheck_rundir swellcheck_reports)

@@ -86,6 +86,29 @@ namespace swellcheck::pipeline
           csv.row({f.time, f.r_over_R, f.breaks});
       });
     }
+    // The continuum curves the fits used (E = 1) at each fit time.
+    void write_model_profiles(const rundir::RunDirectory &run, const compare::SceneAnalysis &a,
+                              const compare::SceneInput &in)
+    {
+      constexpr int points = 20;
+      run.write("compare/models.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
+        for (const auto k : a.fit_snapshots)
+          {
+            const double t = a.profiles[k].time;
+            for (const auto &[name, model] :
+                 {std::pair<std::string, const compare::UnitStressModel *>{"rate-exact", &in.rate_exact},
+                  {"paper", &in.paper}})
+              for (int i = 0; i <= points; ++i)
+                {
+                  const double               x = double(i) / points;
+                  const compare::UnitStress  s = (*model)(t, x);
+                  csv.row({name, t, x, s.sigma_rr, s.sigma_tt});
+                }
+          }
+      });
+    }
+
     nlohmann::json timing_with_compare(const std::filesystem::path            &dir,
                                        const std::chrono::steady_clock::time_point start)
     {
@@ -190,11 +213,12 @@ namespace swellcheck::pipeline
     const rundir::ElasticTest elastic = rundir::read_elastic_test(dir / "dem");
     in.independent            = elastic.moduli;
 
-    // The continuum at E = 1 with the sample's R0 and nu.
-    continuum::Parameters unit = scene.continuum_parameters();
+    // The continuum at E = 1 (E is what the fits measure), with nu and R0
+    // by the continuum stage's rule: the sample's under Continuum/use sample
+    // moduli, else the scene's. compare/models.csv keeps these curves, which
+    // the report draws.
+    continuum::Parameters unit = continuum_parameters_of_run(scene, run, nullptr);
     unit.youngs_modulus        = 1.0;
-    unit.poisson_ratio         = elastic.moduli.poisson;
-    unit.initial_radius        = in.initial_radius;
     const double first_break   = compare::first_break_time(in.breaks);
     std::vector<double> times;
     for (const auto &s : in.snapshots)
@@ -227,6 +251,7 @@ namespace swellcheck::pipeline
 
     compare::SceneAnalysis a = compare::analyse_scene(in);
     write_analysis_tables(run, a);
+    write_model_profiles(run, a, in);
     // The paper's sample statistics: checked where the paper's figures are
     // reproduced (the gradient scenes).
     for (const auto &c : compare::sample_checks(sample.value("solid_fraction", NAN),

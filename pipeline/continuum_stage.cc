@@ -54,27 +54,33 @@ namespace swellcheck::pipeline
     });
   }
 
-  continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source)
+  continuum::Parameters continuum_parameters_of_run(const Scene &scene, const rundir::RunDirectory &directory,
+                                                    std::string *source)
   {
-    continuum::Parameters parameters = run.scene.continuum_parameters();
+    continuum::Parameters parameters = scene.continuum_parameters();
     if (source)
       *source = "scene";
-    const auto sample  = run.directory.path("sample/sample.json");
-    const auto elastic = run.directory.path("dem/elastic_test.json");
-    if (run.scene.get("Continuum", "use sample moduli") != "true")
+    const auto sample  = directory.path("sample/sample.json");
+    const auto elastic = directory.path("dem/elastic_test.json");
+    if (scene.get("Continuum", "use sample moduli") != "true")
       return parameters;
     if (std::filesystem::exists(sample))
       parameters.initial_radius =
         rundir::read_sample_information(rundir::read_text_file(sample), sample.string()).at("R0").get<double>();
     if (std::filesystem::exists(elastic))
       {
-        const rundir::ElasticTest test    = rundir::read_elastic_test(run.directory.path("dem"));
+        const rundir::ElasticTest test    = rundir::read_elastic_test(directory.path("dem"));
         parameters.youngs_modulus = test.moduli.youngs;
         parameters.poisson_ratio  = test.moduli.poisson;
         if (source)
           *source = "the sample's elastic test (dem/elastic_test.json)";
       }
     return parameters;
+  }
+
+  continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source)
+  {
+    return continuum_parameters_of_run(run.scene, run.directory, source);
   }
 
   void run_continuum_stage(const SceneRun &run)

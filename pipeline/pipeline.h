@@ -45,6 +45,11 @@ namespace swellcheck::pipeline
   /// E and nu when the run has them and Continuum/use sample moduli is set.
   /// `source` (if given) says where E came from.
   continuum::Parameters continuum_parameters_of_run(const SceneRun &run, std::string *source);
+  /// The same for the scene of DIR/SCENE: the one rule by which both the
+  /// continuum stage and the compare stage (at E = 1) choose nu and R0.
+  continuum::Parameters continuum_parameters_of_run(const Scene &scene,
+                                                    const rundir::RunDirectory &directory,
+                                                    std::string *source);
   /// Returns true if every check passed.
   bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log);
   /// DIR/SCENE/report/index.html from a compared run (report_stage.cc).

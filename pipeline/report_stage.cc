@@ -149,7 +149,7 @@ namespace swellcheck::pipeline
     {
       const reports::ProfileChart profiles =
         reports::stress_profile_chart(rundir::CsvTable::read(scene_directory / "compare/profiles.csv"),
-                             rundir::CsvTable::read(scene_directory / "continuum/profiles.csv"),
+                             rundir::CsvTable::read(scene_directory / "compare/models.csv"),
                              stress_growth, E_independent);
       figures.profiles_continuum_time = profiles.continuum_time;
       if (profiles.fit_times > 0)

@@ -1,6 +1,7 @@
 # The HTML report of a run: the page, the scene report, the run index, JUnit
 # XML, the stress charts (gnuplot) and the particle pictures (cairo).
-add_library(swellcheck_reports STATIC
+swellcheck_add_library(swellcheck_reports
+  SOURCES
   gnuplot_chart.cc
   html_page.cc
   junit_report.cc
@@ -9,8 +10,5 @@ add_library(swellcheck_reports STATIC
   run_index.cc
   scene_report.cc
   stress_charts.cc
-)
-target_include_directories(swellcheck_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swellcheck_reports PUBLIC swellcheck_rundir swellcheck_compare
+  PUBLIC swellcheck_rundir swellcheck_compare
   PRIVATE PkgConfig::CAIRO)
-swellcheck_target_defaults(swellcheck_reports)

@@ -158,7 +158,8 @@ namespace swellcheck::reports
                  format_number(number_at(fit, "E_independent")) +
                  " (compression positive, so tension is negative). DEM points are annulus "
                  "averages with error bars of one standard error (sectors); the continuum curves "
-                 "(continuum/profiles.csv) are drawn at t = " +
+                 "the fits used (compare/models.csv, the same rule for nu as the continuum stage) are "
+                 "drawn at t = " +
                  format_number(f.profiles_continuum_time) +
                  " and normalised the same way (normalised, they change only at order αt in "
                  "time). Look for the DEM points collapsing on one curve, on the rate-exact "

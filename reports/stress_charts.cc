@@ -57,12 +57,12 @@ namespace swellcheck::reports
     return largest;
   }
 
-  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &continuum_profiles,
+  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &model_profiles,
                                     const rundir::CsvTable &stress_growth, const double independent_E)
   {
     dem_profiles.require_columns(
       {"t", "r_over_R", "sigma_rr", "sigma_tt", "error_rr", "error_tt", "used_in_fit"});
-    continuum_profiles.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
+    model_profiles.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
     stress_growth.require_columns({"t", "sigma_max_model_unit_E"});
 
     // DEM annuli of the fit, one data file per time.
@@ -89,33 +89,33 @@ namespace swellcheck::reports
     if (dem_series.empty())
       return result;
 
-    // The continuum time nearest the middle of the fit times: normalised,
-    // the continuum profiles change only at order alpha t (1e-3) in time.
+    // The fit time nearest the middle of the fit times: normalised, the
+    // continuum profiles change only at order alpha t (1e-3) in time.
     const double middle = 0.5 * (dem_series.begin()->first + dem_series.rbegin()->first);
     double       best   = std::numeric_limits<double>::infinity();
-    for (std::size_t row = 0; row < continuum_profiles.rows(); ++row)
-      if (continuum_profiles.text(row, "model") == "rate-exact")
+    for (std::size_t row = 0; row < model_profiles.rows(); ++row)
+      if (model_profiles.text(row, "model") == "rate-exact")
         {
-          const double t = continuum_profiles.number(row, "t");
+          const double t = model_profiles.number(row, "t");
           if (std::abs(t - middle) < std::abs(best - middle))
             best = t;
         }
     if (!std::isfinite(best))
-      throw rundir::InputError(continuum_profiles.file() + ": no rate-exact rows");
+      throw rundir::InputError(model_profiles.file() + ": no rate-exact rows");
     result.continuum_time  = best;
-    const double sigma_max = largest_tension(continuum_profiles, "rate-exact", best);
+    const double sigma_max = largest_tension(model_profiles, "rate-exact", best);
     if (!(sigma_max > 0.0))
-      throw rundir::InputError(continuum_profiles.file() + ": the rate-exact model has no tension at t = " +
+      throw rundir::InputError(model_profiles.file() + ": the rate-exact model has no tension at t = " +
                        number(best));
     for (const std::string model : {"rate-exact", "paper"})
       {
         std::string curve;
-        for (std::size_t row = 0; row < continuum_profiles.rows(); ++row)
-          if (continuum_profiles.text(row, "model") == model &&
-              same_time(continuum_profiles.number(row, "t"), best))
-            curve += number(continuum_profiles.number(row, "r_over_R")) + ' ' +
-                     number(continuum_profiles.number(row, "sigma_rr") / sigma_max) + ' ' +
-                     number(continuum_profiles.number(row, "sigma_tt") / sigma_max) + '\n';
+        for (std::size_t row = 0; row < model_profiles.rows(); ++row)
+          if (model_profiles.text(row, "model") == model &&
+              same_time(model_profiles.number(row, "t"), best))
+            curve += number(model_profiles.number(row, "r_over_R")) + ' ' +
+                     number(model_profiles.number(row, "sigma_rr") / sigma_max) + ' ' +
+                     number(model_profiles.number(row, "sigma_tt") / sigma_max) + '\n';
         result.chart.data[model + ".dat"] = curve;
       }
 

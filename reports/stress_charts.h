@@ -11,20 +11,20 @@ namespace swellcheck::reports
 {
   /// Normalised stresses sigma / sigma_max against r/R (Fig. 5): the DEM
   /// annuli used in the fit (compare/profiles.csv, used_in_fit = 1) with
-  /// their standard errors, and the rate-exact and paper curves
-  /// (continuum/profiles.csv). sigma_max is the largest tension of the
-  /// rate-exact model at the same time and at the continuum's E (the
-  /// independent one): for the DEM E_independent times
-  /// compare/stress_growth.csv's sigma_max_model_unit_E. The continuum
-  /// curves are drawn at one time, `continuum_time` (set here): the
-  /// continuum time nearest the middle of the fit times.
+  /// their standard errors, and the rate-exact and paper curves the fits
+  /// used (compare/models.csv, E = 1, at the fit times). sigma_max is the
+  /// largest tension of the rate-exact model at the same time: for the DEM
+  /// E_independent times compare/stress_growth.csv's
+  /// sigma_max_model_unit_E. The continuum curves are drawn at one time,
+  /// `continuum_time` (set here): the fit time nearest the middle of the
+  /// fit times.
   struct ProfileChart
   {
     GnuplotChart chart;
     double       continuum_time = 0.0;
     std::size_t  fit_times      = 0; ///< 0: nothing to draw
   };
-  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &continuum_profiles,
+  ProfileChart stress_profile_chart(const rundir::CsvTable &dem_profiles, const rundir::CsvTable &model_profiles,
                                     const rundir::CsvTable &stress_growth, double independent_E);
 
   /// R(t)/R0 of the DEM (edge ring and second moment) against the
@@ -43,7 +43,7 @@ namespace swellcheck::reports
   GrowthChart stress_growth_chart(const rundir::CsvTable &stress_growth, double independent_E);
 
   /// The largest tension max(-sigma_rr, -sigma_tt, 0) of the continuum
-  /// model `model` at time `t` in continuum/profiles.csv (compression
-  /// positive).
+  /// model `model` at time `t` in a table of model profiles
+  /// (continuum/profiles.csv, compare/models.csv; compression positive).
   double largest_tension(const rundir::CsvTable &continuum_profiles, const std::string &model, double t);
 } // namespace swellcheck::reports

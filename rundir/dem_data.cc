@@ -32,7 +32,7 @@ namespace swellcheck::rundir
   {
     std::vector<compare::DemSnapshot> snapshots;
     const CsvTable index = CsvTable::read(dem_directory / "snapshots.csv");
-    index.require_columns({"t", "particles", "contacts"});
+    index.require_columns({"t", "R", "particles", "contacts"});
     for (std::size_t k = 0; k < index.rows(); ++k)
       {
         const CsvTable p = CsvTable::read(dem_directory / index.text(k, "particles"));
@@ -41,7 +41,8 @@ namespace swellcheck::rundir
         c.require_columns({"i", "j", "bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y",
                            "branch_x", "branch_y"});
         compare::DemSnapshot snapshot;
-        snapshot.time = index.number(k, "t");
+        snapshot.time   = index.number(k, "t");
+        snapshot.radius = index.number(k, "R");
         p.require_columns({"id"});
         for (std::size_t r = 0; r < p.rows(); ++r)
           {

@@ -1,11 +1,6 @@
 # GoogleTest suites, one folder per library, labelled unit, property,
 # convergence or regression (ctest -L LABEL), and the benchmarks.
-add_subdirectory(dem)
-add_subdirectory(continuum)
-add_subdirectory(compare)
-add_subdirectory(rundir)
-add_subdirectory(reports)
-add_subdirectory(pipeline)
-add_subdirectory(studies)
-add_subdirectory(app)
+foreach(folder IN LISTS SWELLCHECK_FOLDERS)
+  add_subdirectory(${folder})
+endforeach()
 add_subdirectory(bench)

@@ -4,6 +4,7 @@
 #include "rundir/errors.h"
 
 #include "tests/test_support.h"
+#include "rundir/csv_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,10 @@ namespace swellcheck::pipeline
 
     const auto compare = run_swellcheck({"compare", run.string()});
     EXPECT_EQ(compare.status, rundir::exit_status::success) << compare.err;
+    // The continuum curves the fits used, which the report draws.
+    const rundir::CsvTable models = rundir::CsvTable::read(run / "compare/models.csv");
+    models.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
+    EXPECT_GT(models.rows(), 0u);
     const auto s = nlohmann::json::parse(read_file(run / "summary.json"));
     EXPECT_EQ(s.at("scene"), "small-swelling");
     for (const auto *key : {"n_particles", "solid_fraction", "coordination", "R0"})
