@@ -3,12 +3,13 @@
 swellcheck_add_library(swellcheck_compare
   SOURCES
   check.cc
+  check_table.cc
   coarse_grained_stress.cc
   elastic_moduli.cc
   failure_analysis.cc
   field_checks.cc
-  sample_checks.cc
   modulus_fit.cc
+  reproduction.cc
   sample_radius.cc
   scene_analysis.cc
   PUBLIC Eigen3::Eigen GSL::gsl)

@@ -5,6 +5,29 @@
 
 namespace swellcheck::compare
 {
+  bool passes(const double value, const double reference, const double tolerance,
+              const ToleranceKind kind)
+  {
+    if (!std::isfinite(value) || !std::isfinite(reference) || !(tolerance >= 0.0) ||
+        !std::isfinite(tolerance))
+      return false;
+    const double difference = value - reference;
+    switch (kind)
+      {
+        case ToleranceKind::absolute:
+          return std::abs(difference) <= tolerance;
+        case ToleranceKind::relative:
+          return std::abs(difference) <= tolerance * std::abs(reference);
+        case ToleranceKind::at_most:
+          return difference <= tolerance;
+        case ToleranceKind::at_least:
+          return difference >= -tolerance;
+        case ToleranceKind::factor:
+          return tolerance >= 1.0 && value * tolerance >= reference && value <= reference * tolerance;
+      }
+    throw std::logic_error("unhandled ToleranceKind");
+  }
+
   Check make_check(const std::string &name,
                    const double       value,
                    const double       reference,
@@ -12,28 +35,34 @@ namespace swellcheck::compare
                    const ToleranceKind kind,
                    const std::string &note)
   {
-    if (!(tolerance >= 0.0))
-      throw std::invalid_argument("check '" + name +
-                                  "': tolerance must be a non-negative number");
     Check check{name, value, reference, tolerance, kind, false, note};
-    if (!std::isfinite(value) || !std::isfinite(reference))
-      return check;
-    const double difference = value - reference;
-    switch (kind)
-      {
-        case ToleranceKind::absolute:
-          check.pass = std::abs(difference) <= tolerance;
-          break;
-        case ToleranceKind::relative:
-          check.pass = std::abs(difference) <= tolerance * std::abs(reference);
-          break;
-        case ToleranceKind::at_most:
-          check.pass = difference <= tolerance;
-          break;
-        case ToleranceKind::at_least:
-          check.pass = difference >= -tolerance;
-          break;
-      }
+    check.pass = passes(value, reference, tolerance, kind);
+    // A number the run could not give is a failed check with its reason,
+    // never an exception: a run far from the model must still get a verdict.
+    if (!std::isfinite(value))
+      check.reason = "the value could not be computed from this run (" + std::to_string(value) + ")";
+    else if (!std::isfinite(reference))
+      check.reason = "the reference could not be computed from this run (" + std::to_string(reference) + ")";
+    else if (!(tolerance >= 0.0) || !std::isfinite(tolerance) ||
+             (kind == ToleranceKind::factor && tolerance < 1.0))
+      check.reason = "the tolerance derived from this run is not a valid bound (" +
+                     std::to_string(tolerance) + ")";
+    return check;
+  }
+
+  Check failed_check(const std::string &name, const std::string &note, const std::string &reason)
+  {
+    Check check{name, NAN, NAN, NAN, ToleranceKind::absolute, false, note};
+    check.reason = reason;
+    return check;
+  }
+
+  Check not_applicable_check(const std::string &name, const std::string &note,
+                             const std::string &reason)
+  {
+    Check check{name, NAN, NAN, NAN, ToleranceKind::absolute, false, note};
+    check.applicable = false;
+    check.reason     = reason;
     return check;
   }
 
@@ -42,7 +71,7 @@ namespace swellcheck::compare
     bool counted = false;
     for (const auto &check : checks)
       {
-        if (check.advisory)
+        if (check.advisory || !check.applicable)
           continue;
         counted = true;
         if (!check.pass)
@@ -63,7 +92,19 @@ namespace swellcheck::compare
           return "at most";
         case ToleranceKind::at_least:
           return "at least";
+        case ToleranceKind::factor:
+          return "factor";
       }
     throw std::logic_error("unhandled ToleranceKind");
+  }
+
+  ToleranceKind tolerance_kind_from_string(const std::string &text)
+  {
+    for (const auto kind : {ToleranceKind::absolute, ToleranceKind::relative, ToleranceKind::at_most,
+                            ToleranceKind::at_least, ToleranceKind::factor})
+      if (to_string(kind) == text)
+        return kind;
+    throw std::invalid_argument("unknown tolerance kind '" + text +
+                                "' (expected absolute, relative, at most, at least or factor)");
   }
 } // namespace swellcheck::compare

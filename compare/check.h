@@ -13,7 +13,8 @@ namespace swellcheck::compare
     absolute, ///< |value - reference| <= tolerance
     relative, ///< |value - reference| <= tolerance |reference|
     at_most,  ///< value <= reference + tolerance (one-sided bound)
-    at_least  ///< value >= reference - tolerance (one-sided bound)
+    at_least, ///< value >= reference - tolerance (one-sided bound)
+    factor    ///< reference / tolerance <= value <= reference x tolerance (tolerance >= 1)
   };
 
   struct Check
@@ -29,10 +30,18 @@ namespace swellcheck::compare
     /// a claim of the paper that the model cannot meet for a stated reason
     /// (the note gives it). It still shows pass or FAIL.
     bool advisory = false;
+    /// False for a check that this scene cannot have (a field without
+    /// failure, an elastic-only scene): listed with the reason, never
+    /// silently left out, and not part of the verdict.
+    bool applicable = true;
+    /// Why the check failed other than by its value (not reached, not
+    /// computable), or why it does not apply; empty otherwise.
+    std::string reason;
   };
 
-  /// Builds a check and decides it. A value or reference that is not finite
-  /// never passes.
+  /// Builds a check and decides it. A value, reference or tolerance that is
+  /// not a finite number (a tolerance also not negative) never passes, and
+  /// the reason says which.
   Check make_check(const std::string &name,
                    double             value,
                    double             reference,
@@ -40,9 +49,23 @@ namespace swellcheck::compare
                    ToleranceKind      kind,
                    const std::string &note);
 
-  /// True only if there is at least one check that is not advisory and
-  /// every such check passes.
+  /// A check that failed without a value: what it measures (`note`) could
+  /// not be measured, for `reason` (e.g. no bond broke by the end of the run).
+  Check failed_check(const std::string &name, const std::string &note, const std::string &reason);
+
+  /// A check this scene does not have, listed with the reason.
+  Check not_applicable_check(const std::string &name, const std::string &note,
+                             const std::string &reason);
+
+  /// Whether a check with these numbers passes (the rule of make_check;
+  /// tests recompute the pass flags of a summary with it).
+  bool passes(double value, double reference, double tolerance, ToleranceKind kind);
+
+  /// True only if there is at least one applicable check that is not
+  /// advisory and every such check passes.
   bool all_pass(const std::vector<Check> &checks);
 
   std::string to_string(ToleranceKind kind);
+  /// The kind named by to_string; std::invalid_argument for any other text.
+  ToleranceKind tolerance_kind_from_string(const std::string &text);
 } // namespace swellcheck::compare

@@ -1,5 +1,6 @@
 #include "compare/field_checks.h"
 
+#include "compare/check_table.h"
 #include "compare/elastic_moduli.h"
 
 #include <algorithm>
@@ -27,13 +28,8 @@ namespace swellcheck::compare
     const double rho     = in.density * in.solid_fraction;
     const double c       = wave_speed(in.youngs_modulus, rho);
     const double impulse = rho * c * std::abs(in.swelling_rate) * in.initial_radius * d_max;
-    return {make_check("uniform.max_force_over_startup_impulse", largest / impulse, 0.0, 3.0,
-                       ToleranceKind::at_most,
-                       "largest |f_n| over rho c |alpha| R0 D_max: a homothety loads no "
-                       "contact beyond the dynamic lag of its start"),
-            make_check("uniform.max_force_over_yield", largest / in.normal_yield_force, 0.0, 0.1,
-                       ToleranceKind::at_most,
-                       "largest |f_n| over f_n^y: far from failure, where a gradient goes")};
+    return {make_table_check("uniform.max_force_over_startup_impulse", largest / impulse, 0.0, 3.0),
+            make_table_check("uniform.max_force_over_yield", largest / in.normal_yield_force, 0.0, 0.1)};
   }
 
   std::vector<Check> single_particle_checks(const DemSnapshot &final_state,
@@ -82,12 +78,9 @@ namespace swellcheck::compare
     const double radial_mean = radial_sum / radial;
     // Fewer than three ring bonds: nothing to judge, the check fails (NaN).
     const double ring_mean = ring >= 3 ? ring_sum / ring : std::nan("");
-    return {make_check("single_particle.radial_bonds_with_expected_sign",
-                       double(radial_expected) / radial, 1.0, 0.0, ToleranceKind::at_least,
-                       "every bond of the swelling (shrinking) particle compressive (tensile)"),
-            make_check("single_particle.ring_mean_force_over_radial", -sign * ring_mean / radial_mean,
-                       0.0, 0.0, ToleranceKind::at_least,
-                       "the orthoradial bonds around it (within 2 D) tensile (compressive) on "
-                       "average: -sign(alpha) <f_n ring> / <|f_n| radial> > 0")};
+    return {make_table_check("single_particle.radial_bonds_with_expected_sign",
+                             double(radial_expected) / radial, 1.0, 0.0),
+            make_table_check("single_particle.ring_mean_force_over_radial", -sign * ring_mean / radial_mean,
+                             0.0, 0.0)};
   }
 } // namespace swellcheck::compare

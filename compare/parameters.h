@@ -14,5 +14,8 @@ namespace swellcheck::compare
     unsigned int  bootstrap_samples      = 1000;
     std::uint64_t bootstrap_seed         = 7;
     double        independent_test_strain = 1e-4; ///< imposed strain of the elastic test
+    /// The scene breaks no bond by design: its crack and strength checks are
+    /// listed as not applicable instead of failing as not reached.
+    bool          elastic_only            = false;
   };
 } // namespace swellcheck::compare

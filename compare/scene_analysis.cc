@@ -1,6 +1,6 @@
 #include "compare/scene_analysis.h"
 
-#include "compare/paper_numbers.h"
+#include "compare/check_table.h"
 #include "compare/sample_radius.h"
 
 #include <algorithm>
@@ -89,8 +89,9 @@ namespace swellcheck::compare
       check_modulus();
       check_sigma_tt_zero_crossing();
       check_growth_of_tension();
-      check_crack_and_strength();
+      check_crack();
       state_findings();
+      out.checks.insert(out.checks.begin(), make_table_check("compare.analysis", 1.0, 1.0, 0.0));
       return std::move(out);
     }
 
@@ -225,15 +226,12 @@ namespace swellcheck::compare
         }
     }
 
+    // The checks: references, tolerance rules and their reasoning are in
+    // compare/check_table.cc; here only the numbers.
+
     /// R(t) against its parameter-free prediction.
     void check_radius()
     {
-      // R(t): the continuum predicts R(t)/R0 without any parameter, and to
-      // first order in alpha t independently of E and nu (the integral of
-      // tr(sigma) over a traction-free body vanishes). The DEM radius (edge
-      // ring, compare/sample_radius.h) moves by the radial strain alone; 10% of the
-      // predicted strain at the last snapshot before failure allows for the
-      // discreteness of the edge and the dynamic lag.
       double largest = 0.0;
       for (const std::size_t k : before)
         largest = std::max(largest, std::abs(out.radius[k].measured_ratio - out.radius[k].predicted_ratio) /
@@ -241,22 +239,15 @@ namespace swellcheck::compare
       const double strain           = out.radius[before.back()].predicted_ratio - 1.0;
       out.radius_max_relative_error = largest;
       out.radius_predicted_strain   = strain;
-      out.checks.push_back(make_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain),
-                                  ToleranceKind::at_most,
-                                  "max over snapshots before the first break of |R/R(0) - 1/(1 - "
-                                  "2 alpha t/3)| / prediction; tolerance 10% of the predicted "
-                                  "radial strain at the last of them"));
+      out.checks.push_back(
+        make_table_check("radius.max_relative_error", largest, 0.0, 0.1 * std::abs(strain)));
     }
 
     /// sigma_rt vanishes by symmetry.
     void check_symmetry()
     {
-      // sigma_rt vanishes by symmetry: its mean over an annulus should be
-      // zero within the sector spread. Value: rms over annuli and fit
-      // snapshots of sigma_rt / its standard error; 1 expected for pure
-      // noise, 2 allows for standard errors estimated from 8 sectors.
-      double sum = 0.0;
-      std::size_t n = 0;
+      double      sum = 0.0;
+      std::size_t n   = 0;
       for (const std::size_t k : out.fit_snapshots)
         for (const auto &a : out.profiles[k].annuli)
           if (a.error_rt > 0.0)
@@ -265,38 +256,25 @@ namespace swellcheck::compare
               sum += z * z;
               ++n;
             }
-      out.checks.push_back(make_check("profile.sigma_rt_z_rms", n ? std::sqrt(sum / n) : NAN, 0.0, 2.0,
-                                  ToleranceKind::at_most,
-                                  "rms of sigma_rt / standard error over annuli: zero within "
-                                  "the statistical uncertainty (symmetry)"));
+      out.checks.push_back(
+        make_table_check("profile.sigma_rt_z_rms", n ? std::sqrt(sum / n) : NAN, 0.0, 2.0));
     }
 
     /// The fitted E against the independent elastic test.
     void check_modulus()
     {
-      // The fitted E against the independent elastic test: the closed form
-      // that describes the sample gives an E that agrees with the sample's
-      // own modulus within the fit's 95% interval, plus 5% for what a
-      // homogeneous isotropic continuum cannot capture of a 1000-disk
-      // packing (the independent test's region choice moves it by 0.3%).
       const double E_ind = in.independent.youngs;
       const double half  = 0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low);
-      out.checks.push_back(make_check("fit.E_rate_exact_vs_independent",
-                                  (out.fit_rate_exact.E - E_ind) / E_ind, 0.0, half / E_ind + 0.05,
-                                  ToleranceKind::absolute,
-                                  "(E fitted against rate-exact - E_independent) / E_independent; "
-                                  "tolerance: the fit's 95% half-width plus 5%"));
+      out.checks.push_back(make_table_check("fit.E_rate_exact_vs_independent",
+                                            (out.fit_rate_exact.E - E_ind) / E_ind, 0.0,
+                                            half / E_ind + 0.05));
     }
 
     /// The zero crossing of sigma_tt at R/2.
     void check_sigma_tt_zero_crossing()
     {
-      // Zero crossing of sigma_tt at R/2 (paper): the continuum's linear
-      // profile crosses at exactly 1/2; 0.1 allows for the scatter of the
-      // annuli (about 10% of the profile's range in the DEM).
-      out.checks.push_back(make_check("profile.sigma_tt_zero_crossing_r_over_R",
-                                  out.sigma_tt_zero_crossing, 0.5, 0.1, ToleranceKind::absolute,
-                                  "r/R where a line through sigma_tt/t changes sign"));
+      out.checks.push_back(make_table_check("profile.sigma_tt_zero_crossing_r_over_R",
+                                            out.sigma_tt_zero_crossing, 0.5, 0.1));
     }
 
     /// sigma_max(t): linear up to failure, with the continuum's slope.
@@ -309,70 +287,69 @@ namespace swellcheck::compare
           measured.push_back(g.measured);
           model.push_back(g.model_unit);
         }
-      if (times.size() >= 3)
+      if (times.size() < 3)
         {
-          const LinearFit measured_line = fit_line(times, measured);
-          const LinearFit model_line    = fit_line(times, model);
-          out.stress_growth_line        = measured_line;
-          // Linear in t up to failure: the elastic response is linear to
-          // O(alpha t) ~ 1e-3, and each snapshot's E_t scatters by its sector
-          // spread (a few per cent): R^2 >= 0.95.
-          out.checks.push_back(make_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0,
-                                      0.05, ToleranceKind::at_least,
-                                      "R^2 of a line through sigma_max(t) (snapshot fits) before "
-                                      "the first break"));
-          // Its slope against the continuum with the independent E. Two
-          // uncertainties: the scatter of the snapshots' E_t in time (three
-          // standard errors of the fitted slope), and the sample's frozen
-          // disorder, which moves every E_t alike and which the time scatter
-          // cannot see: the fit of E's sector-ensemble half-width, relative.
-          // Plus the 5% allowed the continuum, as in the fit of E.
-          const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
-          const double frozen =
-            0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
-          out.checks.push_back(make_check(
-            "sigma_max.slope_ratio", slope_ratio, 1.0,
-            3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +
-              frozen + 0.05,
-            ToleranceKind::absolute,
-            "slope of sigma_max(t) / (E_independent x the rate-exact slope at E = 1)"));
+          // Listed, never left out.
+          const std::string reason = "fewer than three snapshots before the first break (" +
+                                     std::to_string(times.size()) + "): lower Output/snapshot interval";
+          out.checks.push_back(failed_table_check("sigma_max.linearity_r_squared", reason));
+          out.checks.push_back(failed_table_check("sigma_max.slope_ratio", reason));
+          return;
         }
+      const LinearFit measured_line = fit_line(times, measured);
+      const LinearFit model_line    = fit_line(times, model);
+      out.stress_growth_line        = measured_line;
+      out.checks.push_back(
+        make_table_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0, 0.05));
+      const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
+      const double frozen =
+        0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
+      out.checks.push_back(make_table_check(
+        "sigma_max.slope_ratio", slope_ratio, 1.0,
+        3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +
+          frozen + 0.05));
     }
 
-    /// Where cracks start and where they run; the paper's strength numbers.
-    void check_crack_and_strength()
+    /// Where cracks start and where they run.
+    void check_crack()
     {
-      if (out.failed)
+      const std::string variant = out.swelling ? "swelling" : "shrinkage";
+      if (!out.failed)
         {
-          // Where cracks start: the continuum's tension peaks at the centre
-          // on swelling and at the edge on shrinkage; the first bond breaks
-          // where the stress is at least 70% (swelling, r/R <= 0.3) or 40%
-          // (shrinkage, r/R >= 0.7) of that peak.
-          if (out.swelling)
-            out.checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.3, 0.0,
-                                        ToleranceKind::at_most, "swelling: cracks start at the centre"));
-          else
-            out.checks.push_back(make_check("crack.initiation_r_over_R", out.crack.r_over_R, 0.7, 0.0,
-                                        ToleranceKind::at_least, "shrinkage: cracks start at the edge"));
-          // They run outward (swelling) or inward (shrinkage): by a fifth of
-          // the radius at least before the run ends.
-          const double advance = out.swelling
-                                   ? out.crack_front.back().r_over_R - out.crack.r_over_R
-                                   : out.crack.r_over_R - out.crack_front.back().r_over_R;
-          out.checks.push_back(make_check("crack.propagation_r_over_R", advance, 0.2, 0.0,
-                                      ToleranceKind::at_least,
-                                      out.swelling ? "the crack front moves outward"
-                                                   : "the crack front moves inward"));
-          // The paper's strength numbers, from one sample and a contact law
-          // whose f_t^y, M^y, E_t and E_gamma it does not give: a factor 1.5
-          // either way is the band within which we call them reproduced.
-          out.checks.push_back(make_check("strength.ratio", out.strength.ratio, paper::strength_ratio, 0.5,
-                                      ToleranceKind::relative,
-                                      "sigma_th / sigma_y; paper about 4.3"));
-          out.checks.push_back(make_check("strength.force_ratio", out.strength.force_ratio, paper::force_ratio, 0.5,
-                                      ToleranceKind::relative,
-                                      "strongest / mean tensile force at failure; paper about 5"));
+          // A run that breaks nothing cannot say where cracks start: the
+          // checks are listed, failed ("not reached") unless the scene is
+          // elastic by design.
+          const std::string reason = not_reached_reason();
+          for (const auto &[name, name_variant] :
+               {std::pair<std::string, std::string>{"crack.initiation_r_over_R", variant},
+                {"crack.propagation_r_over_R", ""}})
+            if (in.parameters.elastic_only)
+              {
+                Check check = not_applicable_check(name, check_spec(name, name_variant).note(), reason);
+                check.kind  = check_spec(name, name_variant).kind;
+                out.checks.push_back(check);
+              }
+            else
+              out.checks.push_back(failed_table_check(name, reason, name_variant));
+          return;
         }
+      out.checks.push_back(make_table_check("crack.initiation_r_over_R", out.crack.r_over_R,
+                                            out.swelling ? 0.3 : 0.7, 0.0, variant));
+      const double advance = out.swelling ? out.crack_front.back().r_over_R - out.crack.r_over_R
+                                          : out.crack.r_over_R - out.crack_front.back().r_over_R;
+      out.checks.push_back(make_table_check("crack.propagation_r_over_R", advance, 0.2, 0.0));
+    }
+
+    std::string not_reached_reason() const
+    {
+      if (in.parameters.elastic_only)
+        return "the scene is elastic only (Compare/elastic only = true): no bond is meant to break";
+      return "not reached: no bond broke by t = " + number(in.run_end_time) +
+             (std::isfinite(in.expected_first_break_time)
+                ? ", the first break was expected near t = " + number(in.expected_first_break_time) +
+                    " (the largest bond tension extrapolated to f_n^y)"
+                : std::string(", and no bond was in tension")) +
+             "; raise Integration/end time";
     }
 
     /// What the numbers say about the closed forms.

@@ -12,6 +12,7 @@
 #include "compare/modulus_fit.h"
 #include "compare/parameters.h"
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -56,6 +57,11 @@ namespace swellcheck::compare
     UnitStressModel              paper;      ///< the paper's Eq. 8, E = 1
     std::function<double(double)> radius_ratio_prediction; ///< R(t) / R0, parameter-free
     ElasticModuli                independent; ///< from the separate elastic test
+    /// The DEM run's last time, and when its first break was to be expected
+    /// (the largest bond tension extrapolated linearly to f_n^y; NaN if the
+    /// run had no tension): what a run that never broke says.
+    double run_end_time             = 0.0;
+    double expected_first_break_time = NAN;
   };
 
   /// One DEM profile.

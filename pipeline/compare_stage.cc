@@ -1,6 +1,7 @@
 // The compare stage: a finished run's DEM snapshots against the continuum,
 // the fits of E, failure and cracks, and the checks; writes DIR/SCENE/
 // compare/*.csv and summary.json (DESIGN.md section 3).
+#include "rundir/check_json.h"
 #include "rundir/csv_reader.h"
 #include "rundir/csv_writer.h"
 #include "rundir/dem_data.h"
@@ -9,7 +10,8 @@
 #include "rundir/sample_files.h"
 
 #include "compare/paper_numbers.h"
-#include "compare/sample_checks.h"
+#include "compare/check_table.h"
+#include "compare/reproduction.h"
 #include "compare/field_checks.h"
 #include "compare/scene_analysis.h"
 #include "continuum/paper_solution.h"
@@ -29,14 +31,6 @@ namespace swellcheck::pipeline
 {
   namespace
   {
-    nlohmann::json check_json(const compare::Check &check)
-    {
-      return {{"name", check.name},           {"value", check.value},
-              {"reference", check.reference}, {"tolerance", check.tolerance},
-              {"kind", compare::to_string(check.kind)}, {"pass", check.pass},
-              {"advisory", check.advisory}, {"note", check.note}};
-    }
-
     nlohmann::json read_json_if_exists(const std::filesystem::path &path)
     {
       if (!std::filesystem::exists(path))
@@ -137,10 +131,29 @@ namespace swellcheck::pipeline
     void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
     {
       for (const auto &c : checks)
-        log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
-            << c.name << " = " << c.value
-            << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
-            << compare::to_string(c.kind) << ")\n";
+        {
+          if (!c.applicable)
+            {
+              log << "    n/a   " << c.name << ": " << c.reason << '\n';
+              continue;
+            }
+          log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
+              << c.name << " = " << c.value
+              << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
+              << compare::to_string(c.kind) << ")";
+          if (!c.reason.empty())
+            log << ": " << c.reason;
+          log << '\n';
+        }
+    }
+
+    void log_claims(std::ostream &log, const std::vector<compare::Claim> &claims)
+    {
+      log << "  reproduction of the paper's numbers (not in the verdict):\n";
+      for (const auto &c : claims)
+        log << "    " << (c.reproduced ? "reproduced    " : "not reproduced") << "  " << c.claim
+            << ": paper " << c.paper << ", this run " << c.value << " [" << c.low << ", " << c.high
+            << "]\n";
     }
 
     // The uniform and single-particle scenes: their own checks, no fits.
@@ -171,15 +184,20 @@ namespace swellcheck::pipeline
           checks            = compare::single_particle_checks(snapshots.back(), *swelling_particle,
                                                               dem_parameters.loading.swelling_rate);
         }
+      for (const auto &c : compare::checks_not_applicable_to(
+             dem::to_string(dem_parameters.loading.field),
+             "a check of another swelling field (this one fits no profile and breaks no bond by design)"))
+        checks.push_back(c);
       nlohmann::json json_checks = nlohmann::json::array();
       for (const auto &c : checks)
-        json_checks.push_back(check_json(c));
+        json_checks.push_back(rundir::check_to_json(c));
       const bool pass = compare::all_pass(checks);
       nlohmann::json summary = {{"scene", dir.filename().string()},
                                 {"verdict", pass ? "pass" : "fail"},
                                 {"field", dem::to_string(dem_parameters.loading.field)},
                                 {"sample", sample_summary(sample)},
                                 {"checks", json_checks},
+                                {"reproduction", nlohmann::json::array()},
                                 {"timing", timing_with_compare(dir, start)}};
       if (swelling_particle)
         summary["swelling_particle"] = *swelling_particle;
@@ -228,10 +246,65 @@ namespace swellcheck::pipeline
       times.push_back(first_break);
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
-    const continuum::RateExactSolution reference = continuum::solve_rate_exact(unit, times);
+    // A run far from the model (too fast, unstable, past the blow-up of
+    // R(t)) can leave the comparison nothing to compare: that is a failed
+    // check with the reason, a summary and a report, never an exception.
+    // The paper's reported numbers: the sample's statistics with the
+    // scatter between sectors of the sample at t = 0 (inside one D_max of
+    // the edge), the strength once the analysis has it.
+    compare::ReproductionInput reproduction;
+    reproduction.solid_fraction = sample.value("solid_fraction", NAN);
+    reproduction.coordination   = sample.value("coordination", NAN);
+    {
+      double d_max = 0.0;
+      for (const auto &d : in.snapshots.front().disks)
+        d_max = std::max(d_max, d.diameter);
+      reproduction.sectors = compare::sample_statistics_by_sector(
+        in.snapshots.front().disks, in.snapshots.front().contacts, in.centre,
+        in.initial_radius - d_max, 8);
+    }
+    const auto stop_with_failed_analysis = [&](const std::string &reason) {
+      // Every check of the scene is listed, failed for the same reason.
+      std::vector<compare::Check> checks = {compare::failed_table_check("compare.analysis", reason)};
+      const std::string case_of_run = in.swelling_rate > 0.0 ? "swelling" : "shrinkage";
+      for (const auto &spec : compare::check_table())
+        if (spec.scenes == "gradient" && spec.name != "compare.analysis" &&
+            (spec.variant.empty() || spec.variant == case_of_run))
+          checks.push_back(compare::failed_table_check(
+            spec.name, "the comparison stopped before this check: see compare.analysis", spec.variant));
+      for (const auto &c : compare::checks_not_applicable_to(
+             "gradient", "a check of another swelling field"))
+        checks.push_back(c);
+      reproduction.not_reached = "the comparison could not be completed: " + reason;
+      nlohmann::json json_checks = nlohmann::json::array();
+      for (const auto &c : checks)
+        json_checks.push_back(rundir::check_to_json(c));
+      const nlohmann::json summary = {{"scene", dir.filename().string()},
+                                      {"verdict", "fail"},
+                                      {"field", dem::to_string(dem_parameters.loading.field)},
+                                      {"analysis", {{"completed", false}, {"reason", reason}}},
+                                      {"sample", sample_summary(sample)},
+                                      {"checks", json_checks},
+                                      {"reproduction", rundir::claims_to_json(compare::reproduction_table(reproduction))},
+                                      {"timing", timing_with_compare(dir, start)}};
+      run.write_text("summary.json", summary.dump(2) + "\n");
+      log << "  compare: the comparison could not be completed:\n";
+      log_checks(log, checks);
+      return false;
+    };
+    std::optional<continuum::RateExactSolution> reference;
+    try
+      {
+        reference = continuum::solve_rate_exact(unit, times);
+      }
+    catch (const std::exception &error)
+      {
+        return stop_with_failed_analysis(std::string("the rate-exact solution at the DEM's times: ") +
+                                         error.what());
+      }
     std::map<double, const continuum::RateExactSnapshot *> at_time;
     for (std::size_t k = 0; k < times.size(); ++k)
-      at_time[times[k]] = &reference.snapshots[k];
+      at_time[times[k]] = &reference->snapshots[k];
     in.rate_exact = [&at_time](const double t, const double x) {
       const auto found = at_time.find(t);
       if (found == at_time.end())
@@ -248,20 +321,47 @@ namespace swellcheck::pipeline
     };
     if (std::isfinite(first_break))
       in.tensile_forces_at_failure = rundir::tensile_forces_before(dir / "dem", first_break);
+    {
+      // A run that ended before its first break: when was it to come? The
+      // largest bond tension grows linearly in time from the force-free
+      // reference state, so t f_n^y / f_max(t) at the last series row.
+      const auto [t_last, forces] = rundir::last_tensile_forces(dir / "dem");
+      in.run_end_time             = std::max(t_last, in.snapshots.back().time);
+      if (forces.strongest > 0.0)
+        in.expected_first_break_time = t_last * in.normal_yield_force / forces.strongest;
+    }
 
-    compare::SceneAnalysis a = compare::analyse_scene(in);
+    compare::SceneAnalysis a;
+    try
+      {
+        a = compare::analyse_scene(in);
+      }
+    catch (const std::exception &error)
+      {
+        return stop_with_failed_analysis(error.what());
+      }
     write_analysis_tables(run, a);
     write_model_profiles(run, a, in);
-    // The paper's sample statistics: checked where the paper's figures are
-    // reproduced (the gradient scenes).
-    for (const auto &c : compare::sample_checks(sample.value("solid_fraction", NAN),
-                                                sample.value("coordination", NAN)))
+    // Every check of the table is listed: those of the other fields as not
+    // applicable.
+    for (const auto &c : compare::checks_not_applicable_to("gradient", "a check of another swelling field"))
       a.checks.push_back(c);
+    reproduction.failed      = a.failed;
+    reproduction.not_reached = a.failed ? "" : "not reached: no bond broke by the end of the run (see "
+                                               "crack.initiation_r_over_R)";
+    reproduction.strength    = a.strength;
+    reproduction.E           = a.fit_rate_exact.E;
+    reproduction.E_low       = a.fit_rate_exact.ci95_low;
+    reproduction.E_high      = a.fit_rate_exact.ci95_high;
+    reproduction.first_break = first_break;
+    if (a.failed)
+      reproduction.force_ratio_history = rundir::tensile_force_ratio_history(dir / "dem");
+    const std::vector<compare::Claim> claims = compare::reproduction_table(reproduction);
 
     // summary.json, last.
     nlohmann::json checks = nlohmann::json::array();
     for (const auto &c : a.checks)
-      checks.push_back(check_json(c));
+      checks.push_back(rundir::check_to_json(c));
     nlohmann::json findings = nlohmann::json::array();
     for (const auto &f : a.findings)
       findings.push_back({{"name", f.name}, {"value", f.value}, {"explanation", f.explanation}});
@@ -290,6 +390,7 @@ namespace swellcheck::pipeline
        {{"max_relative_error", a.radius_max_relative_error},
         {"predicted_strain", a.radius_predicted_strain}}},
       {"checks", checks},
+      {"reproduction", rundir::claims_to_json(claims)},
       {"findings", findings},
       {"continuum", read_json_if_exists(dir / "continuum/findings.json").value("findings", nlohmann::json::array())},
       {"timing", timing}};
@@ -313,6 +414,7 @@ namespace swellcheck::pipeline
         << a.fit_rate_exact.ci95_high << "] against rate-exact, E_paper = " << a.fit_paper.E
         << ", E_independent = " << elastic.moduli.youngs << '\n';
     log_checks(log, a.checks);
+    log_claims(log, claims);
     return pass;
   }
 } // namespace swellcheck::pipeline

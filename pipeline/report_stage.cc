@@ -82,7 +82,8 @@ namespace swellcheck::pipeline
       return out;
     }
 
-    // The uniform and single-particle scenes: the sample, the final forces.
+    // The uniform and single-particle scenes, and a gradient scene whose
+    // comparison could not be completed: the sample, the final forces.
     void write_field_report(reports::SceneReport &report, const std::filesystem::path &scene_directory)
     {
       const auto            index = reports::read_snapshot_index(scene_directory);
@@ -121,7 +122,8 @@ namespace swellcheck::pipeline
     report.summary  = read_summary(scene_directory);
     report.used_prm = rundir::read_text_file(scene_directory / "used.prm");
     report.version  = rundir::version_text();
-    if (report.summary.value("field", "gradient") != "gradient")
+    if (report.summary.value("field", "gradient") != "gradient" ||
+        !reports::comparison_completed(report.summary))
       return write_field_report(report, scene_directory);
     const double E_independent = independent_modulus(report.summary, scene_directory / "summary.json");
     const double first_break   = first_break_time(report.summary);

@@ -103,6 +103,7 @@ namespace swellcheck::pipeline
     out.bootstrap_samples       = p.get_integer({"Compare"}, "bootstrap samples");
     out.bootstrap_seed          = p.get_integer({"Compare"}, "bootstrap seed");
     out.independent_test_strain = p.get_double({"Compare"}, "independent test strain");
+    out.elastic_only            = p.get_bool({"Compare"}, "elastic only");
     return out;
   }
 

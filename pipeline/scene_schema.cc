@@ -181,6 +181,10 @@ namespace swellcheck::pipeline
           "Seed of the bootstrap resampling.");
     entry("Compare", "independent test strain", text(compare.independent_test_strain), Patterns::Double(1e-12, 1e-1),
           "Strain imposed by the separate elastic test that measures E and nu.");
+    entry("Compare", "elastic only", text(compare.elastic_only), Patterns::Bool(),
+          "The scene breaks no bond by design: its crack and strength checks are listed as not "
+          "applicable. Off: a gradient run that ends before its first break fails them as not "
+          "reached.");
 
     // --- Output.
     entry("Output", "snapshot times", "",

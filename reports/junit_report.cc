@@ -33,14 +33,17 @@ namespace swellcheck::reports
     return out;
   }
 
-  void write_junit_report(std::ostream &out, const std::vector<SceneChecks> &scenes)
+  void write_junit_report(std::ostream &out, const std::vector<SceneChecks> &scenes,
+                          const std::vector<SceneClaims> &claims)
   {
     std::size_t tests = 0, failures = 0;
+    for (const auto &[scene, list] : claims)
+      tests += list.size();
     for (const auto &[scene, checks] : scenes)
       for (const auto &check : checks)
         {
           ++tests;
-          failures += !check.pass && !check.advisory;
+          failures += !check.pass && !check.advisory && check.applicable;
         }
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<testsuites name=\"swellcheck\" tests=\"" << tests << "\" failures=\"" << failures
@@ -49,26 +52,55 @@ namespace swellcheck::reports
       {
         std::size_t scene_failures = 0;
         for (const auto &check : checks)
-          scene_failures += !check.pass && !check.advisory;
+          scene_failures += !check.pass && !check.advisory && check.applicable;
         out << "  <testsuite name=\"" << xml_escape(scene) << "\" tests=\"" << checks.size()
             << "\" failures=\"" << scene_failures << "\">\n";
         for (const auto &check : checks)
           {
+            const std::string reason = check.reason.empty() ? "" : ": " + check.reason;
             const std::string what = "value " + rundir::full_precision(check.value) + ", reference " +
                                      rundir::full_precision(check.reference) + ", tolerance " +
                                      rundir::full_precision(check.tolerance) + " (" +
                                      compare::to_string(check.kind) + ")";
             out << "    <testcase classname=\"" << xml_escape(scene) << "\" name=\""
                 << xml_escape(check.name) << "\">\n";
-            if (!check.pass && check.advisory)
+            if (!check.applicable)
+              out << "      <skipped message=\"" << xml_escape("not applicable" + reason)
+                  << "\">" << xml_escape(check.note) << "</skipped>\n";
+            else if (!check.pass && check.advisory)
               out << "      <skipped message=\"" << xml_escape("advisory, not in the verdict: " + what)
                   << "\">" << xml_escape(check.note) << "</skipped>\n";
             else if (!check.pass)
-              out << "      <failure message=\"" << xml_escape(what) << "\">"
+              out << "      <failure message=\"" << xml_escape(what + reason) << "\">"
                   << xml_escape(check.note) << "</failure>\n";
             else
               out << "      <system-out>" << xml_escape(what + ": " + check.note)
                   << "</system-out>\n";
+            out << "    </testcase>\n";
+          }
+        out << "  </testsuite>\n";
+      }
+    for (const auto &[scene, list] : claims)
+      {
+        if (list.empty())
+          continue;
+        const std::string suite = scene + " reproduction";
+        out << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << list.size()
+            << "\" failures=\"0\">\n";
+        for (const auto &claim : list)
+          {
+            const std::string what = "paper " + rundir::full_precision(claim.paper) + ", this run " +
+                                     rundir::full_precision(claim.value) + " in [" +
+                                     rundir::full_precision(claim.low) + ", " +
+                                     rundir::full_precision(claim.high) + "] (" + claim.interval_from + ")";
+            out << "    <testcase classname=\"" << xml_escape(suite) << "\" name=\""
+                << xml_escape(claim.claim) << "\">\n";
+            if (claim.reproduced)
+              out << "      <system-out>" << xml_escape("reproduced: " + what + ". " + claim.reason)
+                  << "</system-out>\n";
+            else
+              out << "      <skipped message=\"" << xml_escape("not reproduced: " + what) << "\">"
+                  << xml_escape(claim.reason) << "</skipped>\n";
             out << "    </testcase>\n";
           }
         out << "  </testsuite>\n";

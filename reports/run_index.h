@@ -18,12 +18,15 @@ namespace swellcheck::reports
     bool        has_summary = false;
     std::string verdict;         ///< summary.json's, "" without one
     std::size_t checks = 0, failed_checks = 0;
+    std::size_t claims = 0, reproduced = 0; ///< the paper's numbers, and how many reproduced
     bool        has_report = false; ///< SCENE/report/index.html exists
   };
 
   /// Reads the checks of DIR/SCENE/summary.json (InputError naming the file
   /// if one is malformed). Scenes without summary.json have no checks.
   SceneChecks read_scene_checks(const std::filesystem::path &scene_directory);
+  /// The reproduction table of DIR/SCENE/summary.json (none without one).
+  SceneClaims read_scene_claims(const std::filesystem::path &scene_directory);
 
   /// DIR/index.html and DIR/checks.xml over `scene_directories` (each a
   /// subdirectory of `dir`).

@@ -75,16 +75,22 @@ namespace swellcheck::reports
       if (summary.contains("checks") && summary.at("checks").is_array())
         for (const auto &check : summary.at("checks"))
           {
-            const bool pass     = check.value("pass", false);
-            const bool advisory = check.value("advisory", false);
+            const bool pass       = check.value("pass", false);
+            const bool advisory   = check.value("advisory", false);
+            const bool applicable = check.value("applicable", true);
+            const std::string reason = text_at(check, "reason", "");
+            const std::string note =
+              html_escape(text_at(check, "note", "")) +
+              (reason.empty() ? "" : "<br><strong>" + html_escape(reason) + "</strong>");
             rows.push_back({"<code>" + html_escape(text_at(check, "name")) + "</code>",
                             number_cell(number_at(check, "value"), 6),
                             number_cell(number_at(check, "reference"), 6),
                             number_cell(number_at(check, "tolerance"), 6),
                             html_escape(text_at(check, "kind")),
-                            verdict_badge(pass, std::string(pass ? "pass" : "FAIL") +
-                                                  (advisory ? " (advisory)" : "")),
-                            html_escape(text_at(check, "note", ""))});
+                            applicable ? verdict_badge(pass, std::string(pass ? "pass" : "FAIL") +
+                                                               (advisory ? " (advisory)" : ""))
+                                       : "<td>n/a</td>",
+                            note});
           }
       const std::string verdict = text_at(summary, "verdict", "unknown");
       return section(
@@ -92,9 +98,43 @@ namespace swellcheck::reports
         "<p>Verdict: " + verdict_badge(verdict == "pass", verdict) + " (" +
           std::to_string(rows.size()) +
           " checks; the verdict is pass only if every check passes, advisory checks aside: "
-          "they show a claim of the paper the model cannot meet, and the note says why).</p>\n" +
+          "they show a claim of the paper the model cannot meet, and the note says why; a check "
+          "marked n/a does not apply to this scene, and the reason says why).</p>\n" +
           html_table({"check", "value", "reference", "tolerance", "kind", "pass", "note"}, rows,
                      "checks"));
+    }
+
+    // The paper's reported numbers, apart from the verdict.
+    std::string reproduction_section(const json &summary)
+    {
+      if (!summary.contains("reproduction") || !summary.at("reproduction").is_array() ||
+          summary.at("reproduction").empty())
+        return "";
+      std::vector<std::vector<std::string>> rows;
+      for (const auto &claim : summary.at("reproduction"))
+        {
+          const bool        reproduced = text_at(claim, "status", "") == "reproduced";
+          const json       &interval   = claim.contains("interval") ? claim.at("interval") : json::array();
+          const auto bound = [&](const std::size_t k) {
+            return interval.is_array() && interval.size() > k && interval[k].is_number()
+                     ? format_number(interval[k].get<double>())
+                     : std::string("—");
+          };
+          rows.push_back({html_escape(text_at(claim, "claim", "")),
+                          number_cell(number_at(claim, "paper")), number_cell(number_at(claim, "value")),
+                          "<td>[" + bound(0) + ", " + bound(1) + "]</td>",
+                          verdict_badge(reproduced, reproduced ? "reproduced" : "not reproduced"),
+                          html_escape(text_at(claim, "interval_from", "")) + "<br>" +
+                            html_escape(text_at(claim, "reason", ""))});
+        }
+      return section(
+        "reproduction", "The paper's numbers (reproduction, not in the verdict)",
+        "<p>The numbers the paper reports, against this run. A claim is reproduced when the "
+        "paper's value lies inside the run's own uncertainty interval (not inside a tolerance); "
+        "the reason says what is known about the difference. These do not decide the exit "
+        "status: the verification checks above do.</p>\n" +
+          html_table({"claim", "paper", "this run", "interval", "status", "interval from; reason"}, rows,
+                     "reproduction"));
     }
 
     std::string sample_section(const SceneReport &report)
@@ -325,38 +365,50 @@ namespace swellcheck::reports
              contents + "</header>\n";
     }
 
-    // The uniform and single-particle scenes: their force picture and checks.
+    // The uniform and single-particle scenes, and a gradient scene whose
+    // comparison stopped: their force picture and checks.
     std::string field_scene_report_html(const SceneReport &report)
     {
       const json        &summary = report.summary;
       const std::string  field   = text_at(summary, "field");
       const SceneFigures &f      = report.figures;
       const bool single = field == "single-particle";
+      const bool stopped = !comparison_completed(summary);
       const std::string caption =
         "Normal contact forces at t = " + format_number(f.forces_time) +
         ", the final state: tensile contacts (f<sub>n</sub> &lt; 0, compression positive) in red, "
         "compressive ones in blue, the line width proportional to |f<sub>n</sub>| (the widest, " +
         format_number(largest_force_line_width) + " px, is |f<sub>n</sub>| = " +
         format_number(f.largest_normal_force) + ", E<sub>n</sub> = 1). " +
-        (single ? "The neighbourhood of the one swelling particle (paper Fig. 2): it pushes its "
+        (stopped ? "The comparison with the continuum could not be completed: " +
+                     html_escape(text_at(object_at(summary, "analysis"), "reason", "")) +
+                     " The check compare.analysis fails with this reason."
+         : single ? std::string("The neighbourhood of the one swelling particle (paper Fig. 2): it pushes its "
                   "neighbours apart, so the contacts along the radii from it are compressive and "
-                  "the ring of contacts around it is in tension (hoop), decaying with the distance."
-                : "Every particle swells at one rate, a homothety: the contact actions stay at the "
-                  "small dynamic lag of the start-up, with no pattern growing with time.");
+                  "the ring of contacts around it is in tension (hoop), decaying with the distance.")
+                : std::string("Every particle swells at one rate, a homothety: the contact actions stay at the "
+                  "small dynamic lag of the start-up, with no pattern growing with time."));
       const std::string header =
         page_header(report, "The bonded-disk sample under the " + html_escape(field) + " swelling field", "");
       return html_page("swellcheck report: " + report.scene,
                        header + checks_section(summary) + sample_section(report) +
-                         section("forces", single ? "Single-particle swelling (paper Fig. 2)"
-                                                  : "Uniform swelling: a homothety",
+                         section("forces", stopped  ? "The final state (the comparison stopped)"
+                                           : single ? "Single-particle swelling (paper Fig. 2)"
+                                                    : "Uniform swelling: a homothety",
                                  figure("fig-forces", f.forces_svg, caption)) +
                          run_section(report));
     }
   } // namespace
 
+  bool comparison_completed(const json &summary)
+  {
+    return !(summary.contains("analysis") && summary.at("analysis").is_object() &&
+             !summary.at("analysis").value("completed", true));
+  }
+
   std::string scene_report_html(const SceneReport &report)
   {
-    if (text_at(report.summary, "field", "gradient") != "gradient")
+    if (text_at(report.summary, "field", "gradient") != "gradient" || !comparison_completed(report.summary))
       return field_scene_report_html(report);
     const json       &summary = report.summary;
     const std::string header  = page_header(
@@ -365,6 +417,7 @@ namespace swellcheck::reports
       "elastic continuum",
       "<nav><ul>\n"
       "<li><a href=\"#checks\">Verdict and checks</a></li>\n"
+      "<li><a href=\"#reproduction\">The paper's numbers</a></li>\n"
       "<li><a href=\"#sample\">The sample</a></li>\n"
       "<li><a href=\"#forces\">Normal forces before failure</a></li>\n"
       "<li><a href=\"#profiles\">Stress profiles</a></li>\n"
@@ -376,7 +429,7 @@ namespace swellcheck::reports
       "<li><a href=\"#run\">Timings, parameters, versions</a></li>\n"
       "</ul></nav>\n");
     return html_page("swellcheck report: " + report.scene,
-                     header + checks_section(summary) + sample_section(report) +
+                     header + checks_section(summary) + reproduction_section(summary) + sample_section(report) +
                        forces_section(report) + profiles_section(report) + growth_section(report) +
                        crack_section(report) + strength_section(summary) + moduli_section(summary) +
                        continuum_section(summary) + run_section(report));

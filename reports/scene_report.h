@@ -37,4 +37,7 @@ namespace swellcheck::reports
 
   /// The whole page, self-contained (figures as inline SVG).
   std::string scene_report_html(const SceneReport &report);
+  /// False when summary.json says the comparison stopped (analysis.completed
+  /// false): its report shows the checks, the sample and the final state.
+  bool comparison_completed(const nlohmann::json &summary);
 } // namespace swellcheck::reports

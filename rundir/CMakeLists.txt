@@ -11,6 +11,7 @@ add_custom_target(swellcheck_git_commit
   COMMENT "Reading the git commit")
 
 add_library(swellcheck_rundir STATIC
+  check_json.cc
   csv_reader.cc
   csv_writer.cc
   dem_data.cc

@@ -29,6 +29,12 @@ namespace swellcheck::rundir
 
   /// Strongest and mean tensile force of the intact bonds in the last row of
   /// dem/series.csv before `time`.
+  /// (t, strongest / mean tensile force) of every row of dem/series.csv.
+  std::vector<std::pair<double, double>> tensile_force_ratio_history(const std::filesystem::path &dem_directory);
+
+  /// The last row of dem/series.csv: its time and the tensile forces then.
+  std::pair<double, compare::TensileForces> last_tensile_forces(const std::filesystem::path &dem_directory);
+
   compare::TensileForces tensile_forces_before(const std::filesystem::path &dem_directory,
                                                double                       time);
 

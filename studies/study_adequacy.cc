@@ -85,6 +85,7 @@ namespace swellcheck::studies
           r.failure    = m.failure;
           if (m.summary.contains("checks"))
             for (const auto &c : m.summary.at("checks"))
+              if (c.value("applicable", true) && c.at("value").is_number() && c.at("tolerance").is_number())
               {
                 r.values[c.at("name")]     = c.at("value").get<double>();
                 r.tolerances[c.at("name")] = c.at("tolerance").get<double>();

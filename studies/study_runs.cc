@@ -69,7 +69,7 @@ namespace swellcheck::studies
     std::string names;
     if (m.summary.contains("checks"))
       for (const auto &c : m.summary.at("checks"))
-        if (!c.at("pass").get<bool>() && !c.value("advisory", false))
+        if (!c.at("pass").get<bool>() && !c.value("advisory", false) && c.value("applicable", true))
           names += (names.empty() ? "" : separator) + c.at("name").get<std::string>();
     return names;
   }

@@ -59,17 +59,13 @@ namespace swellcheck::pipeline
       {
         for (const auto *key : {"name", "value", "reference", "tolerance", "pass"})
           EXPECT_TRUE(check.contains(key)) << key;
-        // Every check passes but the advisory one (the paper's solid
-        // fraction, out of reach of its diameters: compare/sample_checks.cc).
-        if (check.value("advisory", false))
-          {
-            EXPECT_EQ(check.at("name"), "sample.solid_fraction");
-            EXPECT_FALSE(check.at("pass").get<bool>()) << check.dump();
-          }
+        // Every check that applies passes; the others (the uniform and
+        // single-particle fields') are listed with the reason.
+        EXPECT_FALSE(check.value("advisory", false)) << check.dump();
+        if (check.value("applicable", true))
+          EXPECT_TRUE(check.at("pass").get<bool>()) << check.dump();
         else
-          {
-            EXPECT_TRUE(check.at("pass").get<bool>()) << check.dump();
-          }
+          EXPECT_FALSE(check.value("reason", "").empty()) << check.dump();
       }
     EXPECT_EQ(s.at("verdict"), "pass");
     for (const auto *key : {"sigma_y", "sigma_th", "ratio", "force_ratio"})

@@ -147,22 +147,30 @@ namespace swellcheck::reports
     EXPECT_EQ(html.find("<link"), std::string::npos);
     EXPECT_EQ(html.find("@import"), std::string::npos);
 
-    // checks.xml: well formed, one testcase per check, the failures counted.
+    // checks.xml: well formed, one testcase per check and per claim of the
+    // reproduction table, the failures counted (checks that apply only),
+    // not-applicable checks and claims not reproduced skipped.
     const std::string xml = read_file(scratch / "checks.xml");
     EXPECT_EQ(xml_problem(xml), "");
     std::size_t failed = 0, skipped = 0;
     for (const auto &check : summary.at("checks"))
       {
-        const bool advisory = check.value("advisory", false);
-        failed += !check.at("pass").get<bool>() && !advisory;
-        skipped += !check.at("pass").get<bool>() && advisory;
+        const bool advisory   = check.value("advisory", false);
+        const bool applicable = check.value("applicable", true);
+        failed += !check.at("pass").get<bool>() && !advisory && applicable;
+        skipped += !applicable || (!check.at("pass").get<bool>() && advisory);
       }
-    EXPECT_EQ(count(xml, "<testcase "), summary.at("checks").size());
+    const std::size_t claims = summary.at("reproduction").size();
+    EXPECT_GT(claims, 0u);
+    for (const auto &claim : summary.at("reproduction"))
+      skipped += claim.at("status") != "reproduced";
+    EXPECT_EQ(count(xml, "<testcase "), summary.at("checks").size() + claims);
     EXPECT_EQ(count(xml, "<failure "), failed);
     EXPECT_EQ(count(xml, "<skipped "), skipped);
-    EXPECT_EQ(attribute(xml, "<testsuites", "tests"), std::to_string(summary.at("checks").size()));
+    EXPECT_EQ(attribute(xml, "<testsuites", "tests"), std::to_string(summary.at("checks").size() + claims));
     EXPECT_EQ(attribute(xml, "<testsuites", "failures"), std::to_string(failed));
     EXPECT_EQ(attribute(xml, "<testsuite ", "name"), "small-swelling");
+    EXPECT_NE(xml.find("<testsuite name=\"small-swelling reproduction\""), std::string::npos);
 
     // The run index links the scene's report and gives its verdict.
     const std::string index = read_file(scratch / "index.html");

@@ -201,7 +201,10 @@ namespace swellcheck::studies
           // by half its tolerance.
           EXPECT_LT(table.number(r, "change_over_tolerance"), 0.5) << table.text(r, "check");
         }
-    EXPECT_GE(mass_following, 8u);
+    // The six checks with a tolerance above 0 (radius, sigma_rt, fit of E,
+    // zero crossing, linearity and slope of sigma_max; the paper's strength
+    // numbers are the reproduction table's, not checks).
+    EXPECT_GE(mass_following, 6u);
     EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
   }
 

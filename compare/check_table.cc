@@ -1,0 +1,139 @@
+#include "compare/check_table.h"
+
+#include <stdexcept>
+
+namespace swellcheck::compare
+{
+  namespace
+  {
+    using K = ToleranceKind;
+
+    const std::vector<CheckSpec> table = {
+      {"compare.analysis", "", K::absolute, "1 (the comparison completed)", "0",
+       "1 when every step of the comparison ran. Fails, with the reason, when the run leaves nothing to compare (no snapshot between t = 0 "
+       "and the first break, a continuum model that cannot be evaluated at the run's times): a "
+       "run far from the model still gets a verdict.",
+       "gradient"},
+      {"radius.max_relative_error", "", K::at_most, "0",
+       "10% of the predicted radial strain R_pred/R0 - 1 at the last snapshot before the first break",
+       "Max over the snapshots before the first break of |R/R(0) - 1/(1 - 2 alpha t/3)| / prediction. "
+       "The continuum predicts R(t)/R0 without any parameter, and to first order in alpha t "
+       "independently of E and nu (the integral of tr(sigma) over a traction-free body vanishes). "
+       "The DEM radius (the edge ring) moves by the radial strain alone; 10% of it allows for the "
+       "discreteness of the edge and the dynamic lag.",
+       "gradient"},
+      {"profile.sigma_rt_z_rms", "", K::at_most, "0", "2",
+       "rms over annuli and fit snapshots of sigma_rt / its standard error: sigma_rt vanishes by "
+       "symmetry, so 1 is expected for pure noise; 2 allows for standard errors estimated from 8 "
+       "sectors.",
+       "gradient"},
+      {"fit.E_rate_exact_vs_independent", "", K::absolute, "0",
+       "the fit's 95% half-width over E_independent, plus 0.05",
+       "(E fitted against rate-exact - E_independent) / E_independent: the closed form that "
+       "describes the sample gives an E that agrees with the sample's own modulus within the "
+       "fit's 95% interval, plus 5% for what a homogeneous isotropic continuum cannot capture of "
+       "a 1000-disk packing (the independent test's region choice moves it by 0.3%).",
+       "gradient"},
+      {"profile.sigma_tt_zero_crossing_r_over_R", "", K::absolute, "0.5", "0.1",
+       "r/R where a line through sigma_tt/t (the fit snapshots' annuli) changes sign: the "
+       "continuum's linear profile crosses at exactly 1/2 (the paper's R/2); 0.1 allows for the "
+       "scatter of the annuli (about 10% of the profile's range in the DEM).",
+       "gradient"},
+      {"sigma_max.linearity_r_squared", "", K::at_least, "1", "0.05",
+       "R^2 of a line through sigma_max(t) (each snapshot's own fit of E) before the first break: "
+       "the elastic response is linear to O(alpha t) ~ 1e-3, and each snapshot's E scatters by "
+       "its sector spread (a few per cent): R^2 >= 0.95. Needs three snapshots before the break.",
+       "gradient"},
+      {"sigma_max.slope_ratio", "", K::absolute, "1",
+       "three standard errors of the fitted slope (relative) + the fit of E's relative 95% "
+       "half-width + 0.05",
+       "Slope of sigma_max(t) / (E_independent x the rate-exact slope at E = 1). Two "
+       "uncertainties: the scatter of the snapshots' E in time (three standard errors of the "
+       "slope), and the sample's frozen disorder, which moves every snapshot's E alike and which "
+       "the time scatter cannot see (the fit of E's sector-ensemble half-width); plus the 5% "
+       "allowed the continuum, as in the fit of E.",
+       "gradient"},
+      {"crack.initiation_r_over_R", "swelling", K::at_most, "0.3", "0",
+       "r/R of the first broken bond. Swelling: the continuum's tension peaks at the centre, and "
+       "the first bond breaks where the stress is at least 70% of that peak (r/R <= 0.3). Fails as "
+       "not reached if no bond broke (unless Compare/elastic only).",
+       "gradient"},
+      {"crack.initiation_r_over_R", "shrinkage", K::at_least, "0.7", "0",
+       "r/R of the first broken bond. Shrinkage: the continuum's tension peaks at the edge, and "
+       "the first bond breaks where the stress is at least 40% of that peak (r/R >= 0.7). Fails as "
+       "not reached if no bond broke (unless Compare/elastic only).",
+       "gradient"},
+      {"crack.propagation_r_over_R", "", K::at_least, "0.2", "0",
+       "How far the crack front runs from the first break by the end of the run, in r/R: outward "
+       "on swelling, inward on shrinkage, by a fifth of the radius at least. Fails as not reached "
+       "if no bond broke (unless Compare/elastic only).",
+       "gradient"},
+      {"uniform.max_force_over_startup_impulse", "", K::at_most, "0", "3",
+       "Largest |f_n| over rho c |alpha| R0 D_max: a homothety loads no contact beyond the dynamic "
+       "lag of its start (the edge reaches the speed |alpha| R0 from rest, which sends a stress "
+       "rho c v through the sample, on a contact of width D_max); 3 of that impulse at most.",
+       "uniform"},
+      {"uniform.max_force_over_yield", "", K::at_most, "0", "0.1",
+       "Largest |f_n| over f_n^y: a homothety stays far from failure, where a gradient goes.",
+       "uniform"},
+      {"single_particle.radial_bonds_with_expected_sign", "", K::at_least, "1", "0",
+       "The fraction of the swelling (shrinking) particle's bonds that are compressive (tensile): "
+       "all of them (the paper's Fig. 2).",
+       "single-particle"},
+      {"single_particle.ring_mean_force_over_radial", "", K::at_least, "0", "0",
+       "-sign(alpha) <f_n ring> / <|f_n| radial>: the orthoradial bonds around the particle "
+       "(within 2 D) are tensile (compressive) on average (the paper's Fig. 2).",
+       "single-particle"},
+    };
+  } // namespace
+
+  std::string CheckSpec::note() const
+  {
+    return reasoning + " [reference " + reference + "; " + to_string(kind) + ", tolerance " +
+           tolerance + "]";
+  }
+
+  const std::vector<CheckSpec> &check_table()
+  {
+    return table;
+  }
+
+  const CheckSpec &check_spec(const std::string &name, const std::string &variant)
+  {
+    for (const auto &spec : table)
+      if (spec.name == name && spec.variant == variant)
+        return spec;
+    throw std::logic_error("no check '" + name + "'" + (variant.empty() ? "" : " (" + variant + ")") +
+                           " in compare/check_table.cc");
+  }
+
+  Check make_table_check(const std::string &name, const double value, const double reference,
+                         const double tolerance, const std::string &variant)
+  {
+    const CheckSpec &spec = check_spec(name, variant);
+    return make_check(name, value, reference, tolerance, spec.kind, spec.note());
+  }
+
+  Check failed_table_check(const std::string &name, const std::string &reason, const std::string &variant)
+  {
+    const CheckSpec &spec  = check_spec(name, variant);
+    Check            check = failed_check(name, spec.note(), reason);
+    check.kind             = spec.kind;
+    return check;
+  }
+
+  std::vector<Check> checks_not_applicable_to(const std::string &field, const std::string &reason)
+  {
+    std::vector<Check> out;
+    std::string        last;
+    for (const auto &spec : table)
+      if (spec.scenes != field && spec.name != last)
+        {
+          Check check = not_applicable_check(spec.name, spec.note(), reason);
+          check.kind  = spec.kind;
+          out.push_back(check);
+          last = spec.name;
+        }
+    return out;
+  }
+} // namespace swellcheck::compare
