@@ -14,6 +14,13 @@ namespace swellcheck::compare
        "and the first break, a continuum model that cannot be evaluated at the run's times): a "
        "run far from the model still gets a verdict.",
        "gradient"},
+      {"sample.elastic_test_admissible", "", K::absolute, "1 (admissible)", "0",
+       "The sample's independent elastic test gives an elastic material the continuum admits: "
+       "E > 0, and -1 < nu < 1 in plane stress (the 2D, areal moduli of a disk network; a soft "
+       "tangential spring gives nu near 0.6), -1 < nu < 1/2 in plane strain. Otherwise the "
+       "discrete model has no continuum to be compared with: a failed check of the model, not bad "
+       "input.",
+       "gradient"},
       {"radius.max_relative_error", "", K::at_most, "0",
        "10% of the predicted radial strain R_pred/R0 - 1 at the last snapshot before the first break",
        "Max over the snapshots before the first break of |R/R(0) - 1/(1 - 2 alpha t/3)| / prediction. "

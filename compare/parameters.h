@@ -11,8 +11,6 @@ namespace swellcheck::compare
     double        annulus_width          = 2.0;  ///< in D_min
     double        inner_radius           = 3.0;  ///< innermost region: a disk of this radius
     unsigned int  fit_times              = 4;    ///< snapshots before failure used by the fits
-    unsigned int  bootstrap_samples      = 1000;
-    std::uint64_t bootstrap_seed         = 7;
     double        independent_test_strain = 1e-4; ///< imposed strain of the elastic test
     /// The scene breaks no bond by design: its crack and strength checks are
     /// listed as not applicable instead of failing as not reached.

@@ -51,16 +51,25 @@ namespace swellcheck::continuum
                                 "': expected arkode explicit, arkode implicit or ida");
   }
 
+  std::string inadmissible_moduli(const double E, const double nu, const PlaneModel plane)
+  {
+    if (!(std::isfinite(E) && E > 0.0))
+      return "E must be a positive number (it is " + std::to_string(E) + ")";
+    const double upper = plane == PlaneModel::plane_stress ? 1.0 : 0.5;
+    if (!(std::isfinite(nu) && nu > -1.0 && nu < upper))
+      return "Poisson ratio must lie in (-1, " + std::string(upper == 1.0 ? "1" : "0.5") + ") in " +
+             to_string(plane) + " (it is " + std::to_string(nu) + ")";
+    return "";
+  }
+
   void validate(const Parameters &p)
   {
     const auto require = [](const bool ok, const std::string &what) {
       if (!ok)
         throw std::invalid_argument("continuum parameters: " + what);
     };
-    require(std::isfinite(p.youngs_modulus) && p.youngs_modulus > 0.0,
-            "E must be a positive number");
-    require(std::isfinite(p.poisson_ratio) && p.poisson_ratio > -1.0 && p.poisson_ratio < 0.5,
-            "Poisson ratio must lie in (-1, 0.5)");
+    const std::string moduli = inadmissible_moduli(p.youngs_modulus, p.poisson_ratio, p.plane);
+    require(moduli.empty(), moduli);
     require(std::isfinite(p.swelling_rate), "swelling rate alpha must be a finite number");
     require(std::isfinite(p.initial_radius) && p.initial_radius > 0.0,
             "R0 must be a positive number");

@@ -53,6 +53,12 @@ namespace swellcheck::continuum
   };
 
   /// Throws std::invalid_argument naming the first field that is out of
-  /// range (E > 0, -1 < nu < 1/2, R0 > 0, end time > 0, finite alpha, ...).
+  /// range (inadmissible_moduli, R0 > 0, end time > 0, finite alpha, ...).
   void validate(const Parameters &parameters);
+
+  /// Why E and nu are not an admissible elastic material for `plane`, or ""
+  /// if they are: E > 0, and -1 < nu < 1 in plane stress (the 2D, areal
+  /// moduli of a disk network reach nu near 1 when the tangential springs
+  /// are soft), -1 < nu < 1/2 in plane strain.
+  std::string inadmissible_moduli(double youngs_modulus, double poisson_ratio, PlaneModel plane);
 } // namespace swellcheck::continuum

@@ -237,6 +237,12 @@ namespace swellcheck::pipeline
     // the report draws.
     continuum::Parameters unit = continuum_parameters_of_run(scene, run, nullptr);
     unit.youngs_modulus        = 1.0;
+    // The sample's own moduli must be an elastic material the continuum admits.
+    const std::string inadmissible =
+      continuum::inadmissible_moduli(elastic.moduli.youngs, elastic.moduli.poisson, unit.plane);
+    compare::Check admissible = compare::make_table_check("sample.elastic_test_admissible",
+                                                          inadmissible.empty() ? 1.0 : 0.0, 1.0, 0.0);
+    admissible.reason = inadmissible;
     const double first_break   = compare::first_break_time(in.breaks);
     std::vector<double> times;
     for (const auto &s : in.snapshots)
@@ -268,7 +274,9 @@ namespace swellcheck::pipeline
       std::vector<compare::Check> checks = {compare::failed_table_check("compare.analysis", reason)};
       const std::string case_of_run = in.swelling_rate > 0.0 ? "swelling" : "shrinkage";
       for (const auto &spec : compare::check_table())
-        if (spec.scenes == "gradient" && spec.name != "compare.analysis" &&
+        if (spec.name == "sample.elastic_test_admissible")
+          checks.push_back(admissible);
+        else if (spec.scenes == "gradient" && spec.name != "compare.analysis" &&
             (spec.variant.empty() || spec.variant == case_of_run))
           checks.push_back(compare::failed_table_check(
             spec.name, "the comparison stopped before this check: see compare.analysis", spec.variant));
@@ -292,6 +300,9 @@ namespace swellcheck::pipeline
       log_checks(log, checks);
       return false;
     };
+    if (!inadmissible.empty())
+      return stop_with_failed_analysis("the sample's elastic test gives no admissible material: " +
+                                       inadmissible);
     std::optional<continuum::RateExactSolution> reference;
     try
       {
@@ -342,6 +353,7 @@ namespace swellcheck::pipeline
       }
     write_analysis_tables(run, a);
     write_model_profiles(run, a, in);
+    a.checks.insert(a.checks.begin() + 1, admissible);
     // Every check of the table is listed: those of the other fields as not
     // applicable.
     for (const auto &c : compare::checks_not_applicable_to("gradient", "a check of another swelling field"))

@@ -88,6 +88,24 @@ namespace swellcheck::pipeline
     continuum::Results results;
     std::string        source;
     const auto         parameters = continuum_parameters_of_run(run, &source);
+    if (source != "scene")
+      if (const std::string why = continuum::inadmissible_moduli(
+            parameters.youngs_modulus, parameters.poisson_ratio, parameters.plane);
+          !why.empty())
+        {
+          // The sample's own moduli are no elastic material: a finding of
+          // the model, which compare turns into a failed check, not bad input.
+          run.directory.write("continuum/findings.json", [&](std::ostream &out) {
+            out << nlohmann::json{{"findings", nlohmann::json::array()},
+                                  {"integrators", nlohmann::json::array()},
+                                  {"inadmissible_sample_moduli", why}}
+                     .dump(2)
+                << '\n';
+          });
+          *run.log << "  continuum: not solved: the sample's elastic test gives no admissible "
+                      "material: " << why << '\n';
+          return;
+        }
     try
       {
         results = continuum::solve_all(parameters);

@@ -100,8 +100,6 @@ namespace swellcheck::pipeline
     out.annulus_width           = p.get_double({"Compare"}, "annulus width");
     out.inner_radius            = p.get_double({"Compare"}, "inner radius");
     out.fit_times               = p.get_integer({"Compare"}, "fit times");
-    out.bootstrap_samples       = p.get_integer({"Compare"}, "bootstrap samples");
-    out.bootstrap_seed          = p.get_integer({"Compare"}, "bootstrap seed");
     out.independent_test_strain = p.get_double({"Compare"}, "independent test strain");
     out.elastic_only            = p.get_bool({"Compare"}, "elastic only");
     return out;

@@ -15,6 +15,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace swellcheck::pipeline
@@ -117,6 +118,54 @@ namespace swellcheck::pipeline
             }
         }
     }
+
+    // A key given a value where that value changes nothing is refused by
+    // name: a user's setting is either used or reported, never dropped.
+    // (Only values other than the default count: a printed `params` file
+    // sets every key to its default and stays a valid scene.)
+    void refuse_keys_without_effect(const Scene &scene, const std::string &file)
+    {
+      std::map<std::string, std::string> defaults;
+      for (const auto &entry : Scene::declared_entries())
+        defaults[entry.section + "/" + entry.name] = entry.default_value;
+      const auto changed = [&](const std::string &section, const std::string &name) {
+        const std::string value = scene.get(section, name), fallback = defaults.at(section + "/" + name);
+        if (value == fallback)
+          return false;
+        try
+          {
+            return std::stod(value) != std::stod(fallback); // 1e-3 and 0.001 are one value
+          }
+        catch (const std::exception &)
+          {
+            return true;
+          }
+      };
+      const auto refuse = [&](const std::string &key, const std::string &why) {
+        throw rundir::InputError(file + ": " + key + " = '" + scene.get(key.substr(0, key.find('/')),
+                                                                         key.substr(key.find('/') + 1)) +
+                                 "' has no effect: " + why);
+      };
+      // (Continuum/R0 stays: it is the radius of a continuum run without a
+      // sample, DESIGN.md section 3.)
+      if (scene.get("Continuum", "use sample moduli") == "true")
+        for (const auto *name : {"E", "Poisson ratio"})
+          if (changed("Continuum", name))
+            refuse(std::string("Continuum/") + name,
+                   "with Continuum/use sample moduli = true the sample's own value (its elastic test, "
+                   "dem/elastic_test.json) replaces it; set use sample moduli = false to use it, or "
+                   "remove it");
+      if (scene.get("Loading", "swelling field") != "single-particle" && changed("Loading", "particle"))
+        refuse("Loading/particle", "only the single-particle swelling field swells one chosen particle "
+                                   "(Loading/swelling field = " + scene.get("Loading", "swelling field") + ")");
+      if (scene.get("Integration", "end condition") != "crack through" &&
+          changed("Integration", "crack through centre radius"))
+        refuse("Integration/crack through centre radius",
+               "it is read only with Integration/end condition = crack through (it is " +
+                 scene.get("Integration", "end condition") + ")");
+      if (scene.get("Continuum", "time integrator") == "ida" && changed("Continuum", "integrator order"))
+        refuse("Continuum/integrator order", "IDA chooses its own order (Continuum/time integrator = ida)");
+    }
   } // namespace
 
   Scene Scene::load(const std::string &name_or_path)
@@ -171,6 +220,7 @@ namespace swellcheck::pipeline
       {
         throw rundir::InputError(file + ": " + one_line(error.what()));
       }
+    refuse_keys_without_effect(scene, file);
     return scene;
   }
 } // namespace swellcheck::pipeline

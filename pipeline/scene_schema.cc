@@ -126,8 +126,9 @@ namespace swellcheck::pipeline
     // --- Continuum: the elastic disk with metric change.
     entry("Continuum", "E", text(continuum.youngs_modulus), Patterns::Double(1e-300, 1e300),
           "Effective 2D Young's modulus (1 unless given or fitted).");
-    entry("Continuum", "Poisson ratio", text(continuum.poisson_ratio), Patterns::Double(-0.999, 0.499),
-          "Effective Poisson ratio nu.");
+    entry("Continuum", "Poisson ratio", text(continuum.poisson_ratio), Patterns::Double(-0.999, 0.999),
+          "Effective Poisson ratio nu: in (-1, 1) in plane stress (the 2D moduli of a disk network), "
+          "in (-1, 0.5) in plane strain.");
     entry("Continuum", "use sample moduli", "true", Patterns::Bool(),
           "With a DEM run in the directory: E, nu and R0 of the sample (its elastic test) "
           "replace Continuum/E, Poisson ratio and R0.");
@@ -175,10 +176,6 @@ namespace swellcheck::pipeline
           "The innermost region is a disk of this radius, in D_min.");
     entry("Compare", "fit times", text(compare.fit_times), Patterns::Integer(1, 1000),
           "Number of snapshots before failure used by the fits of E.");
-    entry("Compare", "bootstrap samples", text(compare.bootstrap_samples), Patterns::Integer(10, 10000000),
-          "Resamples of the block bootstrap behind the interval of E.");
-    entry("Compare", "bootstrap seed", text(compare.bootstrap_seed), Patterns::Integer(0, int_max),
-          "Seed of the bootstrap resampling.");
     entry("Compare", "independent test strain", text(compare.independent_test_strain), Patterns::Double(1e-12, 1e-1),
           "Strain imposed by the separate elastic test that measures E and nu.");
     entry("Compare", "elastic only", text(compare.elastic_only), Patterns::Bool(),

@@ -142,7 +142,10 @@ namespace swellcheck::continuum
     p.youngs_modulus = -1.0;
     EXPECT_THROW(validate(p), std::invalid_argument);
     p = Parameters{};
+    p.poisson_ratio = 1.0; // plane stress admits nu < 1 (the 2D moduli)
+    EXPECT_THROW(validate(p), std::invalid_argument);
     p.poisson_ratio = 0.5;
+    p.plane         = PlaneModel::plane_strain;
     EXPECT_THROW(validate(p), std::invalid_argument);
     p = Parameters{};
     p.swelling_rate = std::nan("");

@@ -87,7 +87,8 @@ namespace swellcheck::continuum
     p = Parameters{};
     EXPECT_THROW(solve_radial_fe(p, {}), std::invalid_argument);
     EXPECT_THROW(solve_radial_fe(p, {2.0, 1.0}), std::invalid_argument);
-    p.poisson_ratio = 0.7;
+    p.poisson_ratio = 0.7; // no material in plane strain (plane stress admits it)
+    p.plane         = PlaneModel::plane_strain;
     EXPECT_THROW(solve_all(p), std::invalid_argument);
   }
 } // namespace swellcheck::continuum

@@ -207,7 +207,27 @@ namespace swellcheck::pipeline
       BadInput{"MalformedJson", "a.json", R"({"Sample": {"particles": 300)",
                {"a.json", "not valid JSON", "line"}},
       BadInput{"MissingFile", "absent.prm", "", {"absent.prm", "no such scene file"}},
-      BadInput{"WrongExtension", "a.txt", "hello", {"a.txt", ".prm or .json"}}),
+      BadInput{"WrongExtension", "a.txt", "hello", {"a.txt", ".prm or .json"}},
+      // A value that would change nothing is refused by name (on main before
+      // these cases each was accepted and silently replaced or ignored).
+      BadInput{"EReplacedBySampleModuli", "a.prm", "subsection Continuum\n  set E = 2\nend\n",
+               {"a.prm", "Continuum/E", "has no effect", "use sample moduli"}},
+      BadInput{"PoissonReplacedBySampleModuli", "a.json", R"({"Continuum": {"Poisson ratio": 0.25}})",
+               {"a.json", "Continuum/Poisson ratio", "has no effect", "use sample moduli"}},
+      BadInput{"ParticleWithoutSingleParticleField", "a.prm",
+               "subsection Loading\n  set particle = 7\nend\n",
+               {"a.prm", "Loading/particle", "has no effect", "single-particle"}},
+      BadInput{"CrackRadiusWithoutCrackThrough", "a.prm",
+               "subsection Integration\n  set end condition = first break\n"
+               "  set crack through centre radius = 0.2\nend\n",
+               {"a.prm", "crack through centre radius", "has no effect", "first break"}},
+      BadInput{"IntegratorOrderWithIda", "a.prm",
+               "subsection Continuum\n  set time integrator = ida\n  set integrator order = 3\nend\n",
+               {"a.prm", "Continuum/integrator order", "has no effect", "IDA"}},
+      // The bootstrap the key described never existed (the interval of E
+      // is a Student-t over sectors): the key is gone, and says so by name.
+      BadInput{"BootstrapKeyIsGone", "a.prm", "subsection Compare\n  set bootstrap samples = 100\nend\n",
+               {"a.prm", "bootstrap samples"}}),
     [](const auto &info) { return info.param.name; });
 
   TEST(SceneBadInputName, UnknownSceneNameListsTheBuiltins)

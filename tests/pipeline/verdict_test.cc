@@ -143,4 +143,44 @@ namespace swellcheck::pipeline
           EXPECT_EQ(c.pass, compare::passes(c.value, c.reference, c.tolerance, c.kind));
       }
   }
+  TEST(Verdict, ANetworkWithASoftTangentialSpringIsAMaterialNotBadInput)
+  {
+    // E_t = 0.01, E_gamma = 0: the elastic test gives nu = 0.72, admissible
+    // for the 2D moduli in plane stress. On main before this test the run
+    // exited 2, blaming the scene file for a Poisson ratio outside (-1, 0.5).
+    const ScratchDirectory dir;
+    int                    status = -1;
+    std::string            err;
+    const auto summary = verify_variant(dir,
+                                        "subsection Contact\n  set tangential stiffness = 0.01\n"
+                                        "  set rotational stiffness = 0\nend\n"
+                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
+                                        "subsection Integration\n  set end time = 200\nend\n"
+                                        "subsection Output\n  set snapshot interval = 20\nend\n",
+                                        status, &err);
+    EXPECT_NE(status, rundir::exit_status::bad_input) << err;
+    EXPECT_GT(summary.at("fit").at("nu_independent").get<double>(), 0.5);
+    EXPECT_TRUE(check_named(summary, "sample.elastic_test_admissible").at("pass").get<bool>());
+  }
+
+  TEST(Verdict, TheSameNetworkInPlaneStrainIsAFailedCheckOfTheModel)
+  {
+    // nu = 0.72 is no material in plane strain: the sample's own moduli
+    // fail sample.elastic_test_admissible (exit 1), the scene is not blamed.
+    const ScratchDirectory dir;
+    int                    status = -1;
+    std::string            err;
+    const auto summary = verify_variant(dir,
+                                        "subsection Contact\n  set tangential stiffness = 0.01\n"
+                                        "  set rotational stiffness = 0\nend\n"
+                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
+                                        "subsection Integration\n  set end time = 200\nend\n"
+                                        "subsection Output\n  set snapshot interval = 20\nend\n"
+                                        "subsection Continuum\n  set plane = plane strain\nend\n",
+                                        status, &err);
+    EXPECT_EQ(status, rundir::exit_status::failure) << err;
+    const auto &c = check_named(summary, "sample.elastic_test_admissible");
+    EXPECT_FALSE(c.at("pass").get<bool>());
+    EXPECT_NE(c.at("reason").get<std::string>().find("plane strain"), std::string::npos);
+  }
 } // namespace swellcheck::pipeline
