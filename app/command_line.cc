@@ -39,6 +39,10 @@ namespace swellcheck::app
          [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
            return studies::run_adequacy_study(out, log);
          }},
+        {"mutants",
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+           return studies::run_mutants_study(out, log);
+         }},
         {"ensemble",
          [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes) {
            return sizes.empty() ? studies::run_ensemble_study(out, log)

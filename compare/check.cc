@@ -28,6 +28,36 @@ namespace swellcheck::compare
     throw std::logic_error("unhandled ToleranceKind");
   }
 
+  double tolerance_used(const Check &c)
+  {
+    if (!std::isfinite(c.value) || !std::isfinite(c.reference) || !std::isfinite(c.tolerance))
+      return NAN;
+    double excess = 0.0, band = c.tolerance;
+    switch (c.kind)
+      {
+        case ToleranceKind::absolute:
+          excess = std::abs(c.value - c.reference);
+          break;
+        case ToleranceKind::relative:
+          excess = std::abs(c.value - c.reference);
+          band   = c.tolerance * std::abs(c.reference);
+          break;
+        case ToleranceKind::at_most:
+          excess = c.value - c.reference;
+          break;
+        case ToleranceKind::at_least:
+          excess = c.reference - c.value;
+          break;
+        case ToleranceKind::factor:
+          excess = std::abs(std::log(c.value / c.reference));
+          band   = std::log(c.tolerance);
+          break;
+      }
+    if (band > 0.0)
+      return excess / band;
+    return excess > 0.0 ? INFINITY : (excess == 0.0 ? 0.0 : -INFINITY);
+  }
+
   Check make_check(const std::string &name,
                    const double       value,
                    const double       reference,

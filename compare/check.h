@@ -61,6 +61,11 @@ namespace swellcheck::compare
   /// tests recompute the pass flags of a summary with it).
   bool passes(double value, double reference, double tolerance, ToleranceKind kind);
 
+  /// How much of its tolerance a check uses: 0 on the reference, 1 at the
+  /// edge of the band, above 1 outside it (one-sided kinds: negative inside
+  /// the bound); infinite for a zero tolerance exceeded, NaN without numbers.
+  double tolerance_used(const Check &check);
+
   /// True only if there is at least one applicable check that is not
   /// advisory and every such check passes.
   bool all_pass(const std::vector<Check> &checks);

@@ -59,6 +59,10 @@ namespace swellcheck::dem
     double        swelling_rate = 2e-6; ///< alpha; > 0 swelling, < 0 shrinkage (the paper's)
     SwellingField field         = SwellingField::gradient;
     int           particle      = -1;   ///< single-particle: id, -1 = nearest the centre
+    /// Not a scene key: a wrong model for `swellcheck study mutants` only.
+    /// Each rate is multiplied by (D_i / D_ref)^exponent, D_ref = 1: the
+    /// swelling then depends on the diameter and the homothety is broken.
+    double        diameter_exponent = 0.0;
     bool          mass_follows_diameter = false;
   };
 

@@ -47,6 +47,9 @@ namespace swellcheck::dem
           rates.at(chosen) = alpha;
           break;
       }
+    if (loading.diameter_exponent != 0.0)
+      for (std::size_t k = 0; k < p.size(); ++k)
+        rates[k] *= std::pow(p.diameter[k], loading.diameter_exponent);
   }
 
   double swell_diameters(Particles &p, const std::vector<double> &rates, const double time_step,

@@ -208,7 +208,7 @@ namespace swellcheck::pipeline
     }
   } // namespace
 
-  bool run_compare_stage(const std::filesystem::path &dir, std::ostream &log)
+  bool run_compare_stage(const std::filesystem::path &dir, std::ostream &log, const Mutation *mutation)
   {
     const auto   start = std::chrono::steady_clock::now();
     const Scene  scene = Scene::load((dir / "used.prm").string());
@@ -237,6 +237,8 @@ namespace swellcheck::pipeline
     // the report draws.
     continuum::Parameters unit = continuum_parameters_of_run(scene, run, nullptr);
     unit.youngs_modulus        = 1.0;
+    if (mutation && mutation->continuum)
+      mutation->continuum(unit);
     // The sample's own moduli must be an elastic material the continuum admits.
     const std::string inadmissible =
       continuum::inadmissible_moduli(elastic.moduli.youngs, elastic.moduli.poisson, unit.plane);
@@ -332,6 +334,8 @@ namespace swellcheck::pipeline
     };
     if (std::isfinite(first_break))
       in.tensile_forces_at_failure = rundir::tensile_forces_before(dir / "dem", first_break);
+    if (mutation && mutation->compare)
+      mutation->compare(in);
     {
       // A run that ended before its first break: when was it to come? The
       // largest bond tension grows linearly in time from the force-free

@@ -20,8 +20,15 @@ namespace swellcheck::pipeline
 {
   void run_dem_stage(const SceneRun &run)
   {
-    const dem::Sample     sample     = read_run_sample(run); // read and checked once
-    const dem::Parameters parameters = run.scene.dem_parameters();
+    dem::Sample           sample = read_run_sample(run); // read and checked once
+    const dem::Parameters scene_parameters = run.scene.dem_parameters();
+    dem::Parameters       parameters       = scene_parameters;
+    // A mutant's DEM law is the simulation's only: the elastic test keeps
+    // the scene's, as the continuum does.
+    if (run.mutation && run.mutation->dem)
+      run.mutation->dem(parameters);
+    if (run.mutation && run.mutation->sample)
+      run.mutation->sample(sample);
     const std::size_t     particles  = sample.particles.size();
     std::optional<dem::Simulation> simulation;
     try
@@ -61,7 +68,7 @@ namespace swellcheck::pipeline
     // The separate elastic test of the same sample (compare's E_independent).
     const auto elastic_start = std::chrono::steady_clock::now();
     const rundir::ElasticTest elastic = measure_sample_moduli(
-      sample, parameters.contact, run.scene.compare_parameters().independent_test_strain);
+      sample, scene_parameters.contact, run.scene.compare_parameters().independent_test_strain);
     rundir::write_elastic_test(run.directory, elastic);
     const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
     *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson

@@ -2,6 +2,7 @@
 // verification that runs them in order for each scene.
 #pragma once
 
+#include "pipeline/mutation.h"
 #include "rundir/run_directory.h"
 #include "pipeline/scene.h"
 
@@ -22,6 +23,8 @@ namespace swellcheck::pipeline
     rundir::RunDirectory  directory;
     std::ostream *log; ///< progress and statistics
     bool progress_bar = false; ///< the log is a terminal: long stages draw a progress bar
+    /// A wrong model for `swellcheck study mutants` (pipeline/mutation.h); none otherwise.
+    const Mutation *mutation = nullptr;
   };
 
   /// Loads the scene, and readies DIR/SCENE for a stage that changes its
@@ -51,7 +54,8 @@ namespace swellcheck::pipeline
                                                     const rundir::RunDirectory &directory,
                                                     std::string *source);
   /// Returns true if every check passed.
-  bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log);
+  bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log,
+                         const Mutation *mutation = nullptr);
   /// DIR/SCENE/report/index.html from a compared run (report_stage.cc).
   void run_report_stage(const std::filesystem::path &scene_directory);
   /// `swellcheck report DIR`: the report of each scene of DIR, and, when DIR

@@ -5,6 +5,7 @@ swellcheck_add_library(swellcheck_studies
   study_adequacy.cc
   study_dem_sweeps.cc
   study_ensemble.cc
+  study_mutants.cc
   study_runs.cc
   study_stability.cc
   study_work_precision.cc

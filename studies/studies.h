@@ -34,4 +34,13 @@ namespace swellcheck::studies
   int run_adequacy_study(const std::filesystem::path &out, std::ostream &log,
                          const std::vector<std::string> &scenes = {"paper-swelling",
                                                                    "paper-shrinkage"});
+
+  /// mutants (studies/study_mutants.cc): deliberately wrong models (the DEM's
+  /// swelling field, its time step, rate, sign, bond strength, masses,
+  /// sample; compare's continuum model and Poisson law), each run through the
+  /// same pipeline and verdict on `scene`; writes DIR/study/mutants/ (the
+  /// mutation matrix as CSV and a page) and returns 0 only if the baseline
+  /// passes and every mutant is rejected by a named verification check.
+  int run_mutants_study(const std::filesystem::path &out, std::ostream &log,
+                        const std::string &scene = "paper-swelling");
 } // namespace swellcheck::studies

@@ -21,7 +21,8 @@ namespace swellcheck::studies
   }
 
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
-                               const std::filesystem::path &runs, const std::string &name)
+                               const std::filesystem::path &runs, const std::string &name,
+                               const pipeline::Mutation *mutation)
   {
     StudyMember member;
     member.name        = name;
@@ -31,7 +32,8 @@ namespace swellcheck::studies
       o << "include " << std::filesystem::absolute(base).string() << '\n' << overrides;
     });
     std::ostringstream quiet;
-    const pipeline::SceneRun     run = pipeline::begin_scene_run(scene.string(), runs, quiet);
+    pipeline::SceneRun run = pipeline::begin_scene_run(scene.string(), runs, quiet);
+    run.mutation           = mutation;
     try
       {
         pipeline::run_sample_stage(run);
@@ -39,7 +41,7 @@ namespace swellcheck::studies
         pipeline::run_dem_stage(run);
         member.dem_wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        member.pass    = pipeline::run_compare_stage(run.directory.root(), quiet);
+        member.pass    = pipeline::run_compare_stage(run.directory.root(), quiet, mutation);
         member.summary = nlohmann::json::parse(rundir::read_text_file(run.directory.path("summary.json")));
       }
     catch (const rundir::InputError &)

@@ -4,6 +4,8 @@
 // studies (studies.h), so that a variant is written, run and read one way.
 #pragma once
 
+#include "pipeline/mutation.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -32,8 +34,10 @@ namespace swellcheck::studies
   /// it: sample, dem (timed), compare. A run that stops with an error (an
   /// instability, a stage that throws) is a member with `failure` set, not
   /// an exception: in a sweep a failure is data.
+  /// With `mutation`, the run is that wrong model (pipeline/mutation.h).
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
-                               const std::filesystem::path &runs, const std::string &name);
+                               const std::filesystem::path &runs, const std::string &name,
+                               const pipeline::Mutation *mutation = nullptr);
 
   /// The largest deviation of the DEM radius from the continuum's
   /// parameter-free prediction before failure, over the predicted strain
