@@ -332,15 +332,16 @@ namespace swellcheck::pipeline
     in.radius_ratio_prediction = [&unit](const double t) {
       return continuum::paper_radius(unit, t) / unit.initial_radius;
     };
+    const auto tensile_series = rundir::tensile_force_series(dir / "dem");
     if (std::isfinite(first_break))
-      in.tensile_forces_at_failure = rundir::tensile_forces_before(dir / "dem", first_break);
+      in.tensile_forces_at_failure = rundir::tensile_forces_before(tensile_series, first_break);
     if (mutation && mutation->compare)
       mutation->compare(in);
     {
       // A run that ended before its first break: when was it to come? The
       // largest bond tension grows linearly in time from the force-free
       // reference state, so t f_n^y / f_max(t) at the last series row.
-      const auto [t_last, forces] = rundir::last_tensile_forces(dir / "dem");
+      const auto &[t_last, forces] = tensile_series.back();
       in.run_end_time             = std::max(t_last, in.snapshots.back().time);
       if (forces.strongest > 0.0)
         in.expected_first_break_time = t_last * in.normal_yield_force / forces.strongest;
@@ -370,8 +371,8 @@ namespace swellcheck::pipeline
     reproduction.E_low       = a.fit_rate_exact.ci95_low;
     reproduction.E_high      = a.fit_rate_exact.ci95_high;
     reproduction.first_break = first_break;
-    if (a.failed)
-      reproduction.force_ratio_history = rundir::tensile_force_ratio_history(dir / "dem");
+    for (const auto &[t, forces] : tensile_series)
+      reproduction.force_ratio_history.push_back({t, forces.strongest / forces.mean});
     const std::vector<compare::Claim> claims = compare::reproduction_table(reproduction);
 
     // summary.json, last.

@@ -90,37 +90,28 @@ namespace swellcheck::rundir
     return breaks;
   }
 
-  std::vector<std::pair<double, double>> tensile_force_ratio_history(const std::filesystem::path &dem_directory)
+  std::vector<std::pair<double, compare::TensileForces>>
+  tensile_force_series(const std::filesystem::path &dem_directory)
   {
     const CsvTable table = CsvTable::read(dem_directory / "series.csv");
     table.require_columns({"t", "max_tensile_force", "mean_tensile_force"});
-    std::vector<std::pair<double, double>> history;
+    std::vector<std::pair<double, compare::TensileForces>> series;
     for (std::size_t r = 0; r < table.rows(); ++r)
-      history.push_back({table.number(r, "t"),
-                         table.number(r, "max_tensile_force") / table.number(r, "mean_tensile_force")});
-    return history;
-  }
-
-  std::pair<double, compare::TensileForces> last_tensile_forces(const std::filesystem::path &dem_directory)
-  {
-    const CsvTable table = CsvTable::read(dem_directory / "series.csv");
-    table.require_columns({"t", "max_tensile_force", "mean_tensile_force"});
-    if (table.rows() == 0)
+      series.push_back({table.number(r, "t"),
+                        {table.number(r, "max_tensile_force"), table.number(r, "mean_tensile_force")}});
+    if (series.empty())
       throw InputError(table.file() + ": no rows (expected the DEM's series)");
-    const std::size_t last = table.rows() - 1;
-    return {table.number(last, "t"),
-            {table.number(last, "max_tensile_force"), table.number(last, "mean_tensile_force")}};
+    return series;
   }
 
-  compare::TensileForces tensile_forces_before(const std::filesystem::path &dem_directory,
-                                               const double                 time)
+  compare::TensileForces tensile_forces_before(
+    const std::vector<std::pair<double, compare::TensileForces>> &series, const double time)
   {
-    const CsvTable table = CsvTable::read(dem_directory / "series.csv");
-    table.require_columns({"t", "max_tensile_force", "mean_tensile_force"});
     compare::TensileForces forces{std::numeric_limits<double>::quiet_NaN(),
                                   std::numeric_limits<double>::quiet_NaN()};
-    for (std::size_t r = 0; r < table.rows() && table.number(r, "t") < time; ++r)
-      forces = {table.number(r, "max_tensile_force"), table.number(r, "mean_tensile_force")};
+    for (const auto &[t, row] : series)
+      if (t < time)
+        forces = row;
     return forces;
   }
 

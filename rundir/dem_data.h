@@ -27,16 +27,14 @@ namespace swellcheck::rundir
   /// dem/breaks.csv.
   std::vector<compare::BreakEvent> read_dem_breaks(const std::filesystem::path &dem_directory);
 
-  /// Strongest and mean tensile force of the intact bonds in the last row of
-  /// dem/series.csv before `time`.
-  /// (t, strongest / mean tensile force) of every row of dem/series.csv.
-  std::vector<std::pair<double, double>> tensile_force_ratio_history(const std::filesystem::path &dem_directory);
+  /// (t, strongest and mean tensile force of the intact bonds) of every row
+  /// of dem/series.csv; InputError naming the file if it has none.
+  std::vector<std::pair<double, compare::TensileForces>>
+  tensile_force_series(const std::filesystem::path &dem_directory);
 
-  /// The last row of dem/series.csv: its time and the tensile forces then.
-  std::pair<double, compare::TensileForces> last_tensile_forces(const std::filesystem::path &dem_directory);
-
-  compare::TensileForces tensile_forces_before(const std::filesystem::path &dem_directory,
-                                               double                       time);
+  /// The forces of the last row of `series` before `time` (NaN if none).
+  compare::TensileForces tensile_forces_before(
+    const std::vector<std::pair<double, compare::TensileForces>> &series, double time);
 
   /// The sample's independent elastic test (pipeline/sample_moduli.h), as
   /// dem/elastic_test.json holds it.

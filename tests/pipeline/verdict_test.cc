@@ -39,6 +39,14 @@ namespace swellcheck::pipeline
       return nlohmann::json::parse(read_file(dir / "runs/variant/summary.json"));
     }
 
+    // E_t = 0.01, E_gamma = 0, to t = 200 (before the first break): the
+    // elastic test gives nu = 0.72 on 300 disks.
+    const std::string soft_tangential_network =
+      "subsection Contact\n  set tangential stiffness = 0.01\n  set rotational stiffness = 0\nend\n"
+      "subsection Loading\n  set swelling rate = 1e-5\nend\n"
+      "subsection Integration\n  set end time = 200\nend\n"
+      "subsection Output\n  set snapshot interval = 20\nend\n";
+
     const nlohmann::json &check_named(const nlohmann::json &summary, const std::string &name)
     {
       for (const auto &c : summary.at("checks"))
@@ -152,11 +160,7 @@ namespace swellcheck::pipeline
     int                    status = -1;
     std::string            err;
     const auto summary = verify_variant(dir,
-                                        "subsection Contact\n  set tangential stiffness = 0.01\n"
-                                        "  set rotational stiffness = 0\nend\n"
-                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
-                                        "subsection Integration\n  set end time = 200\nend\n"
-                                        "subsection Output\n  set snapshot interval = 20\nend\n",
+                                        soft_tangential_network,
                                         status, &err);
     EXPECT_NE(status, rundir::exit_status::bad_input) << err;
     EXPECT_GT(summary.at("fit").at("nu_independent").get<double>(), 0.5);
@@ -171,12 +175,8 @@ namespace swellcheck::pipeline
     int                    status = -1;
     std::string            err;
     const auto summary = verify_variant(dir,
-                                        "subsection Contact\n  set tangential stiffness = 0.01\n"
-                                        "  set rotational stiffness = 0\nend\n"
-                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
-                                        "subsection Integration\n  set end time = 200\nend\n"
-                                        "subsection Output\n  set snapshot interval = 20\nend\n"
-                                        "subsection Continuum\n  set plane = plane strain\nend\n",
+                                        soft_tangential_network +
+                                          "subsection Continuum\n  set plane = plane strain\nend\n",
                                         status, &err);
     EXPECT_EQ(status, rundir::exit_status::failure) << err;
     const auto &c = check_named(summary, "sample.elastic_test_admissible");
