@@ -23,7 +23,9 @@ namespace swellcheck::compare
         case ToleranceKind::at_least:
           return difference >= -tolerance;
         case ToleranceKind::factor:
-          return tolerance >= 1.0 && value * tolerance >= reference && value <= reference * tolerance;
+          // A band of ratios: for positive references only.
+          return reference > 0.0 && tolerance >= 1.0 && value * tolerance >= reference &&
+                 value <= reference * tolerance;
       }
     throw std::logic_error("unhandled ToleranceKind");
   }
@@ -49,6 +51,8 @@ namespace swellcheck::compare
           excess = c.reference - c.value;
           break;
         case ToleranceKind::factor:
+          if (!(c.reference > 0.0 && c.value > 0.0 && c.tolerance >= 1.0))
+            return passes(c.value, c.reference, c.tolerance, c.kind) ? 0.0 : INFINITY;
           excess = std::abs(std::log(c.value / c.reference));
           band   = std::log(c.tolerance);
           break;

@@ -14,7 +14,7 @@ namespace swellcheck::compare
     relative, ///< |value - reference| <= tolerance |reference|
     at_most,  ///< value <= reference + tolerance (one-sided bound)
     at_least, ///< value >= reference - tolerance (one-sided bound)
-    factor    ///< reference / tolerance <= value <= reference x tolerance (tolerance >= 1)
+    factor    ///< reference / tolerance <= value <= reference x tolerance (tolerance >= 1, reference > 0)
   };
 
   struct Check

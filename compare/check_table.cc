@@ -10,7 +10,7 @@ namespace swellcheck::compare
 
     const std::vector<CheckSpec> table = {
       {"compare.analysis", "", K::absolute, "1 (the comparison completed)", "0",
-       "1 when every step of the comparison ran. Fails, with the reason, when the run leaves nothing to compare (no snapshot between t = 0 "
+       "1 when every step of the comparison ran. Fails, with the reason, when the sample's own moduli are no material (sample.elastic_test_admissible) or the run leaves nothing to compare (no snapshot between t = 0 "
        "and the first break, a continuum model that cannot be evaluated at the run's times): a "
        "run far from the model still gets a verdict.",
        "gradient"},

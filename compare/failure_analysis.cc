@@ -92,7 +92,9 @@ namespace swellcheck::compare
     double total = 0.0;
     for (const double v : y)
       total += (v - mean) * (v - mean);
-    fit.r_squared = total > 0.0 ? 1.0 - sum_squares / total : 1.0;
+    // Constant (or NaN) data say nothing about linearity: NaN, which no
+    // check passes.
+    fit.r_squared = total > 0.0 ? 1.0 - sum_squares / total : std::numeric_limits<double>::quiet_NaN();
     return fit;
   }
 } // namespace swellcheck::compare

@@ -180,6 +180,13 @@ namespace swellcheck::compare
               y.push_back(p.annuli[a].polar.yy / p.time);
             }
         }
+      // Fewer than three annuli: no line, a NaN crossing, and its check
+      // fails with the value's reason (not the whole comparison).
+      if (x.size() < 3)
+        {
+          out.sigma_tt_zero_crossing = std::numeric_limits<double>::quiet_NaN();
+          return;
+        }
       const LinearFit line       = fit_line(x, y);
       out.sigma_tt_zero_crossing = -line.intercept / line.slope;
     }
@@ -234,8 +241,12 @@ namespace swellcheck::compare
     {
       double largest = 0.0;
       for (const std::size_t k : before)
-        largest = std::max(largest, std::abs(out.radius[k].measured_ratio - out.radius[k].predicted_ratio) /
-                                      out.radius[k].predicted_ratio);
+        {
+          const double error = std::abs(out.radius[k].measured_ratio - out.radius[k].predicted_ratio) /
+                               out.radius[k].predicted_ratio;
+          if (!(error <= largest)) // a NaN radius is kept, and fails the check
+            largest = error;
+        }
       const double strain           = out.radius[before.back()].predicted_ratio - 1.0;
       out.radius_max_relative_error = largest;
       out.radius_predicted_strain   = strain;
@@ -303,7 +314,7 @@ namespace swellcheck::compare
         make_table_check("sigma_max.linearity_r_squared", measured_line.r_squared, 1.0, 0.05));
       const double slope_ratio = measured_line.slope / (in.independent.youngs * model_line.slope);
       const double frozen =
-        0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / out.fit_rate_exact.E;
+        0.5 * (out.fit_rate_exact.ci95_high - out.fit_rate_exact.ci95_low) / std::abs(out.fit_rate_exact.E);
       out.checks.push_back(make_table_check(
         "sigma_max.slope_ratio", slope_ratio, 1.0,
         3.0 * measured_line.slope_standard_error / std::abs(measured_line.slope) * std::abs(slope_ratio) +

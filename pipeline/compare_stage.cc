@@ -237,11 +237,12 @@ namespace swellcheck::pipeline
     // the report draws.
     continuum::Parameters unit = continuum_parameters_of_run(scene, run, nullptr);
     unit.youngs_modulus        = 1.0;
-    if (mutation && mutation->continuum)
-      mutation->continuum(unit);
-    // The sample's own moduli must be an elastic material the continuum admits.
+    // The sample's own moduli must be an elastic material the continuum (the
+    // scene's, not a mutant's) admits.
     const std::string inadmissible =
       continuum::inadmissible_moduli(elastic.moduli.youngs, elastic.moduli.poisson, unit.plane);
+    if (mutation && mutation->continuum)
+      mutation->continuum(unit);
     compare::Check admissible = compare::make_table_check("sample.elastic_test_admissible",
                                                           inadmissible.empty() ? 1.0 : 0.0, 1.0, 0.0);
     admissible.reason = inadmissible;
@@ -279,9 +280,19 @@ namespace swellcheck::pipeline
         if (spec.name == "sample.elastic_test_admissible")
           checks.push_back(admissible);
         else if (spec.scenes == "gradient" && spec.name != "compare.analysis" &&
-            (spec.variant.empty() || spec.variant == case_of_run))
-          checks.push_back(compare::failed_table_check(
-            spec.name, "the comparison stopped before this check: see compare.analysis", spec.variant));
+                 (spec.variant.empty() || spec.variant == case_of_run))
+          {
+            if (in.parameters.elastic_only && spec.name.rfind("crack.", 0) == 0)
+              {
+                compare::Check c = compare::not_applicable_check(
+                  spec.name, spec.note(), "the scene is elastic only (Compare/elastic only = true)");
+                c.kind = spec.kind;
+                checks.push_back(c);
+              }
+            else
+              checks.push_back(compare::failed_table_check(
+                spec.name, "the comparison stopped before this check: see compare.analysis", spec.variant));
+          }
       for (const auto &c : compare::checks_not_applicable_to(
              "gradient", "a check of another swelling field"))
         checks.push_back(c);

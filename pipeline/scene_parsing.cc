@@ -146,15 +146,17 @@ namespace swellcheck::pipeline
                                                                          key.substr(key.find('/') + 1)) +
                                  "' has no effect: " + why);
       };
-      // (Continuum/R0 stays: it is the radius of a continuum run without a
-      // sample, DESIGN.md section 3.)
+      // (Continuum/R0 stays: DESIGN.md section 3 makes it the radius of a
+      // continuum run without a sample. E and nu only matter in a
+      // continuum-only run before any dem run, and use sample moduli = false
+      // says so plainly.)
       if (scene.get("Continuum", "use sample moduli") == "true")
         for (const auto *name : {"E", "Poisson ratio"})
           if (changed("Continuum", name))
             refuse(std::string("Continuum/") + name,
-                   "with Continuum/use sample moduli = true the sample's own value (its elastic test, "
-                   "dem/elastic_test.json) replaces it; set use sample moduli = false to use it, or "
-                   "remove it");
+                   "with Continuum/use sample moduli = true the sample's own value replaces it as "
+                   "soon as the sample has been measured (dem/elastic_test.json: every verify and "
+                   "dem run); set use sample moduli = false to use it, or remove it");
       if (scene.get("Loading", "swelling field") != "single-particle" && changed("Loading", "particle"))
         refuse("Loading/particle", "only the single-particle swelling field swells one chosen particle "
                                    "(Loading/swelling field = " + scene.get("Loading", "swelling field") + ")");

@@ -36,25 +36,35 @@ namespace swellcheck::reports
   void write_junit_report(std::ostream &out, const std::vector<SceneChecks> &scenes,
                           const std::vector<SceneClaims> &claims)
   {
-    std::size_t tests = 0, failures = 0;
+    const auto failed  = [](const compare::Check &c) { return !c.pass && !c.advisory && c.applicable; };
+    const auto skipped = [](const compare::Check &c) { return !c.applicable || (!c.pass && c.advisory); };
+    std::size_t tests = 0, failures = 0, skips = 0;
     for (const auto &[scene, list] : claims)
-      tests += list.size();
+      for (const auto &claim : list)
+        {
+          ++tests;
+          skips += !claim.reproduced;
+        }
     for (const auto &[scene, checks] : scenes)
       for (const auto &check : checks)
         {
           ++tests;
-          failures += !check.pass && !check.advisory && check.applicable;
+          failures += failed(check);
+          skips += skipped(check);
         }
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<testsuites name=\"swellcheck\" tests=\"" << tests << "\" failures=\"" << failures
-        << "\">\n";
+        << "\" skipped=\"" << skips << "\">\n";
     for (const auto &[scene, checks] : scenes)
       {
-        std::size_t scene_failures = 0;
+        std::size_t scene_failures = 0, scene_skips = 0;
         for (const auto &check : checks)
-          scene_failures += !check.pass && !check.advisory && check.applicable;
+          {
+            scene_failures += failed(check);
+            scene_skips += skipped(check);
+          }
         out << "  <testsuite name=\"" << xml_escape(scene) << "\" tests=\"" << checks.size()
-            << "\" failures=\"" << scene_failures << "\">\n";
+            << "\" failures=\"" << scene_failures << "\" skipped=\"" << scene_skips << "\">\n";
         for (const auto &check : checks)
           {
             const std::string reason = check.reason.empty() ? "" : ": " + check.reason;
@@ -85,8 +95,11 @@ namespace swellcheck::reports
         if (list.empty())
           continue;
         const std::string suite = scene + " reproduction";
+        std::size_t       not_reproduced = 0;
+        for (const auto &claim : list)
+          not_reproduced += !claim.reproduced;
         out << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << list.size()
-            << "\" failures=\"0\">\n";
+            << "\" failures=\"0\" skipped=\"" << not_reproduced << "\">\n";
         for (const auto &claim : list)
           {
             const std::string what = "paper " + rundir::full_precision(claim.paper) + ", this run " +

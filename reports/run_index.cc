@@ -121,6 +121,11 @@ namespace swellcheck::reports
           entry.reproduced += c.reproduced;
         entry.has_report = std::filesystem::is_regular_file(scene_directory / "report/index.html");
         entries.push_back(entry);
+        // A scene without a verdict is a failure in checks.xml, never an
+        // empty suite that CI shows green.
+        if (!entry.has_summary)
+          checks.second.push_back(compare::failed_check(
+            "summary.json", "the scene's verdict", "missing: the run did not finish (incomplete run)"));
         all_checks.push_back(std::move(checks));
         all_claims.push_back(std::move(claims));
       }

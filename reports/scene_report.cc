@@ -51,7 +51,7 @@ namespace swellcheck::reports
     std::string interval(const json &object, const std::string &key)
     {
       if (!object.is_object() || !object.contains(key) || !object.at(key).is_array() ||
-          object.at(key).size() != 2)
+          object.at(key).size() != 2 || !object.at(key)[0].is_number() || !object.at(key)[1].is_number())
         return "—";
       return "[" + format_number(object.at(key)[0].get<double>()) + ", " +
              format_number(object.at(key)[1].get<double>()) + "]";

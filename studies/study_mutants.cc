@@ -164,7 +164,7 @@ namespace swellcheck::studies
       row.name               = name;
       row.description        = description;
       row.equivalent_because = equivalent_because;
-      row.failure     = member.failure;
+      row.failure     = member.instability ? member.failure : "";
       row.pass        = member.failure.empty() && member.pass;
       if (member.summary.contains("checks"))
         row.checks = rundir::checks_from_json(member.summary.at("checks"), name);
@@ -172,8 +172,10 @@ namespace swellcheck::studies
         if (c.applicable && !c.advisory && !c.pass)
           row.killed_by.push_back(c.name);
       // A run stopped by the DEM's own instability detection is rejected
-      // by it (dem.instability), with its message.
-      if (!member.failure.empty())
+      // by it (dem.instability). A comparison that could not be completed
+      // is rejected by its failed compare.analysis (in the summary's
+      // checks); any other stop rejects nothing.
+      if (member.instability)
         row.killed_by.push_back("dem.instability");
       rows.push_back(std::move(row));
       for (auto &c : rows.back().checks)

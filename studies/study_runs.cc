@@ -1,5 +1,7 @@
 #include "studies/study_runs.h"
 
+#include "dem/numerical_instability.h"
+
 #include "rundir/csv_reader.h"
 #include "rundir/errors.h"
 #include "reports/gnuplot_chart.h"
@@ -43,10 +45,20 @@ namespace swellcheck::studies
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         member.pass    = pipeline::run_compare_stage(run.directory.root(), quiet, mutation);
         member.summary = nlohmann::json::parse(rundir::read_text_file(run.directory.path("summary.json")));
+        // A comparison that could not be completed is a stopped member: its
+        // summary has no fit to read.
+        if (member.summary.contains("analysis") && !member.summary.at("analysis").value("completed", true))
+          member.failure = "the comparison could not be completed: " +
+                           member.summary.at("analysis").value("reason", std::string());
       }
     catch (const rundir::InputError &)
       {
         throw; // a study's own scene is wrong: not data
+      }
+    catch (const dem::NumericalInstability &error)
+      {
+        member.failure     = error.what();
+        member.instability = true;
       }
     catch (const std::exception &error)
       {

@@ -22,6 +22,7 @@ namespace swellcheck::studies
     double                dem_wall_s = 0.0;   ///< wall time of the dem stage (s)
     nlohmann::json        summary;            ///< summary.json, when compared
     std::string           failure;            ///< why the run stopped; empty if it ran
+    bool                  instability = false; ///< stopped by the DEM's instability detection
   };
 
   /// Writes BASE: the scene's used.prm (every parameter, so that later

@@ -83,5 +83,8 @@ namespace swellcheck::compare
     EXPECT_NEAR(line.r_squared, 1.0, 1e-14);
     EXPECT_LT(fit_line(t, curved).r_squared, 0.9); // a cubic is not a line
     EXPECT_THROW(fit_line({1.0, 2.0}, {1.0, 2.0}), std::invalid_argument);
+    // Constant data say nothing of linearity: no R^2 (it was 1, which passed
+    // the linearity check).
+    EXPECT_TRUE(std::isnan(fit_line(t, std::vector<double>(t.size(), 3.0)).r_squared));
   }
 } // namespace swellcheck::compare

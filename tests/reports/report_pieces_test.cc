@@ -154,11 +154,20 @@ namespace swellcheck::reports
 
     write_run_index(scratch.path(), {scratch / "one"});
     const std::string xml = read_file(scratch / "checks.xml");
-    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"2\" failures=\"1\">"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"2\" failures=\"1\" skipped=\"0\">"), std::string::npos) << xml;
     EXPECT_NE(xml.find("name=\"b&lt;&amp;&gt;\""), std::string::npos) << xml;
     const std::string html = read_file(scratch / "index.html");
     EXPECT_NE(html.find(">fail<"), std::string::npos) << html;
     EXPECT_EQ(html.find("one/report/index.html"), std::string::npos) << "no report, no link";
+
+    // A scene without summary.json is a failure in checks.xml, not an empty
+    // suite that CI shows green.
+    std::filesystem::create_directories(scratch / "two");
+    write_run_index(scratch.path(), {scratch / "one", scratch / "two"});
+    const std::string with_incomplete = read_file(scratch / "checks.xml");
+    EXPECT_NE(with_incomplete.find("<testsuites name=\"swellcheck\" tests=\"3\" failures=\"2\""),
+              std::string::npos) << with_incomplete;
+    EXPECT_NE(with_incomplete.find("name=\"summary.json\""), std::string::npos) << with_incomplete;
 
     scratch.write("one/summary.json", R"({"checks": [{"name": "a"}]})");
     EXPECT_THROW(read_scene_checks(scratch / "one"), rundir::InputError);

@@ -44,7 +44,7 @@ namespace swellcheck::rundir
     std::ostringstream out;
     reports::write_junit_report(out, scenes);
     const std::string xml = out.str();
-    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"4\" failures=\"1\">"),
+    EXPECT_NE(xml.find("<testsuites name=\"swellcheck\" tests=\"4\" failures=\"1\" skipped=\"1\">"),
               std::string::npos)
       << xml;
     EXPECT_NE(xml.find("name=\"radius &lt;error&gt;\""), std::string::npos);
