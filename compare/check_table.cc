@@ -129,6 +129,15 @@ namespace swellcheck::compare
     return check;
   }
 
+  Check not_applicable_table_check(const std::string &name, const std::string &reason,
+                                   const std::string &variant)
+  {
+    const CheckSpec &spec  = check_spec(name, variant);
+    Check            check = not_applicable_check(name, spec.note(), reason);
+    check.kind             = spec.kind;
+    return check;
+  }
+
   std::vector<Check> checks_not_applicable_to(const std::string &field, const std::string &reason)
   {
     std::vector<Check> out;
@@ -136,9 +145,7 @@ namespace swellcheck::compare
     for (const auto &spec : table)
       if (spec.scenes != field && spec.name != last)
         {
-          Check check = not_applicable_check(spec.name, spec.note(), reason);
-          check.kind  = spec.kind;
-          out.push_back(check);
+          out.push_back(not_applicable_table_check(spec.name, reason, spec.variant));
           last = spec.name;
         }
     return out;

@@ -43,6 +43,10 @@ namespace swellcheck::compare
   Check failed_table_check(const std::string &name, const std::string &reason,
                            const std::string &variant = "");
 
+  /// A check of the table this scene does not have, for `reason`.
+  Check not_applicable_table_check(const std::string &name, const std::string &reason,
+                                   const std::string &variant = "");
+
   /// The table's checks of the fields other than `field`, listed as not
   /// applicable with `reason` (a scene lists every check, never drops one).
   std::vector<Check> checks_not_applicable_to(const std::string &field, const std::string &reason);

@@ -330,18 +330,13 @@ namespace swellcheck::compare
           // A run that breaks nothing cannot say where cracks start: the
           // checks are listed, failed ("not reached") unless the scene is
           // elastic by design.
-          const std::string reason = not_reached_reason();
+          out.not_reached = not_reached_reason();
           for (const auto &[name, name_variant] :
                {std::pair<std::string, std::string>{"crack.initiation_r_over_R", variant},
                 {"crack.propagation_r_over_R", ""}})
-            if (in.parameters.elastic_only)
-              {
-                Check check = not_applicable_check(name, check_spec(name, name_variant).note(), reason);
-                check.kind  = check_spec(name, name_variant).kind;
-                out.checks.push_back(check);
-              }
-            else
-              out.checks.push_back(failed_table_check(name, reason, name_variant));
+            out.checks.push_back(in.parameters.elastic_only
+                                   ? not_applicable_table_check(name, out.not_reached, name_variant)
+                                   : failed_table_check(name, out.not_reached, name_variant));
           return;
         }
       out.checks.push_back(make_table_check("crack.initiation_r_over_R", out.crack.r_over_R,

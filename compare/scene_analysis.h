@@ -120,6 +120,10 @@ namespace swellcheck::compare
     /// the predicted radial strain R_pred/R0 - 1 at the last snapshot before failure.
     double radius_max_relative_error = 0.0, radius_predicted_strain = 0.0;
     std::vector<Check>              checks;
+    /// Why there is no failure to analyse (no bond broke, or the scene is
+    /// elastic only); empty when a bond broke. The crack checks and the
+    /// reproduction table give this reason.
+    std::string                     not_reached;
     std::vector<Finding>            findings;
   };
 

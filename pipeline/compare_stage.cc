@@ -283,12 +283,8 @@ namespace swellcheck::pipeline
                  (spec.variant.empty() || spec.variant == case_of_run))
           {
             if (in.parameters.elastic_only && spec.name.rfind("crack.", 0) == 0)
-              {
-                compare::Check c = compare::not_applicable_check(
-                  spec.name, spec.note(), "the scene is elastic only (Compare/elastic only = true)");
-                c.kind = spec.kind;
-                checks.push_back(c);
-              }
+              checks.push_back(compare::not_applicable_table_check(
+                spec.name, "the scene is elastic only (Compare/elastic only = true)", spec.variant));
             else
               checks.push_back(compare::failed_table_check(
                 spec.name, "the comparison stopped before this check: see compare.analysis", spec.variant));
@@ -375,8 +371,7 @@ namespace swellcheck::pipeline
     for (const auto &c : compare::checks_not_applicable_to("gradient", "a check of another swelling field"))
       a.checks.push_back(c);
     reproduction.failed      = a.failed;
-    reproduction.not_reached = a.failed ? "" : "not reached: no bond broke by the end of the run (see "
-                                               "crack.initiation_r_over_R)";
+    reproduction.not_reached = a.not_reached;
     reproduction.strength    = a.strength;
     reproduction.E           = a.fit_rate_exact.E;
     reproduction.E_low       = a.fit_rate_exact.ci95_low;
