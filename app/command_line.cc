@@ -128,6 +128,10 @@ namespace swellcheck::app
       "verify", "Run every stage for each scene (default: paper-swelling, paper-shrinkage and single-particle, the paper Fig. 2)");
     verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
     verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
+    pipeline::VerifyOptions verify_options;
+    verify->add_flag("--require-reproduction", verify_options.require_reproduction,
+                     "Count the reproduction table in the exit status: exit 1 if a claim of the "
+                     "paper is not reproduced (by default only the verification checks decide)");
 
     std::string study_name, study_out = "runs";
     auto *study = app.add_subcommand("study", "Sweeps: accuracy against cost, stability maps, "
@@ -178,7 +182,7 @@ namespace swellcheck::app
           {
             if (verify_scenes.empty())
               verify_scenes = {"paper-swelling", "paper-shrinkage", "single-particle"};
-            return pipeline::run_verify(verify_scenes, verify_out, err);
+            return pipeline::run_verify(verify_scenes, verify_out, err, verify_options);
           }
         else if (study->parsed())
           {

@@ -5,6 +5,7 @@ swellcheck_add_library(swellcheck_compare
   check.cc
   check_table.cc
   coarse_grained_stress.cc
+  crack_clusters.cc
   elastic_moduli.cc
   failure_analysis.cc
   field_checks.cc

@@ -1,6 +1,7 @@
 #include "compare/check.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace swellcheck::compare
@@ -140,5 +141,12 @@ namespace swellcheck::compare
         return kind;
     throw std::invalid_argument("unknown tolerance kind '" + text +
                                 "' (expected absolute, relative, at most, at least or factor)");
+  }
+
+  std::string reason_number(const double value)
+  {
+    std::ostringstream out;
+    out << value;
+    return out.str();
   }
 } // namespace swellcheck::compare

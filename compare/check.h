@@ -71,6 +71,8 @@ namespace swellcheck::compare
   bool all_pass(const std::vector<Check> &checks);
 
   std::string to_string(ToleranceKind kind);
+  /// A number as a reason or claim quotes it: six significant digits.
+  std::string reason_number(double value);
   /// The kind named by to_string; std::invalid_argument for any other text.
   ToleranceKind tolerance_kind_from_string(const std::string &text);
 } // namespace swellcheck::compare

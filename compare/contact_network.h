@@ -48,6 +48,7 @@ namespace swellcheck::compare
     double time     = 0.0;
     Point  position;        ///< where the bond was
     double r_over_R = 0.0;  ///< its distance to the centre over the sample radius
+    std::uint64_t first = 0, second = 0; ///< the bond's particles (global ids)
   };
 
   /// A 2x2 tensor, row-major: (xx, xy; yx, yy). Coarse-grained stresses of

@@ -17,23 +17,7 @@ namespace swellcheck::compare
                                         [](const BreakEvent &a, const BreakEvent &b) {
                                           return a.time < b.time;
                                         });
-    return {first->time, first->r_over_R, first->r_over_R < 0.5 ? "center" : "edge"};
-  }
-
-  std::vector<CrackFrontPoint> crack_front(const std::vector<BreakEvent> &breaks, const bool outward)
-  {
-    std::vector<BreakEvent> sorted = breaks;
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const BreakEvent &a, const BreakEvent &b) { return a.time < b.time; });
-    std::vector<CrackFrontPoint> front;
-    double                       reached = outward ? -1.0 : 2.0;
-    for (std::size_t i = 0; i < sorted.size(); ++i)
-      {
-        reached = outward ? std::max(reached, sorted[i].r_over_R)
-                          : std::min(reached, sorted[i].r_over_R);
-        front.push_back({sorted[i].time, reached, i + 1});
-      }
-    return front;
+    return {first->time, first->r_over_R, first->r_over_R < 0.5 ? "center" : "edge", first->position};
   }
 
   double first_break_time(const std::vector<BreakEvent> &breaks)
@@ -65,14 +49,44 @@ namespace swellcheck::compare
     return s;
   }
 
+  double FailureZone::mean() const
+  {
+    if (tensile_forces.empty())
+      return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0.0;
+    for (const double f : tensile_forces)
+      sum += f;
+    return sum / double(tensile_forces.size());
+  }
+
+  FailureZone failure_zone(const std::vector<ContactForce> &contacts, const Point &centre, const double radius)
+  {
+    if (!(radius > 0.0))
+      throw std::invalid_argument("failure_zone: the radius must be positive");
+    FailureZone zone;
+    zone.centre = centre;
+    zone.radius = radius;
+    for (const auto &c : contacts)
+      {
+        if (!c.bonded || !(c.normal_force < 0.0))
+          continue;
+        zone.strongest = std::max(zone.strongest, -c.normal_force);
+        if (std::hypot(c.position.x - centre.x, c.position.y - centre.y) <= radius)
+          zone.tensile_forces.push_back(-c.normal_force);
+      }
+    return zone;
+  }
+
   Strength tensile_strength(const double sigma_y, const ContactStatistics &statistics,
-                            const double normal_yield_force, const TensileForces &at_failure)
+                            const double normal_yield_force, const FailureZone &zone,
+                            const TensileForces &sample_at_failure)
   {
     Strength s;
     s.sigma_y     = sigma_y;
     s.sigma_th    = statistics.contacts_per_area * statistics.mean_branch_length * normal_yield_force;
     s.ratio       = s.sigma_th / sigma_y;
-    s.force_ratio = at_failure.strongest / at_failure.mean;
+    s.force_ratio        = zone.strongest / zone.mean();
+    s.force_ratio_sample = sample_at_failure.strongest / sample_at_failure.mean;
     return s;
   }
 

@@ -1,5 +1,6 @@
 #include "compare/reproduction.h"
 
+#include "compare/check.h"
 #include "compare/paper_numbers.h"
 
 #include <gsl/gsl_cdf.h>
@@ -71,6 +72,7 @@ namespace swellcheck::compare
 
   std::vector<Claim> reproduction_table(const ReproductionInput &in)
   {
+    const std::string force_claim = "strongest / mean tensile force at failure, failure zone";
     std::vector<Claim> table;
     const auto [phi_low, phi_high] = sector_interval(in.solid_fraction, in.sectors.solid_fraction);
     table.push_back(make_claim(
@@ -89,7 +91,7 @@ namespace swellcheck::compare
       {
         for (const auto &[claim, paper] :
              {std::pair<std::string, double>{"sigma_th / sigma_y at crack initiation", paper::strength_ratio},
-              {"strongest / mean tensile force at failure", paper::force_ratio}})
+              {force_claim, paper::force_ratio}})
           table.push_back(make_claim(claim, paper, NAN, NAN, NAN, "-", in.not_reached));
         return table;
       }
@@ -104,19 +106,32 @@ namespace swellcheck::compare
       "One sample, and a contact law whose f_t^y, M^y, E_t and E_gamma the paper does not give; "
       "the ratio grows with the sample size (`swellcheck study ensemble`: 2.67, 3.03, 3.45 at "
       "300, 1133, 4000 disks)."));
-    double low = in.strength.force_ratio, high = in.strength.force_ratio;
+    // The sample's ratio, for the reason: its spread over the last tenth of
+    // the time before the first break.
+    double sample_low = in.strength.force_ratio_sample, sample_high = sample_low;
     for (const auto &[t, r] : in.force_ratio_history)
       if (t >= 0.9 * in.first_break && t < in.first_break && std::isfinite(r))
         {
-          low  = std::min(low, r);
-          high = std::max(high, r);
+          sample_low  = std::min(sample_low, r);
+          sample_high = std::max(sample_high, r);
         }
+    // The zone's mean tensile force over its 95% interval (the scatter of
+    // its bonds in tension): the ratio moves inversely with it.
+    const FailureZone &zone       = in.failure_zone;
+    const double       mean       = zone.mean();
+    const auto [mean_low, mean_high] = sector_interval(mean, zone.tensile_forces);
     table.push_back(make_claim(
-      "strongest / mean tensile force at failure", paper::force_ratio, in.strength.force_ratio, low,
-      high, "the spread of the DEM's ratio over the last tenth of the time before the first break",
-      "The whole sample's intact bonds just before the first break (dem/series.csv), not yet the "
-      "failure zone's the paper may mean; it grows with the sample size (`swellcheck study "
-      "ensemble`: 3.47, 4.05, 4.59 at 300, 1133, 4000 disks)."));
+      force_claim, paper::force_ratio, in.strength.force_ratio, zone.strongest / mean_high,
+      mean_low > 0.0 ? zone.strongest / mean_low : NAN,
+      "the strongest tensile force over the 95% interval of the failure zone's mean tensile force "
+      "(the scatter of its " + std::to_string(zone.tensile_forces.size()) + " bonds in tension)",
+      "The paper's argument sets f_n^y (sigma_th) against the forces where the sample fails "
+      "(sigma_y), so its 5 is read as the strongest tensile force of the last snapshot before the "
+      "first break over the mean tensile force of the failure zone: the intact bonds within "
+      "Compare/inner radius = " + reason_number(zone.radius) + " of the first break. Over the whole "
+      "sample the ratio is " + reason_number(in.strength.force_ratio_sample) + " (" + reason_number(sample_low) +
+      " to " + reason_number(sample_high) + " over the last tenth of the time before the first break, "
+      "dem/series.csv), which mostly measures the radial gradient of the mean tension."));
     return table;
   }
 } // namespace swellcheck::compare

@@ -53,13 +53,14 @@ namespace swellcheck::compare
     std::string      not_reached; ///< why there is no failure to compare, if !failed
     Strength         strength;
     double           E = 0.0, E_low = 0.0, E_high = 0.0; ///< the fit of E and its 95% interval
-    /// (t, strongest / mean tensile force) of the DEM's series rows before
-    /// the first break.
+    FailureZone      failure_zone; ///< about the first break, before it
+    /// (t, strongest / mean tensile force of the whole sample) of the DEM's
+    /// series rows before the first break.
     std::vector<std::pair<double, double>> force_ratio_history;
     double                                 first_break = 0.0;
   };
 
   /// Solid fraction 0.89, coordination 3.8, sigma_th / sigma_y 4.3 and the
-  /// force ratio 5 of the paper against the run.
+  /// force ratio 5 of the paper (the failure zone's) against the run.
   std::vector<Claim> reproduction_table(const ReproductionInput &in);
 } // namespace swellcheck::compare

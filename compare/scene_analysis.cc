@@ -15,12 +15,6 @@ namespace swellcheck::compare
   {
     constexpr unsigned int sectors = 8;
 
-    std::string number(const double value)
-    {
-      std::ostringstream out;
-      out << value;
-      return out.str();
-    }
 
     // Profile points of one snapshot for a fit against `model` (E = 1). The
     // outermost annulus is left out: the cut edge is packed more loosely
@@ -57,7 +51,7 @@ namespace swellcheck::compare
       if (in.snapshots.front().time != 0.0)
         throw std::invalid_argument("compare: the first DEM snapshot must be at t = 0 (the "
                                     "reference of R(t)); it is at t = " +
-                                    number(in.snapshots.front().time));
+                                    reason_number(in.snapshots.front().time));
       if (!in.rate_exact || !in.paper || !in.radius_ratio_prediction)
         throw std::invalid_argument("compare: the continuum models are missing");
     }
@@ -110,7 +104,7 @@ namespace swellcheck::compare
       const double R_0     = in.snapshots.front().radius;
       if (!(R_0 > 0.0))
         throw std::invalid_argument("compare: the DEM's radius R at t = 0 is not positive (" +
-                                    number(R_0) + ")");
+                                    reason_number(R_0) + ")");
       for (const auto &snapshot : in.snapshots)
         {
           const Point  centre = area_centroid(snapshot.disks);
@@ -147,7 +141,7 @@ namespace swellcheck::compare
           before.push_back(k);
       if (before.empty())
         throw std::invalid_argument("compare: no DEM snapshot between t = 0 and the first break "
-                                    "at t = " + number(first_break) +
+                                    "at t = " + reason_number(first_break) +
                                     " (lower Output/snapshot interval)");
       const std::size_t n_fit = std::min<std::size_t>(in.parameters.fit_times, before.size());
       out.fit_snapshots.assign(before.end() - n_fit, before.end());
@@ -217,19 +211,21 @@ namespace swellcheck::compare
       const auto &last_before = in.snapshots[before.back()];
       if (out.failed)
         {
-          out.crack       = crack_initiation(in.breaks);
-          out.crack_front = crack_front(in.breaks, out.swelling);
-          double d_max    = 0.0;
+          double d_max = 0.0;
           for (const auto &d : last_before.disks)
             d_max = std::max(d_max, d.diameter);
+          out.crack  = crack_initiation(in.breaks);
+          out.cracks = analyse_cracks(in.breaks, bond_neighbours(in.snapshots.front().contacts),
+                                      {out.swelling, initiation_zone_bound(), 2.0 * d_max});
           out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
                                                   0.0, out.profiles[before.back()].radius - d_max);
           const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
                                                  : in.rate_exact(first_break, 1.0);
           const double sigma_y = out.fit_rate_exact.E *
                                  (out.swelling ? -at_max.sigma_rr : -at_max.sigma_tt);
-          out.strength = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force,
-                                          in.tensile_forces_at_failure);
+          out.failure_zone = failure_zone(last_before.contacts, out.crack.position, in.parameters.inner_radius);
+          out.strength     = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force,
+                                              out.failure_zone, in.tensile_forces_at_failure);
         }
     }
 
@@ -340,19 +336,28 @@ namespace swellcheck::compare
           return;
         }
       out.checks.push_back(make_table_check("crack.initiation_r_over_R", out.crack.r_over_R,
-                                            out.swelling ? 0.3 : 0.7, 0.0, variant));
-      const double advance = out.swelling ? out.crack_front.back().r_over_R - out.crack.r_over_R
-                                          : out.crack.r_over_R - out.crack_front.back().r_over_R;
-      out.checks.push_back(make_table_check("crack.propagation_r_over_R", advance, 0.2, 0.0));
+                                            initiation_zone_bound(), 0.0, variant));
+      // The main crack's advance: breaks elsewhere are other cracks. With
+      // no cluster started in the initiation zone, no crack ran from there.
+      if (out.cracks.main == CrackAnalysis::none)
+        out.checks.push_back(failed_table_check(
+          "crack.propagation_r_over_R", "no cluster of broken bonds started in the initiation zone"));
+      else
+        out.checks.push_back(make_table_check("crack.propagation_r_over_R",
+                                              out.cracks.clusters[out.cracks.main].advance, 0.2, 0.0));
     }
+
+    /// Where the continuum's tension peaks, so where cracks should start:
+    /// r/R <= 0.3 on swelling, >= 0.7 on shrinkage (compare/check_table.cc).
+    double initiation_zone_bound() const { return out.swelling ? 0.3 : 0.7; }
 
     std::string not_reached_reason() const
     {
       if (in.parameters.elastic_only)
         return "the scene is elastic only (Compare/elastic only = true): no bond is meant to break";
-      return "not reached: no bond broke by t = " + number(in.run_end_time) +
+      return "not reached: no bond broke by t = " + reason_number(in.run_end_time) +
              (std::isfinite(in.expected_first_break_time)
-                ? ", the first break was expected near t = " + number(in.expected_first_break_time) +
+                ? ", the first break was expected near t = " + reason_number(in.expected_first_break_time) +
                     " (the largest bond tension extrapolated to f_n^y)"
                 : std::string(", and no bond was in tension")) +
              "; raise Integration/end time";

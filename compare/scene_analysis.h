@@ -7,6 +7,7 @@
 #include "compare/check.h"
 #include "compare/coarse_grained_stress.h"
 #include "compare/contact_network.h"
+#include "compare/crack_clusters.h"
 #include "compare/elastic_moduli.h"
 #include "compare/failure_analysis.h"
 #include "compare/modulus_fit.h"
@@ -112,8 +113,9 @@ namespace swellcheck::compare
     LinearFit                       stress_growth_line;
     bool                            failed = false; ///< a bond broke
     CrackInitiation                 crack;
-    std::vector<CrackFrontPoint>    crack_front;
+    CrackAnalysis                   cracks; ///< the first break's cluster over time, and every cluster
     ContactStatistics               control_volume;
+    FailureZone                     failure_zone; ///< about the first break, Compare/inner radius
     Strength                        strength;
     double                          sigma_tt_zero_crossing = 0.0; ///< r/R where the fitted sigma_tt changes sign
     /// R(t) against its prediction before failure: the largest |R_dem - R_pred| / R_pred, and

@@ -7,6 +7,7 @@
 #include "rundir/dem_data.h"
 #include "rundir/errors.h"
 #include "pipeline/pipeline.h"
+#include "rundir/json_file.h"
 #include "rundir/sample_files.h"
 
 #include "compare/paper_numbers.h"
@@ -35,14 +36,7 @@ namespace swellcheck::pipeline
     {
       if (!std::filesystem::exists(path))
         return nlohmann::json::object();
-      try
-        {
-          return nlohmann::json::parse(rundir::read_text_file(path));
-        }
-      catch (const nlohmann::json::exception &error)
-        {
-          throw rundir::InputError(path.string() + ": " + error.what());
-        }
+      return rundir::read_json_file(path);
     }
 
     void write_analysis_tables(const rundir::RunDirectory &run, const compare::SceneAnalysis &a)
@@ -74,10 +68,23 @@ namespace swellcheck::pipeline
         for (const auto &g : a.stress_growth)
           csv.row({g.time, g.measured, g.E_t, g.direct, g.model_unit});
       });
+      // After each break, the cluster it joined as it stood then; every
+      // cluster at the end.
       run.write("compare/crack_front.csv", [&](std::ostream &out) {
-        rundir::CsvWriter csv(out, {"t", "front_r_over_R", "breaks"});
-        for (const auto &f : a.crack_front)
-          csv.row({f.time, f.r_over_R, f.breaks});
+        rundir::CsvWriter csv(out, {"t", "cluster", "front_r_over_R", "cluster_breaks", "clusters"});
+        for (const auto &f : a.cracks.front)
+          csv.row({f.time, f.cluster, f.r_over_R, f.breaks, f.clusters});
+      });
+      run.write("compare/crack_clusters.csv", [&](std::ostream &out) {
+        rundir::CsvWriter csv(out, {"cluster", "main", "first_t", "first_x", "first_y", "first_r_over_R",
+                                    "breaks", "r_over_R_min", "r_over_R_max", "advance", "reach", "arms"});
+        for (std::size_t k = 0; k < a.cracks.clusters.size(); ++k)
+          {
+            const auto &c = a.cracks.clusters[k];
+            csv.row({k, k == a.cracks.main, c.first_time, c.first_position.x, c.first_position.y,
+                     c.first_r_over_R, c.breaks.size(), c.r_over_R_min, c.r_over_R_max, c.advance,
+                     c.reach, c.arms});
+          }
       });
     }
     // The continuum curves the fits used (E = 1) at each fit time.
@@ -377,6 +384,7 @@ namespace swellcheck::pipeline
     reproduction.E_low       = a.fit_rate_exact.ci95_low;
     reproduction.E_high      = a.fit_rate_exact.ci95_high;
     reproduction.first_break = first_break;
+    reproduction.failure_zone = a.failure_zone;
     for (const auto &[t, forces] : tensile_series)
       reproduction.force_ratio_history.push_back({t, forces.strongest / forces.mean});
     const std::vector<compare::Claim> claims = compare::reproduction_table(reproduction);
@@ -423,6 +431,14 @@ namespace swellcheck::pipeline
                                {"sigma_th", a.strength.sigma_th},
                                {"ratio", a.strength.ratio},
                                {"force_ratio", a.strength.force_ratio},
+                               {"force_ratio_sample", a.strength.force_ratio_sample},
+                               {"failure_zone",
+                                {{"x", a.failure_zone.centre.x},
+                                 {"y", a.failure_zone.centre.y},
+                                 {"radius", a.failure_zone.radius},
+                                 {"tensile_bonds", a.failure_zone.tensile_forces.size()},
+                                 {"mean_tensile_force", a.failure_zone.mean()},
+                                 {"strongest_tensile_force", a.failure_zone.strongest}}},
                                {"n_c", a.control_volume.contacts_per_area},
                                {"mean_branch_length", a.control_volume.mean_branch_length},
                                {"paper", {{"ratio", compare::paper::strength_ratio}, {"force_ratio", compare::paper::force_ratio}}}};
@@ -430,6 +446,18 @@ namespace swellcheck::pipeline
                             {"initiation_r_over_R", a.crack.r_over_R},
                             {"initiation_time", a.crack.time},
                             {"breaks", in.breaks.size()}};
+        // The first break's cluster, the main crack and the others.
+        const auto cluster_json = [](const compare::CrackCluster &c) {
+          return nlohmann::json{{"breaks", c.breaks.size()},     {"first_t", c.first_time},
+                                {"first_r_over_R", c.first_r_over_R}, {"r_over_R_min", c.r_over_R_min},
+                                {"r_over_R_max", c.r_over_R_max}, {"advance", c.advance},
+                                {"reach", c.reach},               {"arms", c.arms}};
+        };
+        summary["crack"]["first_cluster"] = cluster_json(a.cracks.clusters.front());
+        summary["crack"]["main_crack"] = a.cracks.main == compare::CrackAnalysis::none
+                                           ? nlohmann::json(nullptr)
+                                           : cluster_json(a.cracks.clusters[a.cracks.main]);
+        summary["crack"]["clusters"] = a.cracks.clusters.size();
       }
     run.write_text("summary.json", summary.dump(2) + "\n");
 

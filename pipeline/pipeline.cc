@@ -1,6 +1,8 @@
 #include "pipeline/pipeline.h"
 
+#include "rundir/check_json.h"
 #include "rundir/errors.h"
+#include "rundir/json_file.h"
 #include "reports/run_index.h"
 
 #include <nlohmann/json.hpp>
@@ -61,14 +63,16 @@ namespace swellcheck::pipeline
 
   int run_verify(const std::vector<std::string> &scene_names,
                  const std::filesystem::path    &out,
-                 std::ostream                   &log)
+                 std::ostream                   &log,
+                 const VerifyOptions            &options)
   {
     // Every scene is read before anything runs: bad input stops the whole
     // verification at once, with nothing written.
     for (const auto &name : scene_names)
       Scene::load(name);
 
-    bool all_checks_pass = true;
+    bool                     all_checks_pass = true;
+    std::vector<std::string> not_reproduced; // "SCENE: claim"
     struct Stage
     {
       std::string                            name;
@@ -80,9 +84,17 @@ namespace swellcheck::pipeline
       {"dem", {"sample"}, run_dem_stage},
       {"continuum", {}, run_continuum_stage},
       {"compare", {"dem", "continuum"},
-       [&all_checks_pass](const SceneRun &run) {
+       [&](const SceneRun &run) {
          if (!run_compare_stage(run.directory.root(), *run.log))
            all_checks_pass = false;
+         if (options.require_reproduction)
+           {
+             const auto summary_file = run.directory.path("summary.json");
+             for (const auto &claim :
+                  rundir::claims_from_json(rundir::read_json_file(summary_file), summary_file.string()))
+               if (!claim.reproduced)
+                 not_reproduced.push_back(run.scene.name() + ": " + claim.claim);
+           }
        }},
       {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
     };
@@ -143,6 +155,14 @@ namespace swellcheck::pipeline
         log << "verify: parameters written to " << out.string() << "/SCENE/used.prm\n";
         return rundir::exit_status::not_built_yet;
       }
-    return all_checks_pass ? rundir::exit_status::success : rundir::exit_status::failure;
+    if (!not_reproduced.empty())
+      {
+        log << "verify: --require-reproduction: " << not_reproduced.size()
+            << " claims of the paper not reproduced:\n";
+        for (const auto &claim : not_reproduced)
+          log << "  " << claim << '\n';
+      }
+    return all_checks_pass && not_reproduced.empty() ? rundir::exit_status::success
+                                                     : rundir::exit_status::failure;
   }
 } // namespace swellcheck::pipeline

@@ -66,9 +66,19 @@ namespace swellcheck::pipeline
   /// if it holds used.prm, else each of its subdirectories that does.
   std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir);
 
+  struct VerifyOptions
+  {
+    /// Count the reproduction table in the exit status too: a claim of the
+    /// paper's that is not reproduced fails the verification (it never
+    /// does by default: the verdict is the verification checks').
+    bool require_reproduction = false;
+  };
+
   /// Runs every stage for each scene; returns the exit status (0 only if
-  /// every stage ran and every check passed). Progress goes to `log`.
+  /// every stage ran and every check passed, and with require_reproduction
+  /// every claim was reproduced). Progress goes to `log`.
   int run_verify(const std::vector<std::string> &scenes,
                  const std::filesystem::path    &out,
-                 std::ostream                   &log);
+                 std::ostream                   &log,
+                 const VerifyOptions            &options = {});
 } // namespace swellcheck::pipeline

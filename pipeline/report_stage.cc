@@ -4,6 +4,7 @@
 #include "rundir/errors.h"
 #include "reports/particle_pictures.h"
 #include "pipeline/pipeline.h"
+#include "rundir/json_file.h"
 #include "reports/report_inputs.h"
 #include "reports/scene_report.h"
 #include "reports/stress_charts.h"
@@ -25,14 +26,7 @@ namespace swellcheck::pipeline
         throw rundir::InputError(path.string() + ": missing; the report needs a compared run "
                                          "(run `swellcheck compare " +
                          scene_directory.string() + "` first)");
-      try
-        {
-          return nlohmann::json::parse(rundir::read_text_file(path));
-        }
-      catch (const nlohmann::json::exception &error)
-        {
-          throw rundir::InputError(path.string() + ": not valid JSON: " + error.what());
-        }
+      return rundir::read_json_file(path);
     }
 
     double independent_modulus(const nlohmann::json &summary, const std::filesystem::path &path)

@@ -110,31 +110,14 @@ namespace swellcheck::reports
       if (!summary.contains("reproduction") || !summary.at("reproduction").is_array() ||
           summary.at("reproduction").empty())
         return "";
-      std::vector<std::vector<std::string>> rows;
-      for (const auto &claim : summary.at("reproduction"))
-        {
-          const bool        reproduced = text_at(claim, "status", "") == "reproduced";
-          const json       &interval   = claim.contains("interval") ? claim.at("interval") : json::array();
-          const auto bound = [&](const std::size_t k) {
-            return interval.is_array() && interval.size() > k && interval[k].is_number()
-                     ? format_number(interval[k].get<double>())
-                     : std::string("—");
-          };
-          rows.push_back({html_escape(text_at(claim, "claim", "")),
-                          number_cell(number_at(claim, "paper")), number_cell(number_at(claim, "value")),
-                          "<td>[" + bound(0) + ", " + bound(1) + "]</td>",
-                          verdict_badge(reproduced, reproduced ? "reproduced" : "not reproduced"),
-                          html_escape(text_at(claim, "interval_from", "")) + "<br>" +
-                            html_escape(text_at(claim, "reason", ""))});
-        }
       return section(
         "reproduction", "The paper's numbers (reproduction, not in the verdict)",
         "<p>The numbers the paper reports, against this run. A claim is reproduced when the "
         "paper's value lies inside the run's own uncertainty interval (not inside a tolerance); "
         "the reason says what is known about the difference. These do not decide the exit "
-        "status: the verification checks above do.</p>\n" +
-          html_table({"claim", "paper", "this run", "interval", "status", "interval from; reason"}, rows,
-                     "reproduction"));
+        "status unless verify ran with --require-reproduction: the verification checks above "
+        "do.</p>\n" +
+          reproduction_table_html(summary.at("reproduction")));
     }
 
     std::string sample_section(const SceneReport &report)
@@ -269,8 +252,9 @@ namespace swellcheck::reports
         "strength", "Tensile strength (paper Eq. 10)",
         "<p>σ<sup>y</sup>: the largest tension at the first break; σ<sub>th</sub><sup>y</sup> = "
         "n<sub>c</sub> ⟨l⟩ f<sub>n</sub><sup>y</sup>, the theoretical strength if every bond "
-        "carried the yield force; the force ratio: the strongest over the mean tensile force at "
-        "failure. The paper finds the theoretical strength about " +
+        "carried the yield force; the force ratio: the strongest tensile force at failure over the "
+        "mean tensile force of the failure zone (the bonds near the first break), the one set "
+        "against the paper's number, and of the whole sample, shown beside it. The paper finds the theoretical strength about " +
           format_number(compare::paper::strength_ratio) +
           " times the measured one and explains it by the force ratio, about " +
           format_number(compare::paper::force_ratio) + ": failure starts in the strongest chains.</p>\n" +
@@ -282,8 +266,10 @@ namespace swellcheck::reports
                       {"⟨l⟩ (mean branch length)", number_cell(number_at(strength, "mean_branch_length")), "<td>—</td>"},
                       {"ratio σ<sub>th</sub><sup>y</sup> / σ<sup>y</sup>", number_cell(number_at(strength, "ratio")),
                        number_cell(number_at(paper, "ratio"))},
-                      {"force ratio (strongest / mean tensile)", number_cell(number_at(strength, "force_ratio")),
-                       number_cell(number_at(paper, "force_ratio"))}}));
+                      {"force ratio, failure zone (strongest / mean tensile)",
+                       number_cell(number_at(strength, "force_ratio")), number_cell(number_at(paper, "force_ratio"))},
+                      {"force ratio, whole sample", number_cell(number_at(strength, "force_ratio_sample")),
+                       "<td>—</td>"}}));
     }
 
     std::string findings_rows_table(const json &findings)
@@ -404,6 +390,30 @@ namespace swellcheck::reports
   {
     return !(summary.contains("analysis") && summary.at("analysis").is_object() &&
              !summary.at("analysis").value("completed", true));
+  }
+
+  std::string reproduction_table_html(const json &claims)
+  {
+    std::vector<std::vector<std::string>> rows;
+    if (claims.is_array())
+      for (const auto &claim : claims)
+        {
+          const bool  reproduced = text_at(claim, "status", "") == "reproduced";
+          const json &interval   = claim.contains("interval") ? claim.at("interval") : json::array();
+          const auto  bound      = [&](const std::size_t k) {
+            return interval.is_array() && interval.size() > k && interval[k].is_number()
+                     ? format_number(interval[k].get<double>())
+                     : std::string("—");
+          };
+          rows.push_back({html_escape(text_at(claim, "claim", "")),
+                          number_cell(number_at(claim, "paper")), number_cell(number_at(claim, "value")),
+                          "<td>[" + bound(0) + ", " + bound(1) + "]</td>",
+                          verdict_badge(reproduced, reproduced ? "reproduced" : "not reproduced"),
+                          html_escape(text_at(claim, "interval_from", "")) + "<br>" +
+                            html_escape(text_at(claim, "reason", ""))});
+        }
+    return html_table({"claim", "paper", "this run", "interval", "status", "interval from; reason"}, rows,
+                      "reproduction");
   }
 
   std::string scene_report_html(const SceneReport &report)

@@ -37,6 +37,10 @@ namespace swellcheck::reports
 
   /// The whole page, self-contained (figures as inline SVG).
   std::string scene_report_html(const SceneReport &report);
+  /// A reproduction table (summary.json's `reproduction` array, or a
+  /// study's) as an HTML table: claim, paper, value, interval, status,
+  /// where the interval comes from and the reason.
+  std::string reproduction_table_html(const nlohmann::json &claims);
   /// False when summary.json says the comparison stopped (analysis.completed
   /// false): its report shows the checks, the sample and the final state.
   bool comparison_completed(const nlohmann::json &summary);

@@ -17,6 +17,7 @@ add_library(swellcheck_rundir STATIC
   dem_data.cc
   dem_files.cc
   dem_vtu.cc
+  json_file.cc
   run_directory.cc
   sample_files.cc
   version.cc

@@ -77,7 +77,7 @@ namespace swellcheck::rundir
   std::vector<compare::BreakEvent> read_dem_breaks(const std::filesystem::path &dem_directory)
   {
     const CsvTable table = CsvTable::read(dem_directory / "breaks.csv");
-    table.require_columns({"t", "x", "y", "r_over_R"});
+    table.require_columns({"t", "i", "j", "x", "y", "r_over_R"});
     std::vector<compare::BreakEvent> breaks;
     for (std::size_t r = 0; r < table.rows(); ++r)
       {
@@ -85,6 +85,8 @@ namespace swellcheck::rundir
         b.time     = table.number(r, "t");
         b.position = {table.number(r, "x"), table.number(r, "y")};
         b.r_over_R = table.number(r, "r_over_R");
+        b.first    = table.unsigned_integer(r, "i");
+        b.second   = table.unsigned_integer(r, "j");
         breaks.push_back(b);
       }
     return breaks;

@@ -5,11 +5,14 @@
 // the paper's swelling scene with another seed and size, in
 // DIR/study/ensemble/runs/; the table and page in DIR/study/ensemble/.
 #include "compare/paper_numbers.h"
+#include "compare/reproduction.h"
+#include "rundir/check_json.h"
 #include "rundir/csv_reader.h"
 #include "rundir/csv_writer.h"
 #include "rundir/errors.h"
 #include "reports/gnuplot_chart.h"
 #include "reports/html_page.h"
+#include "reports/scene_report.h"
 #include "pipeline/pipeline.h"
 #include "rundir/run_directory.h"
 #include "studies/studies.h"
@@ -31,8 +34,9 @@ namespace swellcheck::studies
     struct Member
     {
       unsigned particles = 0, seed = 0;
-      double   ratio = NAN, force_ratio = NAN, E = NAN, E_independent = NAN;
+      double   ratio = NAN, force_ratio = NAN, force_ratio_sample = NAN, E = NAN, E_independent = NAN;
       bool     pass = false;
+      std::vector<compare::Claim> claims; ///< the member's own reproduction table
     };
 
     struct Statistic
@@ -90,23 +94,61 @@ namespace swellcheck::studies
             {
               m.ratio       = summary["strength"]["ratio"].get<double>();
               m.force_ratio = summary["strength"]["force_ratio"].get<double>();
+              m.force_ratio_sample = summary["strength"].value("force_ratio_sample", NAN);
             }
+          m.claims        = rundir::claims_from_json(summary, (runs / name / "summary.json").string());
           m.E             = summary["fit"]["E"].get<double>();
           m.E_independent = summary["fit"]["E_independent"].get<double>();
           members.push_back(m);
           log << "  [" << index << "/" << sizes.size() * seeds.size() << "] " << particles
               << " disks, seed " << seed << ": strength ratio " << study_number(m.ratio)
-              << ", force ratio " << study_number(m.force_ratio) << ", E " << study_number(m.E) << " (own "
+              << ", force ratio " << study_number(m.force_ratio) << " (failure zone; sample " << study_number(m.force_ratio_sample) << "), E " << study_number(m.E) << " (own "
               << study_number(m.E_independent) << "), checks " << (m.pass ? "pass" : "FAIL") << '\n';
         }
 
     const rundir::RunDirectory study(out / "study", "ensemble");
     study.write("ensemble.csv", [&](std::ostream &o) {
-      rundir::CsvWriter csv(o, {"particles", "seed", "strength_ratio", "force_ratio", "E", "E_independent",
-                        "checks_pass"});
+      rundir::CsvWriter csv(o, {"particles", "seed", "strength_ratio", "force_ratio", "force_ratio_sample",
+                                "E", "E_independent", "checks_pass"});
       for (const auto &m : members)
-        csv.row({m.particles, m.seed, m.ratio, m.force_ratio, m.E, m.E_independent, m.pass});
+        csv.row({m.particles, m.seed, m.ratio, m.force_ratio, m.force_ratio_sample, m.E, m.E_independent,
+                 m.pass});
     });
+
+    // The reproduction table of each size with the ensemble's intervals:
+    // each claim's mean over the seeds and its Student-t 95% interval.
+    std::map<unsigned, std::vector<compare::Claim>> reproduction;
+    for (const unsigned particles : sizes)
+      {
+        std::vector<std::string>                   order;
+        std::map<std::string, std::vector<double>> values;
+        std::map<std::string, double>              paper;
+        for (const auto &m : members)
+          if (m.particles == particles)
+            for (const auto &c : m.claims)
+              {
+                if (!paper.count(c.claim))
+                  order.push_back(c.claim), paper[c.claim] = c.paper;
+                if (std::isfinite(c.value))
+                  values[c.claim].push_back(c.value);
+              }
+        for (const auto &claim : order)
+          {
+            const Statistic   st = statistic(values[claim]);
+            const std::size_t n  = values[claim].size();
+            reproduction[particles].push_back(compare::make_claim(
+              claim, paper[claim], st.mean, st.low, st.high,
+              "mean and Student-t 95% interval over " + std::to_string(n) + " independent samples of " +
+                std::to_string(particles) + " disks (seeds)",
+              n < 2 ? "fewer than two samples gave a value: no interval"
+                    : "The scatter between samples, not within one run; each member's own table and "
+                      "reasons are in runs/*/summary.json."));
+          }
+      }
+    nlohmann::json reproduction_json = nlohmann::json::object();
+    for (const auto &[particles, claims] : reproduction)
+      reproduction_json[std::to_string(particles)] = rundir::claims_to_json(claims);
+    study.write_text("reproduction.json", reproduction_json.dump(2) + "\n");
 
     // Statistics per size.
     struct SizeStatistics
@@ -147,7 +189,7 @@ namespace swellcheck::studies
                    "set xlabel 'number of disks'\nset ylabel 'ratio (dimensionless)'\n"
                    "set key outside below\n"
                    "plot 'ratio.dat' using 1:2:3:4 with yerrorlines title 'sigma_th / sigma_y (mean, 95%)', "
-                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force', " +
+                   "'force.dat' using 1:2:3:4 with yerrorlines title 'strongest / mean tensile force of the failure zone', " +
                    paper_strength + " with lines dt 2 title 'paper: " + paper_strength + "', " + paper_force +
                    " with lines dt 3 title 'paper: " + paper_force + "'\n";
     const std::string svg = reports::svg_for_html(reports::render_chart_svg(chart), "en");
@@ -181,16 +223,24 @@ namespace swellcheck::studies
     std::vector<std::vector<std::string>> rows;
     for (const auto &m : members)
       rows.push_back({std::to_string(m.particles), std::to_string(m.seed), study_number(m.ratio),
-                      study_number(m.force_ratio), study_number(m.E), study_number(m.E_independent),
+                      study_number(m.force_ratio), study_number(m.force_ratio_sample), study_number(m.E),
+                      study_number(m.E_independent),
                       m.pass ? "pass" : "FAIL"});
+    std::string reproduction_html;
+    for (const auto &[particles, claims] : reproduction)
+      reproduction_html += "<h2>The paper's numbers at " + std::to_string(particles) +
+                           " disks, with the ensemble's intervals</h2>" +
+                           reports::reproduction_table_html(reproduction_json[std::to_string(particles)]);
     const std::string body =
       "<h1>Ensemble: independent samples and the size effect</h1><p>The paper's swelling scene on " +
       std::to_string(seeds.size()) +
       " samples (seeds) of each size; mean and Student-t 95% interval. " + reports::html_escape(conclusion) +
       "</p><figure>" + svg + "<figcaption>" + reports::html_escape(size_effect) +
       "</figcaption></figure>" +
-      reports::html_table({"disks", "seed", "sigma_th/sigma_y", "force ratio", "E (fit)", "E (own)", "checks"},
-                 rows);
+      reports::html_table({"disks", "seed", "sigma_th/sigma_y", "force ratio (failure zone)",
+                           "force ratio (sample)", "E (fit)", "E (own)", "checks"},
+                 rows) +
+      reproduction_html;
     study.write_text("index.html", reports::html_page("swellcheck study: ensemble", body));
     log << "study ensemble: " << conclusion << "\n  wrote " << study.path("index.html").string() << '\n';
     return rundir::exit_status::success;

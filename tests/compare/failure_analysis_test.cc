@@ -29,19 +29,6 @@ namespace swellcheck::compare
     EXPECT_THROW(crack_initiation({}), std::invalid_argument);
   }
 
-  TEST(FailureAnalysis, CrackFrontRunsOutwardOrInward)
-  {
-    const std::vector<BreakEvent> breaks = {at(1.0, 0.1), at(3.0, 0.2), at(2.0, 0.4), at(4.0, 0.3)};
-    const auto out = crack_front(breaks, true);
-    ASSERT_EQ(out.size(), 4u);
-    EXPECT_EQ(out[1].time, 2.0);
-    EXPECT_EQ(out[1].r_over_R, 0.4);
-    EXPECT_EQ(out[3].r_over_R, 0.4); // a front does not recede
-    const auto in = crack_front({at(1.0, 0.95), at(2.0, 0.8), at(3.0, 0.9)}, false);
-    EXPECT_EQ(in.back().r_over_R, 0.8);
-    EXPECT_EQ(in.back().breaks, 3u);
-  }
-
   TEST(FailureAnalysis, TheoreticalStrengthIsContactDensityTimesBranchTimesYield)
   {
     // Four bonded contacts in the disk of radius 2 (area 4 pi), branch
@@ -62,10 +49,21 @@ namespace swellcheck::compare
     EXPECT_NEAR(stats.contacts_per_area, 4.0 / (4.0 * M_PI), 1e-15);
     EXPECT_NEAR(stats.mean_branch_length, 1.5, 1e-15);
 
-    const auto strength = tensile_strength(0.01, stats, 3.0, {3.0, 2.0});
+    // The failure zone about the origin holds the bonded tensile forces 1
+    // and 3 (mean 2); the strongest of the snapshot is the bond at x = 5
+    // (10), outside the zone; the unbonded -10 counts nowhere.
+    const auto zone = failure_zone(contacts, {0.0, 0.0}, 2.0);
+    EXPECT_EQ(zone.tensile_forces.size(), 2u);
+    EXPECT_DOUBLE_EQ(zone.mean(), 2.0);
+    EXPECT_DOUBLE_EQ(zone.strongest, 10.0);
+    EXPECT_TRUE(std::isnan(failure_zone(contacts, {-50.0, 0.0}, 1.0).mean()));
+    EXPECT_THROW(failure_zone(contacts, {0.0, 0.0}, 0.0), std::invalid_argument);
+
+    const auto strength = tensile_strength(0.01, stats, 3.0, zone, {3.0, 2.0});
     EXPECT_NEAR(strength.sigma_th, 1.0 / M_PI * 1.5 * 3.0, 1e-14);
     EXPECT_NEAR(strength.ratio, strength.sigma_th / 0.01, 1e-12);
-    EXPECT_NEAR(strength.force_ratio, 1.5, 1e-15);
+    EXPECT_DOUBLE_EQ(strength.force_ratio, 5.0);
+    EXPECT_DOUBLE_EQ(strength.force_ratio_sample, 1.5);
   }
 
   TEST(FailureAnalysis, LineFitRecoversSlopeAndLinearity)

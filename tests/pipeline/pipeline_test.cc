@@ -68,9 +68,23 @@ namespace swellcheck::pipeline
           EXPECT_FALSE(check.value("reason", "").empty()) << check.dump();
       }
     EXPECT_EQ(s.at("verdict"), "pass");
-    for (const auto *key : {"sigma_y", "sigma_th", "ratio", "force_ratio"})
+    for (const auto *key : {"sigma_y", "sigma_th", "ratio", "force_ratio", "force_ratio_sample"})
       EXPECT_GT(s.at("strength").at(key).get<double>(), 0.0) << key;
+    // The failure zone's mean tension is at most its strongest, and the
+    // ratio set against the paper's 5 is theirs.
+    const auto &zone = s.at("strength").at("failure_zone");
+    EXPECT_GT(zone.at("tensile_bonds").get<int>(), 5);
+    EXPECT_LE(zone.at("mean_tensile_force").get<double>(), zone.at("strongest_tensile_force").get<double>());
+    EXPECT_DOUBLE_EQ(s.at("strength").at("force_ratio").get<double>(),
+                     zone.at("strongest_tensile_force").get<double>() / zone.at("mean_tensile_force").get<double>());
     EXPECT_EQ(s.at("crack").at("initiation"), "center");
+    // The main crack starts in the centre and its breaks are at most all
+    // the breaks; the first break's cluster is the run's first.
+    const auto &crack = s.at("crack");
+    EXPECT_LE(crack.at("main_crack").at("first_r_over_R").get<double>(), 0.3);
+    EXPECT_LE(crack.at("main_crack").at("breaks").get<int>(), crack.at("breaks").get<int>());
+    EXPECT_DOUBLE_EQ(crack.at("first_cluster").at("first_t").get<double>(),
+                     crack.at("initiation_time").get<double>());
     EXPECT_GT(s.at("timing").at("wall_s").get<double>(), 0.0);
   }
 

@@ -184,3 +184,22 @@ namespace swellcheck::pipeline
     EXPECT_NE(c.at("reason").get<std::string>().find("plane strain"), std::string::npos);
   }
 } // namespace swellcheck::pipeline
+
+namespace swellcheck::pipeline
+{
+  TEST(Verdict, RequireReproductionCountsTheClaimsInTheExitStatus)
+  {
+    // small-swelling passes its verification checks; its sample's solid
+    // fraction (about 0.84) does not reproduce the paper's 0.89. By default
+    // that leaves the exit status alone; with the flag it fails it, and
+    // says which claim.
+    const testing::ScratchDirectory dir;
+    const auto result = testing::run_swellcheck(
+      {"verify", "small-swelling", "--out", (dir / "runs").string(), "--require-reproduction"});
+    const auto summary = nlohmann::json::parse(testing::read_file(dir / "runs/small-swelling/summary.json"));
+    EXPECT_EQ(summary.at("verdict"), "pass");
+    EXPECT_EQ(result.status, rundir::exit_status::failure) << result.err;
+    EXPECT_NE(result.err.find("--require-reproduction"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("small-swelling: solid fraction of the sample"), std::string::npos) << result.err;
+  }
+} // namespace swellcheck::pipeline

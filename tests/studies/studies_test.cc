@@ -18,6 +18,7 @@
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <map>
@@ -174,11 +175,29 @@ namespace swellcheck::studies
       {
         // The paper's point: the measured tensile strength lies well below
         // the theoretical n_c <l> f_n^y, and the strongest tensile force
-        // well above the mean.
+        // well above the sample's mean; the failure zone's mean is nearer.
         EXPECT_GT(table.number(r, "strength_ratio"), 1.5);
-        EXPECT_GT(table.number(r, "force_ratio"), 1.5);
+        EXPECT_GT(table.number(r, "force_ratio_sample"), 1.5);
+        EXPECT_LT(table.number(r, "force_ratio"), table.number(r, "force_ratio_sample"));
         EXPECT_GT(table.number(r, "E"), 0.0);
       }
+    // The reproduction table with the ensemble's intervals: each claim's
+    // value is the mean over the seeds, inside its interval.
+    const auto reproduction = nlohmann::json::parse(read_file(dir / "study/ensemble/reproduction.json"));
+    ASSERT_TRUE(reproduction.contains("300"));
+    bool strength_seen = false;
+    for (const auto &claim : reproduction["300"])
+      if (claim["claim"] == "sigma_th / sigma_y at crack initiation")
+        {
+          strength_seen = true;
+          EXPECT_NEAR(claim["value"].get<double>(),
+                      0.5 * (table.number(0, "strength_ratio") + table.number(1, "strength_ratio")), 1e-9);
+          EXPECT_LT(claim["interval"][0].get<double>(), claim["value"].get<double>());
+          EXPECT_GT(claim["interval"][1].get<double>(), claim["value"].get<double>());
+          const bool inside = claim["interval"][0].get<double>() <= 4.3 && 4.3 <= claim["interval"][1].get<double>();
+          EXPECT_EQ(claim["status"] == "reproduced", inside);
+        }
+    EXPECT_TRUE(strength_seen);
     // Two seeds give two samples.
     EXPECT_NE(table.number(0, "E_independent"), table.number(1, "E_independent"));
     EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("<svg"), std::string::npos);
