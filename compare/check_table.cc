@@ -71,10 +71,12 @@ namespace swellcheck::compare
        "not reached if no bond broke (unless Compare/elastic only).",
        "gradient"},
       {"crack.propagation_r_over_R", "", K::at_least, "0.2", "0",
-       "How far the crack that holds the first break (the connected cluster of broken bonds, two "
-       "being connected when they share a particle) runs from that break by the end of the run, in "
-       "r/R: outward on swelling, inward on shrinkage, by a fifth of the radius at least; breaks "
-       "of other clusters do not count. Fails as not reached "
+       "How far the main crack runs from its first break by the end of the run, in r/R: outward "
+       "on swelling, inward on shrinkage, by a fifth of the radius at least. A crack is a cluster "
+       "of adjacent broken bonds (sharing a particle, or bonded to each other's particles at t = "
+       "0); the main crack is the one that ran farthest among those started in the initiation "
+       "zone or within Compare/inner radius of the first break; other clusters do not count. "
+       "Fails as not reached "
        "if no bond broke (unless Compare/elastic only).",
        "gradient"},
       {"uniform.max_force_over_startup_impulse", "", K::at_most, "0", "3",

@@ -163,8 +163,10 @@ namespace swellcheck::compare
             kept_by_particle[breaks[kept[r]].second].push_back(r);
           }
         c.arms = arms;
-        const bool in_zone = outward ? c.first_r_over_R <= geometry.zone_bound
-                                     : c.first_r_over_R >= geometry.zone_bound;
+        const bool in_zone =
+          (outward ? c.first_r_over_R <= geometry.zone_bound : c.first_r_over_R >= geometry.zone_bound) ||
+          (geometry.failure_zone_radius > 0.0 &&
+           distance(c.first_position, out.clusters.front().first_position) <= geometry.failure_zone_radius);
         if (in_zone && (out.main == CrackAnalysis::none || c.advance > out.clusters[out.main].advance))
           out.main = k;
       }

@@ -8,9 +8,12 @@
 //
 // The first break need not start the crack that runs: on paper-shrinkage
 // it is a lone edge break, and the crack that runs inward starts elsewhere
-// at the edge later. So two clusters are named: the first break's, and the
-// main crack, the cluster started in the initiation zone (where the
-// continuum's tension peaks) that ran farthest in the expected direction.
+// at the edge later; on one 1133-disk seed of paper-swelling the crack that
+// runs out starts 2.2 away from the first break, at r/R 0.34, past a gap. So
+// two clusters are named: the first break's, and the main crack, the
+// cluster that ran farthest in the expected direction among those started
+// where failure starts: in the initiation zone (where the continuum's
+// tension peaks) or in the failure zone about the first break.
 //
 // Recomputed here from dem/breaks.csv and the reference contacts,
 // independently of the DEM's own stopping rule (dem/crack_tracker.h),
@@ -67,8 +70,8 @@ namespace swellcheck::compare
     std::vector<CrackFrontPoint> front;    ///< after each break
     std::vector<CrackCluster>    clusters; ///< at the end, by first break: [0] holds the run's first break
     static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-    /// The cluster started in the initiation zone that advanced farthest;
-    /// `none` if no cluster started there.
+    /// The cluster started in the initiation zone or the failure zone that
+    /// advanced farthest; `none` if no cluster started there.
     std::size_t main = none;
   };
 
@@ -77,6 +80,9 @@ namespace swellcheck::compare
     bool   outward = true;  ///< swelling: cracks start at the centre and run out; shrinkage: inward
     double zone_bound = 0.3; ///< the initiation zone: r/R <= this (outward) or >= this (inward)
     double arm_radius = 1.0; ///< see CrackCluster::arms
+    /// The failure zone: the disk of this radius about the run's first
+    /// break (0: none).
+    double failure_zone_radius = 0.0;
   };
 
   /// Clusters, main crack and front. Empty for no breaks.

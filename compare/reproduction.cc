@@ -131,7 +131,9 @@ namespace swellcheck::compare
       "Compare/inner radius = " + reason_number(zone.radius) + " of the first break. Over the whole "
       "sample the ratio is " + reason_number(in.strength.force_ratio_sample) + " (" + reason_number(sample_low) +
       " to " + reason_number(sample_high) + " over the last tenth of the time before the first break, "
-      "dem/series.csv), which mostly measures the radial gradient of the mean tension."));
+      "dem/series.csv), which mostly measures the radial gradient of the mean tension. The failure "
+      "zone's ratio does not grow with the sample size, the sample's does (`swellcheck study "
+      "ensemble`: 2.11, 2.39, 2.33 and 3.47, 4.05, 4.59 at 300, 1133, 4000 disks)."));
     return table;
   }
 } // namespace swellcheck::compare

@@ -216,7 +216,8 @@ namespace swellcheck::compare
             d_max = std::max(d_max, d.diameter);
           out.crack  = crack_initiation(in.breaks);
           out.cracks = analyse_cracks(in.breaks, bond_neighbours(in.snapshots.front().contacts),
-                                      {out.swelling, initiation_zone_bound(), 2.0 * d_max});
+                                      {out.swelling, initiation_zone_bound(), 2.0 * d_max,
+                                       in.parameters.inner_radius});
           out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
                                                   0.0, out.profiles[before.back()].radius - d_max);
           const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
@@ -338,10 +339,11 @@ namespace swellcheck::compare
       out.checks.push_back(make_table_check("crack.initiation_r_over_R", out.crack.r_over_R,
                                             initiation_zone_bound(), 0.0, variant));
       // The main crack's advance: breaks elsewhere are other cracks. With
-      // no cluster started in the initiation zone, no crack ran from there.
+      // no cluster started in the initiation or failure zone, no crack ran
+      // from there.
       if (out.cracks.main == CrackAnalysis::none)
         out.checks.push_back(failed_table_check(
-          "crack.propagation_r_over_R", "no cluster of broken bonds started in the initiation zone"));
+          "crack.propagation_r_over_R", "no cluster of broken bonds started in the initiation zone or within Compare/inner radius of the first break"));
       else
         out.checks.push_back(make_table_check("crack.propagation_r_over_R",
                                               out.cracks.clusters[out.cracks.main].advance, 0.2, 0.0));

@@ -30,21 +30,23 @@ namespace swellcheck::compare
   TEST(CrackClusters, ScatteredBreaksElsewhereAreOtherClusters)
   {
     // A crack from the centre along +x (consecutive bonds share a
-    // particle), and an edge break of two other particles at t = 2.5: the
-    // farthest-break rule would put the front at 0.95.
-    const std::vector<BreakEvent> breaks = {bond(1.0, 1, 2, 0.5, 0.0), bond(2.0, 2, 3, 1.5, 0.0),
-                                            bond(2.5, 50, 51, 9.5, 0.0), bond(3.0, 3, 4, 2.5, 0.0)};
-    const auto cracks = analyse_cracks(breaks, {}, swelling);
+    // particle) that runs 0.1 of the radius, and an edge break of two other
+    // particles at t = 2.5: the farthest-break rule of main before this
+    // test gave an advance of 0.9, which passed crack.propagation_r_over_R
+    // (>= 0.2); the main crack's is 0.1, which fails it.
+    const std::vector<BreakEvent> breaks = {bond(1.0, 1, 2, 0.5, 0.0), bond(2.0, 2, 3, 1.0, 0.0),
+                                            bond(2.5, 50, 51, 9.5, 0.0), bond(3.0, 3, 4, 1.5, 0.0)};
+    const auto cracks = analyse_cracks(breaks, {}, {true, 0.3, 1.0, 3.0});
     ASSERT_EQ(cracks.front.size(), 4u);
     EXPECT_EQ(cracks.front[2].cluster, 1u);
     EXPECT_EQ(cracks.front[2].clusters, 2u);
     EXPECT_EQ(cracks.front[3].cluster, 0u);
-    EXPECT_DOUBLE_EQ(cracks.front[3].r_over_R, 0.25);
+    EXPECT_DOUBLE_EQ(cracks.front[3].r_over_R, 0.15);
     EXPECT_EQ(cracks.front[3].breaks, 3u);
     ASSERT_EQ(cracks.clusters.size(), 2u);
     EXPECT_EQ(cracks.clusters[0].breaks.size(), 3u);
-    EXPECT_DOUBLE_EQ(cracks.clusters[0].advance, 0.2);
-    EXPECT_DOUBLE_EQ(cracks.clusters[0].reach, 2.0);
+    EXPECT_DOUBLE_EQ(cracks.clusters[0].advance, 0.1);
+    EXPECT_DOUBLE_EQ(cracks.clusters[0].reach, 1.0);
     EXPECT_EQ(cracks.main, 0u);
     EXPECT_DOUBLE_EQ(cracks.clusters[1].r_over_R_min, 0.95);
   }
@@ -100,6 +102,21 @@ namespace swellcheck::compare
     // The same breaks read as swelling: the only cluster started at
     // r/R <= 0.3 is none of them.
     EXPECT_EQ(analyse_cracks(breaks, {}, swelling).main, CrackAnalysis::none);
+  }
+
+  TEST(CrackClusters, ACrackStartedNearTheFirstBreakPastAGapIsTheFailuresToo)
+  {
+    // Swelling, as one 1133-disk seed of paper-swelling: a lone first
+    // break at r/R 0.28, and the crack that runs out starts 2.2 away at
+    // r/R 0.34, outside the initiation zone but inside the failure zone.
+    const std::vector<BreakEvent> breaks = {bond(1.0, 1, 2, 2.8, 0.0), bond(2.0, 10, 11, 2.8, 2.2),
+                                            bond(3.0, 11, 12, 5.0, 3.0), bond(4.0, 12, 13, 8.0, 3.0)};
+    CrackGeometry geometry = swelling;
+    EXPECT_EQ(analyse_cracks(breaks, {}, geometry).main, 0u); // only the lone break is in the zone
+    geometry.failure_zone_radius = 3.0;
+    const auto cracks = analyse_cracks(breaks, {}, geometry);
+    ASSERT_EQ(cracks.main, 1u);
+    EXPECT_NEAR(cracks.clusters[1].advance, std::hypot(8.0, 3.0) / 10.0 - std::hypot(2.8, 2.2) / 10.0, 1e-12);
   }
 
   TEST(CrackClusters, ArmsCountTheRadialCracksLeavingTheStart)
