@@ -37,5 +37,6 @@ swellcheck_add_library(swellcheck_pipeline
   scene.cc
   scene_mapping.cc
   scene_parsing.cc
+  scene_text.cc
   scene_schema.cc
   PUBLIC swellcheck_dem swellcheck_continuum swellcheck_compare swellcheck_rundir swellcheck_reports)

@@ -220,7 +220,7 @@ namespace swellcheck::pipeline
     const auto   start = std::chrono::steady_clock::now();
     const Scene  scene = Scene::load((dir / "used.prm").string());
     const rundir::RunDirectory run(dir.parent_path(), dir.filename().string());
-    run.invalidate_summary();
+    run.invalidate_verdicts();
     const dem::Parameters dem_parameters = scene.dem_parameters();
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());

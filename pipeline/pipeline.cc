@@ -24,7 +24,7 @@ namespace swellcheck::pipeline
   {
     Scene        scene = Scene::load(scene_name);
     rundir::RunDirectory directory(out, scene.name());
-    directory.invalidate_summary();
+    directory.invalidate_verdicts();
     directory.write_text("used.prm", scene.used_prm());
     // A progress bar only where a person watches: standard error on a terminal.
     const bool terminal = &log == &std::cerr && ::isatty(STDERR_FILENO) == 1;
@@ -68,8 +68,17 @@ namespace swellcheck::pipeline
   {
     // Every scene is read before anything runs: bad input stops the whole
     // verification at once, with nothing written.
+    // Two scenes of one name would write one run directory.
+    std::map<std::string, std::string> run_of; // run name -> the scene that gives it
     for (const auto &name : scene_names)
-      Scene::load(name);
+      {
+        const Scene scene = Scene::load(name);
+        const auto [it, added] = run_of.emplace(scene.name(), name);
+        if (!added)
+          throw rundir::InputError("scenes '" + it->second + "' and '" + name + "' would both write " +
+                                   (out / scene.name()).string() +
+                                   "; rename one of the files (a run is named by its scene file's stem)");
+      }
 
     bool                     all_checks_pass = true;
     std::vector<std::string> not_reproduced; // "SCENE: claim"

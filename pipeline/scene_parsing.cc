@@ -3,6 +3,7 @@
 // naming the file, the key or line, and what was expected.
 #include "pipeline/scene.h"
 #include "pipeline/scene_schema.h"
+#include "pipeline/scene_text.h"
 
 #include "rundir/errors.h"
 
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 namespace swellcheck::pipeline
@@ -57,13 +59,10 @@ namespace swellcheck::pipeline
     // can name the key and what it expects.
     void parse_json_scene(ParameterHandler &prm, const std::string &file)
     {
-      std::ifstream in(file);
-      if (!in)
-        throw rundir::InputError(file + ": cannot be opened for reading");
       nlohmann::json document;
       try
         {
-          document = nlohmann::json::parse(in);
+          document = nlohmann::json::parse(read_json_scene_text(file));
         }
       catch (const nlohmann::json::parse_error &error)
         {
@@ -195,15 +194,31 @@ namespace swellcheck::pipeline
         }
       if (!fs::is_regular_file(path))
         throw rundir::InputError(file + ": no such scene file (expected a readable .prm or .json file)");
+      check_run_name(path.stem().string(), file);
       return Scene(path.stem().string(), name_or_path);
     }();
+
+    // deal.II numbers the lines of the expanded text it was given: the
+    // message names the file and line they came from.
+    ExpandedPrm expanded;
+    const auto  located = [&](std::string message) {
+      static const std::regex line_of_file(R"(Line <(\d+)> of file <[^>:]*>?:?)");
+      std::smatch             match;
+      if (!expanded.origins.empty() && std::regex_search(message, match, line_of_file))
+        message = match.prefix().str() + expanded.where(unsigned(std::stoul(match[1].str()))) + ":" +
+                  match.suffix().str();
+      return message;
+    };
 
     try
       {
         if (builtin != Scene::builtin_scenes().end())
           scene.prm_->parse_input_from_string(builtin->overrides, file);
         else if (extension == ".prm")
-          scene.prm_->parse_input(name_or_path);
+          {
+            expanded = expand_prm(path);
+            scene.prm_->parse_input_from_string(expanded.text, file);
+          }
         else
           parse_json_scene(*scene.prm_, name_or_path);
       }
@@ -213,7 +228,7 @@ namespace swellcheck::pipeline
       }
     catch (const dealii::ExceptionBase &error)
       {
-        std::string message = deal_ii_message(error);
+        std::string message = located(deal_ii_message(error));
         if (message.find(file) == std::string::npos)
           message = file + ": " + message;
         throw rundir::InputError(message);

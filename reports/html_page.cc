@@ -1,5 +1,7 @@
 #include "reports/html_page.h"
 
+#include "rundir/run_directory.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -93,7 +95,8 @@ nav ul { columns: 2; }
 
   std::string html_page(const std::string &title, const std::string &body)
   {
-    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    return std::string("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n") +
+           rundir::html_generator_tag + "\n"
            "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
            html_escape(title) + "</title>\n<style>" + style_sheet + "</style>\n</head>\n<body>\n" +
            body + "</body>\n</html>\n";

@@ -1,6 +1,7 @@
 #include "reports/junit_report.h"
 
 #include "rundir/csv_writer.h"
+#include "rundir/run_directory.h"
 
 #include <ostream>
 
@@ -53,7 +54,7 @@ namespace swellcheck::reports
           skips += skipped(check);
         }
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        << "<testsuites name=\"swellcheck\" tests=\"" << tests << "\" failures=\"" << failures
+        << rundir::junit_suites_tag << " tests=\"" << tests << "\" failures=\"" << failures
         << "\" skipped=\"" << skips << "\">\n";
     for (const auto &[scene, checks] : scenes)
       {

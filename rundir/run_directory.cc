@@ -1,6 +1,8 @@
 #include "rundir/run_directory.h"
 
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -9,7 +11,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <signal.h>
 #include <unistd.h>
+#include <vector>
 
 namespace swellcheck::rundir
 {
@@ -127,8 +131,54 @@ namespace swellcheck::rundir
     write(relative, [&text](std::ostream &out) { out << text; });
   }
 
-  void RunDirectory::invalidate_summary() const
+  namespace
   {
-    std::filesystem::remove(path("summary.json"));
+    bool holds(const std::filesystem::path &file, const std::string &tag)
+    {
+      std::ifstream in(file, std::ios::binary);
+      std::string   head(4096, '\0');
+      in.read(head.data(), std::streamsize(head.size()));
+      head.resize(std::size_t(in.gcount()));
+      return head.find(tag) != std::string::npos;
+    }
+
+    // name.tmp.PID of a process that is gone (not this one, not a live one).
+    bool orphaned_temporary(const std::filesystem::path &file)
+    {
+      const std::string name = file.filename().string();
+      const auto        at   = name.rfind(".tmp.");
+      if (at == std::string::npos || at + 5 >= name.size())
+        return false;
+      const std::string digits = name.substr(at + 5);
+      if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return false;
+      const pid_t pid = pid_t(std::stol(digits));
+      return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+    }
+  } // namespace
+
+  void RunDirectory::invalidate_verdicts() const
+  {
+    namespace fs = std::filesystem;
+    std::error_code ignored;
+    fs::remove(path("summary.json"));
+    fs::remove(path("report/index.html"));
+    const fs::path dir = root_.parent_path().empty() ? fs::path(".") : root_.parent_path();
+    if (fs::is_regular_file(dir / "index.html", ignored) && holds(dir / "index.html", html_generator_tag))
+      fs::remove(dir / "index.html");
+    if (fs::is_regular_file(dir / "checks.xml", ignored) && holds(dir / "checks.xml", junit_suites_tag))
+      fs::remove(dir / "checks.xml");
+    std::vector<fs::path> orphans;
+    if (fs::is_directory(dir, ignored))
+      for (const auto &entry : fs::directory_iterator(dir, ignored))
+        if (entry.is_regular_file(ignored) && orphaned_temporary(entry.path()))
+          orphans.push_back(entry.path());
+    if (fs::is_directory(root_, ignored))
+      for (auto it = fs::recursive_directory_iterator(root_, ignored); it != fs::recursive_directory_iterator();
+           it.increment(ignored))
+        if (it->is_regular_file(ignored) && orphaned_temporary(it->path()))
+          orphans.push_back(it->path());
+    for (const auto &orphan : orphans)
+      fs::remove(orphan, ignored);
   }
 } // namespace swellcheck::rundir

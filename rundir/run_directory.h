@@ -22,6 +22,11 @@ namespace swellcheck::rundir
   /// The name under which `path` is written while incomplete.
   std::filesystem::path temporary_name(const std::filesystem::path &path);
 
+  /// What marks DIR's pages as swellcheck's own (reports/ writes them): only
+  /// files that hold it are removed as stale, never a user's.
+  inline constexpr const char *html_generator_tag = "<meta name=\"generator\" content=\"swellcheck\">";
+  inline constexpr const char *junit_suites_tag   = "<testsuites name=\"swellcheck\"";
+
   class RunDirectory
   {
   public:
@@ -34,9 +39,14 @@ namespace swellcheck::rundir
     void write(const std::string &relative, const std::function<void(std::ostream &)> &write) const;
     void write_text(const std::string &relative, const std::string &text) const;
 
-    /// Removes summary.json: called when a stage starts, so a stale verdict
-    /// of an earlier run never stands beside new, possibly partial, results.
-    void invalidate_summary() const;
+    /// Removes everything that states a verdict of an earlier run:
+    /// SCENE/summary.json, SCENE/report/index.html, and DIR/index.html and
+    /// DIR/checks.xml when swellcheck wrote them (they speak for every
+    /// scene of DIR; verify and `report DIR` write them anew from the
+    /// results). Also removes the temporaries (*.tmp.PID) that a process
+    /// no longer running left in SCENE and DIR. Called when a stage starts,
+    /// so a stale verdict never stands beside new, possibly partial, results.
+    void invalidate_verdicts() const;
 
   private:
     std::filesystem::path root_;

@@ -19,7 +19,14 @@ namespace swellcheck::studies
   void write_study_base(const std::filesystem::path &base, const std::string &scene,
                         const std::string &extra)
   {
-    rundir::write_file_atomically(base, [&](std::ostream &o) { o << pipeline::Scene::load(scene).used_prm() << extra; });
+    // The scene's parameters in a file of their own, included, so that the
+    // study's extra settings override them (a key may be set once per file).
+    auto scene_file = base;
+    scene_file.replace_filename(base.stem().string() + "-scene.prm");
+    rundir::write_file_atomically(scene_file, [&](std::ostream &o) { o << pipeline::Scene::load(scene).used_prm(); });
+    rundir::write_file_atomically(base, [&](std::ostream &o) {
+      o << "include " << std::filesystem::absolute(scene_file).string() << '\n' << extra;
+    });
   }
 
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,

@@ -25,9 +25,10 @@ namespace swellcheck::studies
     bool                  instability = false; ///< stopped by the DEM's instability detection
   };
 
-  /// Writes BASE: the scene's used.prm (every parameter, so that later
-  /// changes of the built-in defaults do not move a study's base silently)
-  /// with `extra` PRM text after it.
+  /// Writes BASE: an include of BASE-scene.prm, the scene's used.prm (every
+  /// parameter, so that later changes of the built-in defaults do not move
+  /// a study's base silently), and `extra` PRM text after it, which
+  /// overrides it.
   void write_study_base(const std::filesystem::path &base, const std::string &scene,
                         const std::string &extra = "");
 

@@ -3,5 +3,5 @@ swellcheck_add_gtest(NAME pipeline_unit_tests LABELS unit
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
 # A whole small run (small-swelling, a few seconds each).
 swellcheck_add_gtest(NAME pipeline_regression_tests LABELS regression
-  SOURCES pipeline_test.cc verdict_test.cc
+  SOURCES pipeline_test.cc verdict_test.cc reliability_test.cc
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
