@@ -1,6 +1,7 @@
 #include "app/command_line.h"
 
 #include "rundir/errors.h"
+#include "rundir/run_directory.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/scene.h"
 #include "studies/studies.h"
@@ -187,14 +188,22 @@ namespace swellcheck::app
         else if (study->parsed())
           {
             // CLI11 has restricted the name to the table's.
+            rundir::require_writable_directory(study_out, "--out");
             return studies_by_name().at(study_name)(study_out, err, study_sizes);
           }
         return rundir::exit_status::success;
       }
     catch (const rundir::InputError &error)
       {
-        err << "swellcheck: error: " << error.what() << '\n';
+        err << "swellcheck: error: " << rundir::printable(error.what(), 4000) << '\n';
         return rundir::exit_status::bad_input;
+      }
+    catch (const std::filesystem::filesystem_error &error)
+      {
+        // A file the run needed could not be made or read: say which, in words.
+        err << "swellcheck: failed: " << rundir::printable(error.path1().string(), 4000) << ": "
+            << error.code().message() << '\n';
+        return rundir::exit_status::failure;
       }
     catch (const rundir::NotBuiltYet &error)
       {
@@ -203,7 +212,7 @@ namespace swellcheck::app
       }
     catch (const std::exception &error)
       {
-        err << "swellcheck: failed: " << error.what() << '\n';
+        err << "swellcheck: failed: " << rundir::printable(error.what(), 4000) << '\n';
         return rundir::exit_status::failure;
       }
   }

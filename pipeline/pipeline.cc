@@ -23,6 +23,7 @@ namespace swellcheck::pipeline
                            std::ostream &log)
   {
     Scene        scene = Scene::load(scene_name);
+    rundir::require_writable_directory(out, "--out");
     rundir::RunDirectory directory(out, scene.name());
     directory.invalidate_verdicts();
     directory.write_text("used.prm", scene.used_prm());
@@ -79,6 +80,7 @@ namespace swellcheck::pipeline
                                    (out / scene.name()).string() +
                                    "; rename one of the files (a run is named by its scene file's stem)");
       }
+    rundir::require_writable_directory(out, "--out");
 
     bool                     all_checks_pass = true;
     std::vector<std::string> not_reproduced; // "SCENE: claim"

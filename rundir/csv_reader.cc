@@ -27,6 +27,9 @@ namespace swellcheck::rundir
 
   std::string read_text_file(const std::filesystem::path &path)
   {
+    std::error_code error;
+    if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+      throw InputError(path.string() + ": not a regular file (a directory or device where a file belongs)");
     std::ifstream in(path, std::ios::binary);
     if (!in)
       throw InputError(path.string() + ": cannot be read (missing file?)");
@@ -43,14 +46,17 @@ namespace swellcheck::rundir
   CsvTable::CsvTable(const std::string &text, const std::string &file)
     : file_(file)
   {
-    std::istringstream in(text);
+    // A UTF-8 byte-order mark and CRLF line ends are accepted.
+    std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
     std::string        line;
-    if (!std::getline(in, line) || line.empty())
+    if (std::getline(in, line) && !line.empty() && line.back() == '\r')
+      line.pop_back();
+    if (line.empty())
       throw InputError(file + ": empty, expected a header line of column names");
     const auto header = split(line);
     for (std::size_t i = 0; i < header.size(); ++i)
       if (!columns_.emplace(header[i], i).second)
-        throw InputError(file + ": line 1: column '" + header[i] + "' appears twice");
+        throw InputError(file + ": line 1: column '" + printable(header[i]) + "' appears twice");
     std::size_t number = 1;
     while (std::getline(in, line))
       {
@@ -102,9 +108,9 @@ namespace swellcheck::rundir
     char              *end  = nullptr;
     errno                   = 0;
     const double value      = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+    if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(value))
       throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
-                       ": '" + cell + "' is not a finite number");
+                       ": '" + printable(cell) + "' is not a finite number");
     return value;
   }
 
@@ -114,9 +120,9 @@ namespace swellcheck::rundir
     char              *end  = nullptr;
     errno                   = 0;
     const auto value        = std::strtoull(cell.c_str(), &end, 10);
-    if (cell.empty() || *end != '\0' || errno == ERANGE || cell[0] == '-')
+    if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || cell[0] == '-')
       throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
-                       ": '" + cell + "' is not a non-negative integer");
+                       ": '" + printable(cell) + "' is not a non-negative integer");
     return value;
   }
 } // namespace swellcheck::rundir

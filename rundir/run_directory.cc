@@ -1,5 +1,7 @@
 #include "rundir/run_directory.h"
 
+#include "rundir/errors.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -114,6 +116,32 @@ namespace swellcheck::rundir
         fs::remove(temporary, ignored);
         throw;
       }
+  }
+
+  void require_writable_directory(const std::filesystem::path &dir, const std::string &option)
+  {
+    namespace fs = std::filesystem;
+    const auto refuse = [&](const std::string &why) {
+      throw InputError(option + " " + dir.string() + ": " + why + " (expected a directory swellcheck may write in)");
+    };
+    std::error_code error;
+    if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+      refuse("exists and is not a directory");
+    fs::create_directories(dir, error);
+    if (error)
+      refuse("cannot be made: " + error.message());
+    const fs::path probe = dir / (".swellcheck-probe." + std::to_string(::getpid()));
+    {
+      std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+      out << "probe";
+      out.flush();
+      if (!out)
+        {
+          fs::remove(probe, error);
+          refuse("cannot be written in");
+        }
+    }
+    fs::remove(probe, error);
   }
 
   RunDirectory::RunDirectory(const std::filesystem::path &out, const std::string &scene)

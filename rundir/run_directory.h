@@ -27,6 +27,11 @@ namespace swellcheck::rundir
   inline constexpr const char *html_generator_tag = "<meta name=\"generator\" content=\"swellcheck\">";
   inline constexpr const char *junit_suites_tag   = "<testsuites name=\"swellcheck\"";
 
+  /// DIR made if need be and proved writable (a probe file written and
+  /// removed); InputError naming DIR and the reason otherwise (a regular
+  /// file, /proc, a read-only place). `option` names where DIR came from.
+  void require_writable_directory(const std::filesystem::path &dir, const std::string &option);
+
   class RunDirectory
   {
   public:

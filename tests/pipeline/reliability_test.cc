@@ -150,4 +150,21 @@ namespace swellcheck::pipeline
     EXPECT_NE(overridden.out.find("set particles"), std::string::npos);
     EXPECT_NE(overridden.out.find("444"), std::string::npos);
   }
+
+  TEST(Reliability, AnUnusableOutIsRefusedInWordsBeforeAnythingIsWritten)
+  {
+    // On main before this test: exit 1 and raw filesystem text.
+    const ScratchDirectory dir;
+    const auto             file = dir.write("a-file", "x");
+    for (const auto &[out, words] :
+         std::vector<std::pair<std::string, std::string>>{{file.string(), "exists and is not a directory"},
+                                                          {(file / "sub").string(), "cannot be made"},
+                                                          {"/proc/swellcheck-test", "cannot be made"}})
+      for (const auto *command : {"continuum", "verify"})
+        {
+          const auto result = run_swellcheck({command, "small-swelling", "--out", out});
+          EXPECT_EQ(result.status, rundir::exit_status::bad_input) << command << " " << out;
+          EXPECT_NE(result.err.find("--out " + out + ": " + words), std::string::npos) << result.err;
+        }
+  }
 } // namespace swellcheck::pipeline

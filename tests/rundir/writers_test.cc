@@ -61,6 +61,7 @@ namespace swellcheck::rundir
 } // namespace swellcheck::rundir
 
 #include "rundir/csv_reader.h"
+#include "rundir/dem_files.h"
 #include "rundir/errors.h"
 
 namespace swellcheck::rundir
@@ -111,5 +112,43 @@ namespace swellcheck::rundir
     EXPECT_NE(message_of([] { CsvTable("", "p.csv"); }).find("p.csv: empty"), std::string::npos);
     EXPECT_NE(message_of([] { CsvTable::read("/nonexistent/p.csv"); }).find("cannot be read"),
               std::string::npos);
+  }
+
+  TEST(CsvTable, CrlfLinesAndAByteOrderMarkReadAsPlainOnes)
+  {
+    // On main before this test a CRLF header kept its '\r' ("missing
+    // column(s) D") and a BOM hid the first column ("missing column id").
+    for (const std::string text : {std::string("id,D\r\n7,1.5\r\n"), std::string("\xEF\xBB\xBFid,D\n7,1.5\n")})
+      {
+        const CsvTable table(text, "p.csv");
+        table.require_columns({"id", "D"});
+        EXPECT_EQ(table.unsigned_integer(0, "id"), 7u);
+        EXPECT_EQ(table.number(0, "D"), 1.5);
+      }
+  }
+
+  TEST(CsvTable, AMessageQuotesBadBytesReadablyAndADirectoryIsNotAFile)
+  {
+    // A NUL byte in a value cut the message short; a directory read as an
+    // empty file.
+    const std::string cell("1\0" "2", 3);
+    const std::string message =
+      message_of([&] { CsvTable("id,x\n1," + cell + "\n", "p.csv").number(0, "x"); });
+    EXPECT_EQ(message.find('\0'), std::string::npos);
+    EXPECT_NE(message.find("is not a finite number"), std::string::npos) << message;
+    EXPECT_NE(message.find("'1\\x002'"), std::string::npos) << message;
+    EXPECT_NE(message_of([] { CsvTable::read("/tmp"); }).find("/tmp: not a regular file"), std::string::npos);
+  }
+
+  TEST(DemVtu, ThePvdRecordCarriesNoWallClockDate)
+  {
+    // deal.II stamps it with the date and time, so two identical runs
+    // wrote different files.
+    std::ostringstream out;
+    write_pvd(out, {{0.0, "snapshots/a.vtu"}, {1.5, "snapshots/b.vtu"}});
+    const std::string text = out.str();
+    EXPECT_EQ(text.find("library on "), std::string::npos) << text;
+    EXPECT_NE(text.find("snapshots/b.vtu"), std::string::npos);
+    EXPECT_NE(text.find("timestep=\"1.5\""), std::string::npos) << text;
   }
 } // namespace swellcheck::rundir
