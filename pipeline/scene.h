@@ -28,6 +28,9 @@ namespace swellcheck::pipeline
   };
 
   /// A declared entry: where it lives and what it means.
+  /// The most DEM snapshots a scene may ask for (each is a pair of files).
+  inline constexpr std::size_t largest_snapshot_count = 10000;
+
   struct ParameterEntry
   {
     std::string section;

@@ -2,10 +2,13 @@
 // the scene's keys by name for the modules.
 #include "pipeline/scene.h"
 
+#include "rundir/errors.h"
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace swellcheck::pipeline
 {
@@ -56,8 +59,23 @@ namespace swellcheck::pipeline
     out.integration.snapshot_times = times;
     const double interval = p.get_double({"Output"}, "snapshot interval");
     if (interval > 0.0)
-      for (double t = 0.0; t <= out.integration.end_time * (1.0 + 1e-12); t += interval)
-        out.integration.snapshot_times.push_back(t);
+      {
+        // Each snapshot is a pair of files: a grid of millions would fill
+        // the disk (and t += interval below t's resolution never ends).
+        const double count = std::floor(out.integration.end_time * (1.0 + 1e-12) / interval) + 1.0;
+        if (count > double(largest_snapshot_count))
+          throw rundir::InputError(
+            "Output/snapshot interval = " + p.get({"Output"}, "snapshot interval") +
+            " with Integration/end time = " + p.get({"Integration"}, "end time") + " gives " +
+            std::to_string(static_cast<long long>(std::min(count, 1e18))) + " snapshots; at most " +
+            std::to_string(largest_snapshot_count) + " (raise the interval or lower the end time)");
+        for (long k = 0; k < long(count); ++k)
+          out.integration.snapshot_times.push_back(double(k) * interval);
+      }
+    if (out.integration.snapshot_times.size() > largest_snapshot_count)
+      throw rundir::InputError("Output/snapshot times and interval give " +
+                               std::to_string(out.integration.snapshot_times.size()) +
+                               " snapshots; at most " + std::to_string(largest_snapshot_count));
     std::sort(out.integration.snapshot_times.begin(), out.integration.snapshot_times.end());
     out.integration.snapshot_times.erase(
       std::unique(out.integration.snapshot_times.begin(), out.integration.snapshot_times.end()),

@@ -5,6 +5,8 @@
 #include "pipeline/scene_schema.h"
 #include "pipeline/scene_text.h"
 
+#include "continuum/parameters.h"
+#include "dem/parameters.h"
 #include "rundir/errors.h"
 
 #include <deal.II/base/exceptions.h>
@@ -238,6 +240,21 @@ namespace swellcheck::pipeline
         throw rundir::InputError(file + ": " + one_line(error.what()));
       }
     refuse_keys_without_effect(scene, file);
+    // The modules' own rules, at once: a scene that a stage would refuse
+    // is refused before the first stage writes anything.
+    try
+      {
+        dem::validate(scene.dem_parameters());
+        continuum::validate(scene.continuum_parameters());
+      }
+    catch (const rundir::InputError &error)
+      {
+        throw rundir::InputError(file + ": " + error.what());
+      }
+    catch (const std::invalid_argument &error)
+      {
+        throw rundir::InputError(file + ": " + one_line(error.what()));
+      }
     return scene;
   }
 } // namespace swellcheck::pipeline

@@ -85,7 +85,7 @@ namespace swellcheck::pipeline
           "(compression positive; dem/yield_surface.h).");
     entry("Contact", "yield moment", text(dem.contact.yield_moment), Patterns::Double(1e-300, 1e12),
           "M^y: yield moment in the yield function zeta.");
-    entry("Contact", "damping ratio", text(dem.contact.damping_ratio), Patterns::Double(0.0, 10.0),
+    entry("Contact", "damping ratio", text(dem.contact.damping_ratio), Patterns::Double(0.0, 0.99),
           "Viscous contact damping as a fraction of the critical damping.");
     entry("Contact", "friction", text(dem.contact.friction), Patterns::Double(0.0, 10.0),
           "mu: Coulomb friction of broken bonds and unbonded contacts.");
@@ -118,7 +118,7 @@ namespace swellcheck::pipeline
     entry("Integration", "crack through centre radius", text(dem.integration.crack_through_centre_radius), Patterns::Double(0.0, 1.0),
           "A crack runs through once it joins a break within this r/R of the centre to the "
           "outer ring of disks.");
-    entry("Integration", "neighbour skin", text(dem.integration.neighbour_skin), Patterns::Double(0.0, 100.0),
+    entry("Integration", "neighbour skin", text(dem.integration.neighbour_skin), Patterns::Double(1e-6, 100.0),
           "Verlet skin of the neighbour search, in D_min.");
     entry("Integration", "series interval", text(dem.integration.series_interval), Patterns::Integer(1, int_max),
           "Time steps between two rows of dem/series.csv.");
@@ -143,14 +143,14 @@ namespace swellcheck::pipeline
           "Two-dimensional idealisation of the disk.");
     entry("Continuum", "element degree", text(continuum.element_degree), Patterns::Integer(1, 6),
           "Polynomial degree of the radial finite elements.");
-    entry("Continuum", "refinements", text(continuum.refinements), Patterns::Integer(0, 20),
+    entry("Continuum", "refinements", text(continuum.refinements), Patterns::Integer(0, 14),
           "Global refinements of the radial mesh.");
     entry("Continuum", "time integrator", continuum::to_string(continuum.integrator),
           Patterns::Selection("arkode explicit|arkode implicit|ida"),
           "SUNDIALS integrator of the finite-element solve.");
     entry("Continuum", "relative tolerance", text(continuum.relative_tolerance), Patterns::Double(1e-15, 1.0),
           "Relative tolerance of the time integration.");
-    entry("Continuum", "absolute tolerance", text(continuum.absolute_tolerance), Patterns::Double(0.0, 1.0),
+    entry("Continuum", "absolute tolerance", text(continuum.absolute_tolerance), Patterns::Double(1e-300, 1.0),
           "Absolute tolerance of the time integration (in units of E and R0).");
     entry("Continuum", "integrator order", text(continuum.integrator_order), Patterns::Integer(0, 8),
           "Order of the ARKode Butcher table; 0: deal.II's default (5). Not used by IDA.");
@@ -160,7 +160,7 @@ namespace swellcheck::pipeline
           "ARKode and IDA refuse steps below this (0: no limit): a collapsing step stops the run.");
     entry("Continuum", "max steps", text(continuum.max_steps), Patterns::Integer(1, int_max),
           "ARKode steps allowed per output interval.");
-    entry("Continuum", "blowup radius ratio", text(continuum.blowup_radius_ratio), Patterns::Double(1.0, 1e12),
+    entry("Continuum", "blowup radius ratio", text(continuum.blowup_radius_ratio), Patterns::Double(1.001, 1e12),
           "Swelling: the integration stops with an error once R exceeds this times R0.");
     entry("Continuum", "collocation points", text(continuum.collocation_points), Patterns::Integer(4, 1000),
           "Chebyshev intervals of the rate-exact reference solution.");

@@ -5,3 +5,8 @@ swellcheck_add_gtest(NAME pipeline_unit_tests LABELS unit
 swellcheck_add_gtest(NAME pipeline_regression_tests LABELS regression
   SOURCES pipeline_test.cc verdict_test.cc reliability_test.cc
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
+# The hostile-input corpus (tests/data/hostile/cases.json): every bad input
+# gets its exit status and one clear message, and leaves no verdict.
+swellcheck_add_gtest(NAME pipeline_property_tests LABELS property
+  SOURCES hostile_input_test.cc
+  LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)

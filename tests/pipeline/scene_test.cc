@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -190,7 +192,7 @@ namespace swellcheck::pipeline
       BadInput{"OutOfRangePrm", "a.prm", "subsection Sample\n  set particles = -5\nend\n",
                {"a.prm", "a.prm: line 2", "particles", "-5", "Integer range 2...10000000"}},
       BadInput{"OutOfRangeJson", "a.json", R"({"Contact": {"damping ratio": 11}})",
-               {"a.json", "Contact/damping ratio", "11", "Double 0...10"}},
+               {"a.json", "Contact/damping ratio", "11", "Double 0...0.99"}},
       BadInput{"WrongTypePrm", "a.prm", "subsection Loading\n  set swelling rate = fast\nend\n",
                {"a.prm", "a.prm: line 2", "swelling rate", "fast", "Double"}},
       BadInput{"WrongTypeJson", "a.json", R"({"Loading": {"mass follows diameter": "perhaps"}})",
@@ -240,5 +242,49 @@ namespace swellcheck::pipeline
     EXPECT_NE(result.err.find("paper-shrinkage"), std::string::npos) << result.err;
     // verify reads every scene first: the good one was not started either.
     EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  }
+} // namespace swellcheck::pipeline
+
+namespace swellcheck::pipeline
+{
+  TEST(SceneRanges, EveryDocumentedBoundIsAcceptedByEveryStagesRules)
+  {
+    // The ranges `params` prints are the ones enforced: each numeric key at
+    // the smallest and at the largest value its pattern documents loads,
+    // the modules' own validation included (which now runs at load). On
+    // main before this test Contact/damping ratio 10, Continuum/refinements
+    // 20, absolute tolerance 0, blowup radius ratio 1 and
+    // Integration/neighbour skin 0 were documented and failed after earlier
+    // stages had written results. A key refused for having no effect where
+    // it is set (its own rule) is set in the context that uses it, and the
+    // largest end time without the snapshot grid (at most 10000 snapshots).
+    const testing::ScratchDirectory dir;
+    const std::regex bounds(R"(\[(Double|Integer range) ([-+0-9.eE]+)\.\.\.([-+0-9.eE]+|MAX_DOUBLE|MAX_INT) )");
+    const std::map<std::string, std::string> context = {
+      {"Loading/particle", "subsection Loading\n  set swelling field = single-particle\nend\n"},
+      {"Continuum/E", "subsection Continuum\n  set use sample moduli = false\nend\n"},
+      {"Continuum/Poisson ratio", "subsection Continuum\n  set use sample moduli = false\nend\n"},
+      {"Integration/end time", "subsection Output\n  set snapshot interval = 0\nend\n"}};
+    std::size_t tried = 0;
+    for (const auto &entry : Scene::declared_entries())
+      {
+        std::smatch match;
+        if (!std::regex_search(entry.pattern, match, bounds))
+          continue;
+        const std::string key = entry.section + "/" + entry.name;
+        for (const std::string value : {match[2].str(), match[3].str()})
+          {
+            if (value == "MAX_DOUBLE" || value == "MAX_INT")
+              continue;
+            const auto found = context.find(key);
+            const auto file  = dir.write("bound.prm", (found != context.end() ? found->second : "") +
+                                                         "subsection " + entry.section + "\n  set " +
+                                                         entry.name + " = " + value + "\nend\n");
+            const auto result = testing::run_swellcheck({"params", file.string()});
+            ++tried;
+            EXPECT_EQ(result.status, 0) << key << " = " << value << ": " << result.err;
+          }
+      }
+    EXPECT_GT(tried, 60u);
   }
 } // namespace swellcheck::pipeline
