@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -96,6 +97,10 @@ namespace swellcheck::app
     app.footer(scenes_footer());
     app.set_version_flag("--version", rundir::version_text());
     app.require_subcommand(1, 1);
+    // A command-line error is one line: what is wrong, and where help is.
+    app.failure_message([](const CLI::App *, const CLI::Error &error) {
+      return "swellcheck: error: " + rundir::printable(error.what(), 400) + " (see swellcheck --help)\n";
+    });
 
     std::string format = "prm";
     auto *params = app.add_subcommand(
@@ -146,6 +151,22 @@ namespace swellcheck::app
       ->delimiter(',')
       ->check(CLI::Range(2u, 10000000u));
 
+    // An unknown command is named (CLI11 would only say that one is required).
+    if (argc >= 2 && argv[1][0] != '-')
+      {
+        const auto commands = app.get_subcommands([](const CLI::App *) { return true; });
+        const bool known    = std::any_of(commands.begin(), commands.end(),
+                                          [&](const CLI::App *c) { return c->get_name() == argv[1]; });
+        if (!known)
+          {
+            std::string names;
+            for (const auto *c : commands)
+              names += (names.empty() ? "" : ", ") + c->get_name();
+            err << "swellcheck: error: unknown command '" << rundir::printable(argv[1]) << "' (expected one of: "
+                << names << "; see swellcheck --help)\n";
+            return rundir::exit_status::bad_input;
+          }
+      }
     try
       {
         app.parse(argc, argv);

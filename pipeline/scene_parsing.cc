@@ -66,9 +66,12 @@ namespace swellcheck::pipeline
         {
           document = nlohmann::json::parse(read_json_scene_text(file));
         }
-      catch (const nlohmann::json::parse_error &error)
+      catch (const nlohmann::json::exception &error)
         {
-          throw rundir::InputError(file + ": not valid JSON (" + one_line(error.what()) + ")");
+          // nlohmann's text without its "[json.exception.parse_error.101]" tag.
+          static const std::regex tag(R"(\[json\.exception\.[a-z_]+\.[0-9]+\] ?)");
+          throw rundir::InputError(file + ": not valid JSON (" +
+                                   std::regex_replace(one_line(error.what()), tag, "") + ")");
         }
       if (!document.is_object())
         throw rundir::InputError(file + ": expected a JSON object of subsections (Sample, Contact, ...)");
@@ -80,7 +83,7 @@ namespace swellcheck::pipeline
             std::any_of(entries.begin(), entries.end(),
                         [&](const ParameterEntry &e) { return e.section == section; });
           if (!known_section || !keys.is_object())
-            throw rundir::InputError(file + ": '" + section +
+            throw rundir::InputError(file + ": '" + rundir::printable(section) +
                              "' is not a subsection of a scene (expected an object named "
                              "Sample, Contact, Loading, Integration, Continuum, Compare or Output)");
           for (const auto &[name, raw] : keys.items())
@@ -90,20 +93,28 @@ namespace swellcheck::pipeline
                   return e.section == section && e.name == name;
                 });
               if (entry == entries.end())
-                throw rundir::InputError(file + ": " + section + "/" + name +
+                throw rundir::InputError(file + ": " + rundir::printable(section) + "/" + rundir::printable(name) +
                                  " is not a declared parameter (see `swellcheck params "
                                  "paper-swelling` for every key)");
               const nlohmann::json &value =
                 raw.is_object() && raw.contains("value") ? raw.at("value") : raw;
               std::string text;
               if (value.is_string())
-                text = value.get<std::string>();
+                {
+                  text = value.get<std::string>();
+                  if (std::any_of(text.begin(), text.end(), [](const char c) {
+                        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+                      }))
+                    throw rundir::InputError(file + ": " + rundir::printable(section) + "/" + rundir::printable(name) + " = '" +
+                                             rundir::printable(text) +
+                                             "': a value holds no control characters");
+                }
               else if (value.is_boolean())
                 text = value.get<bool>() ? "true" : "false";
               else if (value.is_number())
                 text = value.dump();
               else
-                throw rundir::InputError(file + ": " + section + "/" + name +
+                throw rundir::InputError(file + ": " + rundir::printable(section) + "/" + rundir::printable(name) +
                                  ": expected a string, number or bool matching " + entry->pattern);
               try
                 {
@@ -113,7 +124,7 @@ namespace swellcheck::pipeline
                 }
               catch (const dealii::ExceptionBase &)
                 {
-                  throw rundir::InputError(file + ": " + section + "/" + name + " = '" + text +
+                  throw rundir::InputError(file + ": " + rundir::printable(section) + "/" + rundir::printable(name) + " = '" + text +
                                    "': expected " + entry->pattern);
                 }
             }
@@ -194,6 +205,8 @@ namespace swellcheck::pipeline
           throw rundir::InputError("unknown scene '" + name_or_path + "': expected a built-in scene (" +
                            builtin_scene_names() + ") or a path to a .prm or .json file");
         }
+      if (fs::is_directory(path))
+        throw rundir::InputError(file + ": is a directory (expected a .prm or .json scene file)");
       if (!fs::is_regular_file(path))
         throw rundir::InputError(file + ": no such scene file (expected a readable .prm or .json file)");
       check_run_name(path.stem().string(), file);

@@ -35,10 +35,27 @@ namespace swellcheck::pipeline
       return s;
     }
 
-    // Text only: tabs, line ends and printable bytes (UTF-8 sequences are
-    // bytes >= 0x80 and pass); the line of the first other byte.
+    // Text only: tabs, line ends, printable bytes and valid UTF-8; the line
+    // of the first other byte.
     void require_text(const std::string &text, const std::string &file)
     {
+      {
+        std::istringstream lines(text);
+        std::string        one;
+        unsigned           number = 0;
+        while (std::getline(lines, one))
+          {
+            ++number;
+            std::string stripped = one;
+            stripped.erase(std::remove_if(stripped.begin(), stripped.end(),
+                                          [](const char c) { return c == '\t' || c == '\r' || (static_cast<unsigned char>(c) < 0x20) || c == 0x7f; }),
+                           stripped.end());
+            if (rundir::printable(stripped, std::string::npos) != stripped)
+              throw InputError(file + ": line " + std::to_string(number) +
+                               " is not valid UTF-8 text (" + rundir::printable(one, 60) +
+                               "): save the file as UTF-8");
+          }
+      }
       unsigned line = 1;
       for (const char ch : text)
         {
@@ -80,7 +97,7 @@ namespace swellcheck::pipeline
       std::istringstream in(text);
       std::string        raw;
       unsigned           number = 0;
-      std::vector<std::string>          sections;
+      std::vector<std::pair<std::string, unsigned>> sections; // name, line
       std::map<std::string, unsigned>   first_set; // "Section/key" -> line
       while (std::getline(in, raw))
         {
@@ -103,16 +120,21 @@ namespace swellcheck::pipeline
               continue;
             }
           if (first == "subsection")
-            sections.push_back(trim(line.substr(10)));
-          else if (first == "end" && !sections.empty())
-            sections.pop_back();
+            sections.push_back({trim(line.substr(10)), number});
+          else if (first == "end")
+            {
+              if (sections.empty())
+                throw InputError(shown + ": line " + std::to_string(number) +
+                                 ": 'end' without an open subsection in this file");
+              sections.pop_back();
+            }
           else if (first == "set")
             {
               const auto        equals = line.find('=');
               const std::string name   = trim(line.substr(3, equals == std::string::npos ? std::string::npos : equals - 3));
               std::string       path;
               for (const auto &s : sections)
-                path += s + "/";
+                path += s.first + "/";
               path += name;
               const auto [it, added] = first_set.emplace(path, number);
               if (!added)
@@ -124,6 +146,9 @@ namespace swellcheck::pipeline
           out.text += raw + "\n";
           out.origins.push_back({shown, number});
         }
+      if (!sections.empty())
+        throw InputError(shown + ": line " + std::to_string(sections.back().second) + ": subsection " +
+                         sections.back().first + " is not closed by 'end' in this file");
       stack.pop_back();
     }
   } // namespace
@@ -143,9 +168,15 @@ namespace swellcheck::pipeline
     std::string text = rundir::read_text_file(file);
     if (text.rfind("\xEF\xBB\xBF", 0) == 0)
       text.erase(0, 3);
-    require_text(text, shown);
-    text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
-    return text;
+    // CRLF and old Mac CR line ends as LF.
+    std::string lf;
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] != '\r')
+        lf += text[i];
+      else if (i + 1 >= text.size() || text[i + 1] != '\n')
+        lf += '\n';
+    require_text(lf, shown);
+    return lf;
   }
 
   std::string ExpandedPrm::where(const unsigned line) const

@@ -16,21 +16,39 @@ namespace swellcheck::rundir
   } // namespace exit_status
 
   /// Text of the input as a message may quote it: control bytes (NUL, ESC,
-  /// ...) as \xNN, so that a message is one readable line and is never
-  /// cut short; at most `longest` characters, then "...".
+  /// ...) and bytes that are not valid UTF-8 as \xNN, so that a message is
+  /// one readable line and is never cut short; at most `longest`
+  /// characters, then "...".
   inline std::string printable(const std::string &text, const std::size_t longest = 80)
   {
     static const char *const hex = "0123456789abcdef";
     std::string              out;
-    for (const char ch : text)
+    const auto escape = [&](const unsigned char c) { out += std::string("\\x") + hex[c >> 4] + hex[c & 15]; };
+    for (std::size_t i = 0; i < text.size();)
       {
         if (out.size() >= longest)
           return out + "...";
-        const unsigned char c = static_cast<unsigned char>(ch);
+        const unsigned char c = static_cast<unsigned char>(text[i]);
         if (c < 0x20 || c == 0x7f)
-          out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-        else
-          out += ch;
+          {
+            escape(c);
+            ++i;
+            continue;
+          }
+        // A UTF-8 sequence: its length from the lead byte, then continuation bytes.
+        const std::size_t length = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3
+                                              : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
+        bool valid = length > 0 && i + length <= text.size();
+        for (std::size_t k = 1; valid && k < length; ++k)
+          valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (!valid)
+          {
+            escape(c);
+            ++i;
+            continue;
+          }
+        out.append(text, i, length);
+        i += length;
       }
     return out;
   }
