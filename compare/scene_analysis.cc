@@ -119,8 +119,9 @@ namespace swellcheck::compare
             {
               AnnulusGrid grid;
               grid.centre       = centre;
-              grid.inner_radius = in.parameters.inner_radius;
-              grid.width        = in.parameters.annulus_width;
+              // Compare/inner radius and annulus width are in D_min.
+              grid.inner_radius = in.parameters.inner_radius * in.minimum_diameter;
+              grid.width        = in.parameters.annulus_width * in.minimum_diameter;
               grid.outer_radius = profile.radius;
               profile.annuli    = annulus_stress_profile(snapshot.contacts, grid, sectors);
             }
@@ -217,14 +218,15 @@ namespace swellcheck::compare
           out.crack  = crack_initiation(in.breaks);
           out.cracks = analyse_cracks(in.breaks, bond_neighbours(in.snapshots.front().contacts),
                                       {out.swelling, initiation_zone_bound(), 2.0 * d_max,
-                                       in.parameters.inner_radius});
+                                       in.parameters.inner_radius * in.minimum_diameter});
           out.control_volume = contact_statistics(last_before.contacts, area_centroid(last_before.disks),
                                                   0.0, out.profiles[before.back()].radius - d_max);
           const UnitStress at_max = out.swelling ? in.rate_exact(first_break, 0.0)
                                                  : in.rate_exact(first_break, 1.0);
           const double sigma_y = out.fit_rate_exact.E *
                                  (out.swelling ? -at_max.sigma_rr : -at_max.sigma_tt);
-          out.failure_zone = failure_zone(last_before.contacts, out.crack.position, in.parameters.inner_radius);
+          out.failure_zone = failure_zone(last_before.contacts, out.crack.position,
+                                          in.parameters.inner_radius * in.minimum_diameter);
           out.strength     = tensile_strength(sigma_y, out.control_volume, in.normal_yield_force,
                                               out.failure_zone, in.tensile_forces_at_failure);
         }

@@ -47,7 +47,7 @@ namespace swellcheck::compare
     double              initial_radius     = 0.0; ///< R0 of the sample
     Point               centre;
     double              normal_yield_force = 0.0; ///< f_n^y
-    double              minimum_diameter   = 1.0;
+    double              minimum_diameter   = 1.0; ///< D_min: the unit of Compare/inner radius and annulus width
     Parameters          parameters;
     std::vector<DemSnapshot> snapshots; ///< by time; the first at t = 0
     std::vector<BreakEvent>  breaks;

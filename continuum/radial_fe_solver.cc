@@ -591,9 +591,13 @@ namespace swellcheck::continuum
       for (std::size_t k = 0; k < dof_handler.n_dofs(); ++k)
         y[n_state + k] = velocity[k];
 
-      // Scales: stresses E, positions R0, velocities |alpha| R0.
-      const double velocity_scale = std::max(std::abs(parameters.swelling_rate), 1e-300) *
-                                    parameters.initial_radius;
+      // Scales: stresses E, positions R0, velocities |alpha| R0 (at alpha =
+      // 0, nothing moves: R0 over the run's time, so that the tolerance on
+      // a velocity stays a length per time; 1e-300 R0 made IDA's corrector
+      // fail at t = 0).
+      const double velocity_scale = parameters.swelling_rate != 0.0
+                                      ? std::abs(parameters.swelling_rate) * parameters.initial_radius
+                                      : parameters.initial_radius / output_times.back();
       const auto scale = [&](const std::size_t k) {
         return k < 2 * n_points ? parameters.youngs_modulus :
                k < n_state      ? parameters.initial_radius :

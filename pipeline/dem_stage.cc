@@ -14,10 +14,16 @@
 #include <chrono>
 #include <string>
 #include <optional>
+#include <sstream>
 #include <ostream>
 
 namespace swellcheck::pipeline
 {
+  namespace
+  {
+    constexpr double largest_dem_steps = 1e7;
+  } // namespace
+
   void run_dem_stage(const SceneRun &run)
   {
     dem::Sample           sample = read_run_sample(run); // read and checked once
@@ -39,6 +45,22 @@ namespace swellcheck::pipeline
       {
         throw rundir::InputError(run.scene.source() + ": " + error.what());
       }
+    // A run of more steps than a machine gets through in an hour or so is
+    // refused with the keys that set it, before anything is written.
+    {
+      const double       steps = parameters.integration.end_time / simulation->time_step();
+      std::ostringstream step;
+      step << simulation->time_step();
+      if (steps > largest_dem_steps)
+        throw rundir::InputError(
+          run.scene.source() + ": Integration/end time = " + run.scene.get("Integration", "end time") +
+          " takes " + std::to_string(static_cast<long long>(std::min(steps, 1e18))) + " DEM steps of " +
+          step.str() + " (Integration/time step fraction = " +
+          run.scene.get("Integration", "time step fraction") + " of the critical step, which " +
+          "Sample/density, minimum diameter and Contact/normal stiffness set); at most " +
+          std::to_string(static_cast<long long>(largest_dem_steps)) +
+          ": lower the end time or raise the time step fraction");
+    }
     const auto start = std::chrono::steady_clock::now();
     if (run.progress_bar)
       {

@@ -134,9 +134,9 @@ namespace swellcheck::pipeline
           "replace Continuum/E, Poisson ratio and R0.");
     entry("Continuum", "R0", text(continuum.initial_radius), Patterns::Double(1e-12, 1e12),
           "Initial radius of the disk, used when no sample gives one.");
-    entry("Continuum", "end time", text(continuum.end_time), Patterns::Double(1e-300, 1e12),
+    entry("Continuum", "end time", text(continuum.end_time), Patterns::Double(1e-12, 1e12),
           "Latest time of the continuum solution.");
-    entry("Continuum", "output times", text(continuum.output_times), Patterns::Integer(1, 10000),
+    entry("Continuum", "output times", text(continuum.output_times), Patterns::Integer(1, 500),
           "Number of evenly spaced times in (0, end time] at which profiles are written.");
     entry("Continuum", "plane", continuum::to_string(continuum.plane),
           Patterns::Selection("plane stress|plane strain"),

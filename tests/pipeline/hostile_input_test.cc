@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <set>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 
@@ -119,9 +120,14 @@ namespace swellcheck::testing
             << "expected '" << word.get<std::string>() << "' in: " << result.err;
         if (c.at("exit").get<int>() == 2)
           {
-            // One clear message: one error line, no raw bytes of the input.
-            const auto errors = std::count(result.err.begin(), result.err.end(), '\n');
-            EXPECT_LE(errors, 1) << result.err;
+            // One clear message: one error line (after the progress lines of
+            // the stages that ran, if any), no raw bytes of the input.
+            std::istringstream lines(result.err);
+            std::string        line;
+            int                errors = 0;
+            while (std::getline(lines, line))
+              errors += line.rfind("swellcheck: ", 0) == 0;
+            EXPECT_EQ(errors, 1) << result.err;
             EXPECT_EQ(result.err.find('\0'), std::string::npos) << "a NUL byte in the message";
           }
         if (!c.value("verdict", false))
