@@ -23,9 +23,12 @@ namespace swellcheck::rundir
     std::string particles_csv, bonds_csv, sample_json;
   };
 
-  /// FNV-1a (64 bit) over particles.csv, a separator, then bonds.csv, in hex.
-  /// It detects alteration, not tampering.
-  std::string sample_content_hash(const std::string &particles_csv, const std::string &bonds_csv);
+  /// FNV-1a (64 bit) over particles.csv, bonds.csv and sample.json without
+  /// its "hash" key (its canonical dump: R0, the centre, the counts, the
+  /// parameters and statistics are covered too), with separators, in hex.
+  /// It detects alteration, not tampering. InputError if sample.json is not
+  /// a JSON object.
+  std::string sample_content_hash(const SampleTexts &texts, const std::string &where = "sample");
 
   /// Writes DIR/SCENE/sample/. `information` is merged into sample.json
   /// (statistics, timings); the parameters and the hash are added here.
@@ -34,8 +37,12 @@ namespace swellcheck::rundir
                               const nlohmann::json        &information);
 
   /// Reads a sample; throws InputError naming the file, the line or key and
-  /// what was expected (hash mismatch, missing column, unknown particle id,
-  /// parameters other than `expected`).
+  /// what was expected: a hash mismatch, a missing column, parameters other
+  /// than `expected`, counts other than sample.json's, and a geometry or
+  /// topology no prepared sample has (duplicate ids, diameters outside
+  /// [D_min, D_max], a disk outside the sample or coinciding with another,
+  /// a self-bond, a bond given twice or between disks that do not touch, a
+  /// sample without bonds).
   dem::Sample read_sample(const SampleTexts &texts, const std::string &where,
                           const dem::SampleParameters &expected);
   dem::Sample read_sample_directory(const std::filesystem::path &directory,
