@@ -103,11 +103,11 @@ namespace swellcheck::pipeline
                 {
                   text = value.get<std::string>();
                   if (std::any_of(text.begin(), text.end(), [](const char c) {
-                        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+                        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '{' || c == '}';
                       }))
                     throw rundir::InputError(file + ": " + rundir::printable(section) + "/" + rundir::printable(name) + " = '" +
                                              rundir::printable(text) +
-                                             "': a value holds no control characters");
+                                             "': a value holds no control characters and no braces");
                 }
               else if (value.is_boolean())
                 text = value.get<bool>() ? "true" : "false";
@@ -267,6 +267,10 @@ namespace swellcheck::pipeline
     catch (const std::invalid_argument &error)
       {
         throw rundir::InputError(file + ": " + one_line(error.what()));
+      }
+    catch (const dealii::ExceptionBase &error)
+      {
+        throw rundir::InputError(file + ": " + deal_ii_message(error));
       }
     return scene;
   }

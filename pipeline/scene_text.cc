@@ -136,6 +136,13 @@ namespace swellcheck::pipeline
               for (const auto &s : sections)
                 path += s.first + "/";
               path += name;
+              // deal.II takes {a|b} as a multiple value for its parameter
+              // loops and checks no pattern on it: a value with a brace
+              // would reach a stage unchecked.
+              if (equals != std::string::npos && line.find_first_of("{}", equals) != std::string::npos)
+                throw InputError(shown + ": line " + std::to_string(number) + ": " + path + " = '" +
+                                 rundir::printable(trim(line.substr(equals + 1))) +
+                                 "': braces are deal.II's multiple-value syntax, which a scene does not take");
               const auto [it, added] = first_set.emplace(path, number);
               if (!added)
                 throw InputError(shown + ": line " + std::to_string(number) + ": " + path +

@@ -8,5 +8,5 @@ swellcheck_add_gtest(NAME pipeline_regression_tests LABELS regression
 # The hostile-input corpus (tests/data/hostile/cases.json): every bad input
 # gets its exit status and one clear message, and leaves no verdict.
 swellcheck_add_gtest(NAME pipeline_property_tests LABELS property
-  SOURCES hostile_input_test.cc
+  SOURCES hostile_input_test.cc fuzz_test.cc
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
