@@ -36,6 +36,22 @@ namespace swellcheck::pipeline
     if (run.mutation && run.mutation->sample)
       run.mutation->sample(sample);
     const std::size_t     particles  = sample.particles.size();
+    // The separate elastic test of the same sample (compare's E_independent),
+    // first: a sample too small for it is refused before the run writes
+    // anything. Written after the run, with its results.
+    const auto elastic_start = std::chrono::steady_clock::now();
+    const rundir::ElasticTest elastic = [&] {
+      try
+        {
+          return measure_sample_moduli(sample, scene_parameters.contact,
+                                       run.scene.compare_parameters().independent_test_strain);
+        }
+      catch (const rundir::InputError &error)
+        {
+          throw rundir::InputError(run.scene.source() + ": " + error.what());
+        }
+    }();
+    const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
     std::optional<dem::Simulation> simulation;
     try
       {
@@ -87,12 +103,7 @@ namespace swellcheck::pipeline
 
     rundir::write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);
 
-    // The separate elastic test of the same sample (compare's E_independent).
-    const auto elastic_start = std::chrono::steady_clock::now();
-    const rundir::ElasticTest elastic = measure_sample_moduli(
-      sample, scene_parameters.contact, run.scene.compare_parameters().independent_test_strain);
     rundir::write_elastic_test(run.directory, elastic);
-    const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
     *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson
              << " (" << elastic_wall.count() << " s)\n";
     const double particle_steps = double(result.steps) * double(particles);

@@ -1,5 +1,7 @@
 #include "pipeline/sample_moduli.h"
 
+#include "rundir/errors.h"
+
 #include "compare/coarse_grained_stress.h"
 #include "compare/elastic_moduli.h"
 #include "dem/elastic_test.h"
@@ -32,6 +34,13 @@ namespace swellcheck::pipeline
       compare::AnnulusGrid grid;
       grid.centre         = {sample.centre_x, sample.centre_y};
       test.control_radius = outcome.interior_radius - elastic_test_control_margin_diameters * d_min;
+      if (!(test.control_radius > d_min))
+        throw rundir::InputError(
+          "the sample (" + std::to_string(sample.particles.size()) + " disks, R0 = " +
+          std::to_string(sample.initial_radius) + ") is too small for the elastic test that measures "
+          "its moduli: it needs R0 above its boundary layer and margin, about " +
+          std::to_string((elastic_test_boundary_width_diameters + elastic_test_control_margin_diameters + 1.0) * d_min) +
+          "; raise Sample/particles (a few hundred disks at least)");
       grid.inner_radius   = test.control_radius;
       grid.width          = d_min;
       grid.outer_radius   = sample.initial_radius + d_min;
