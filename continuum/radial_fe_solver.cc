@@ -490,8 +490,14 @@ namespace swellcheck::continuum
       // SUNDIALS reports why it stopped through its error handler; keep the
       // message for the exception.
       std::string sundials_message;
-      ode.custom_setup = [this, &sundials_message](void *arkode_mem) {
+      ode.custom_setup = [this, &sundials_message, &output_times](void *arkode_mem) {
         ARKStepSetMaxNumSteps(arkode_mem, parameters.max_steps);
+        // deal.II sets the stop time to the final time here, so the first
+        // interval could step past its own output time; every later call
+        // then set a stop time behind ARKode's time (ARK_ILL_INPUT, -22:
+        // ignored in Release, an abort in a Debug build). Stop at the first
+        // output time, as deal.II does for every later one.
+        ARKStepSetStopTime(arkode_mem, output_times.front());
         if (parameters.integrator_order > 0)
           ARKStepSetOrder(arkode_mem, parameters.integrator_order);
         if (parameters.fixed_step_size > 0.0)
