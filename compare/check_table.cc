@@ -1,5 +1,8 @@
 #include "compare/check_table.h"
 
+#include <cstdlib>
+#include <tuple>
+
 #include <stdexcept>
 
 namespace swellcheck::compare
@@ -122,7 +125,24 @@ namespace swellcheck::compare
                          const double tolerance, const std::string &variant)
   {
     const CheckSpec &spec = check_spec(name, variant);
+    // Where the table states a number, the check applies that number: the
+    // note never states another band than the one applied.
+    for (const auto &[text, applied, what] :
+         {std::tuple<const std::string &, double, const char *>{spec.reference, reference, "reference"},
+          {spec.tolerance, tolerance, "tolerance"}})
+      {
+        char        *end    = nullptr;
+        const double stated = std::strtod(text.c_str(), &end);
+        if (!text.empty() && end == text.c_str() + text.size() && stated != applied)
+          throw std::logic_error("check '" + name + "': the table states the " + what + " " + text +
+                                 ", the code applies " + std::to_string(applied));
+      }
     return make_check(name, value, reference, tolerance, spec.kind, spec.note());
+  }
+
+  double table_number(const std::string &name, const std::string &variant)
+  {
+    return std::stod(check_spec(name, variant).reference);
   }
 
   Check failed_table_check(const std::string &name, const std::string &reason, const std::string &variant)

@@ -40,6 +40,10 @@ namespace swellcheck::compare
                          const std::string &variant = "");
 
   /// A check of the table that could not be measured, for `reason`.
+  /// The number the table states as the reference of a check (std::stod of
+  /// its text), for the code that needs the same bound elsewhere.
+  double table_number(const std::string &name, const std::string &variant = "");
+
   Check failed_table_check(const std::string &name, const std::string &reason,
                            const std::string &variant = "");
 

@@ -1,4 +1,4 @@
-// Failure: where and when the first bond breaks, how the crack runs, and
+// Failure: where and when the first bond breaks, the failure zone, and
 // the tensile strength against the theoretical n_c <l> f_n^y.
 #pragma once
 

@@ -19,7 +19,7 @@ namespace swellcheck::compare
     return c;
   }
 
-  std::pair<double, double> sector_interval(const double value, const std::vector<double> &v)
+  std::pair<double, double> mean_interval(const double value, const std::vector<double> &v)
   {
     const std::size_t n = v.size();
     if (n < 2)
@@ -74,14 +74,14 @@ namespace swellcheck::compare
   {
     const std::string force_claim = "strongest / mean tensile force at failure, failure zone";
     std::vector<Claim> table;
-    const auto [phi_low, phi_high] = sector_interval(in.solid_fraction, in.sectors.solid_fraction);
+    const auto [phi_low, phi_high] = mean_interval(in.solid_fraction, in.sectors.solid_fraction);
     table.push_back(make_claim(
       "solid fraction of the sample", paper::solid_fraction, in.solid_fraction, phi_low, phi_high,
       "the sample's value +- the 95% half-width of the scatter between 8 sectors",
       "The paper's 0.89 is out of reach of its own diameters (uniform in [D_min, 1.2 D_min]): a "
       "disordered packing jams at 0.84 (compaction friction 0.1) to 0.856 (frictionless), an "
       "annealed, nearly single hexagonal crystal stops at 0.867; 0.89 needs D_max/D_min <= 1.05."));
-    const auto [z_low, z_high] = sector_interval(in.coordination, in.sectors.coordination);
+    const auto [z_low, z_high] = mean_interval(in.coordination, in.sectors.coordination);
     table.push_back(make_claim(
       "coordination of the sample (2 bonds / disks)", paper::coordination, in.coordination, z_low,
       z_high, "the sample's value +- the 95% half-width of the scatter between 8 sectors",
@@ -119,7 +119,7 @@ namespace swellcheck::compare
     // its bonds in tension): the ratio moves inversely with it.
     const FailureZone &zone       = in.failure_zone;
     const double       mean       = zone.mean();
-    const auto [mean_low, mean_high] = sector_interval(mean, zone.tensile_forces);
+    const auto [mean_low, mean_high] = mean_interval(mean, zone.tensile_forces);
     table.push_back(make_claim(
       force_claim, paper::force_ratio, in.strength.force_ratio, zone.strongest / mean_high,
       mean_low > 0.0 ? zone.strongest / mean_low : NAN,

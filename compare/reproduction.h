@@ -30,9 +30,10 @@ namespace swellcheck::compare
   Claim make_claim(const std::string &claim, double paper, double value, double low, double high,
                    const std::string &interval_from, const std::string &reason);
 
-  /// Value +- the 95% Student-t half-width of the mean of per-sector values
-  /// (their scatter): [value - h, value + h]; NaN for fewer than two sectors.
-  std::pair<double, double> sector_interval(double value, const std::vector<double> &sector_values);
+  /// Value +- the 95% Student-t half-width of the mean of `values` (their
+  /// scatter: per-sector values, the bonds of a failure zone, the seeds of
+  /// an ensemble): [value - h, value + h]; NaN for fewer than two values.
+  std::pair<double, double> mean_interval(double value, const std::vector<double> &values);
 
   /// Solid fraction and coordination (2 bonds / disks) of each of `sectors`
   /// equal sectors of the disk r <= radius about `centre`: disks by their

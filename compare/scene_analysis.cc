@@ -352,8 +352,12 @@ namespace swellcheck::compare
     }
 
     /// Where the continuum's tension peaks, so where cracks should start:
-    /// r/R <= 0.3 on swelling, >= 0.7 on shrinkage (compare/check_table.cc).
-    double initiation_zone_bound() const { return out.swelling ? 0.3 : 0.7; }
+    /// the initiation check's reference (r/R <= 0.3 on swelling, >= 0.7 on
+    /// shrinkage, compare/check_table.cc).
+    double initiation_zone_bound() const
+    {
+      return table_number("crack.initiation_r_over_R", out.swelling ? "swelling" : "shrinkage");
+    }
 
     std::string not_reached_reason() const
     {

@@ -20,11 +20,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <ostream>
 
 namespace swellcheck::studies
@@ -48,16 +48,10 @@ namespace swellcheck::studies
     Statistic statistic(const std::vector<double> &values)
     {
       Statistic s;
-      const std::size_t n = values.size();
-      if (n == 0)
+      if (values.empty())
         return s;
-      s.mean = gsl_stats_mean(values.data(), 1, n);
-      if (n < 2)
-        return s;
-      const double half = gsl_cdf_tdist_Pinv(0.975, double(n - 1)) *
-                          gsl_stats_sd_m(values.data(), 1, n, s.mean) / std::sqrt(double(n));
-      s.low  = s.mean - half;
-      s.high = s.mean + half;
+      s.mean                 = gsl_stats_mean(values.data(), 1, values.size());
+      std::tie(s.low, s.high) = compare::mean_interval(s.mean, values);
       return s;
     }
   } // namespace

@@ -56,10 +56,10 @@ namespace swellcheck::compare
   TEST(Reproduction, SectorIntervalIsTheStudentTHalfWidthOfTheSectorMean)
   {
     // Sectors 1, 2, 3: mean 2, sd 1, standard error 1/sqrt(3), t(0.975, 2) = 4.303.
-    const auto [low, high] = sector_interval(10.0, {1.0, 2.0, 3.0});
+    const auto [low, high] = mean_interval(10.0, {1.0, 2.0, 3.0});
     EXPECT_NEAR(high - 10.0, 4.302652729911275 / std::sqrt(3.0), 1e-9);
     EXPECT_NEAR(10.0 - low, high - 10.0, 1e-12);
-    EXPECT_TRUE(std::isnan(sector_interval(1.0, {1.0}).first));
+    EXPECT_TRUE(std::isnan(mean_interval(1.0, {1.0}).first));
   }
 
   TEST(Reproduction, SectorStatisticsOfAnEvenRingOfDisks)

@@ -61,7 +61,7 @@ namespace swellcheck::testing
                   text.erase(at, end == std::string::npos ? std::string::npos : end - at + 1);
                   break;
                 }
-              case 5: // a digit for another character, or a number made huge
+              case 5: // an exponent that makes a number huge, or a sign
                 text.insert(at, std::uniform_int_distribution<int>(0, 1)(random) ? "e308" : "-");
                 break;
               default: // a special token
