@@ -25,6 +25,18 @@ find_package(Git QUIET)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SwellcheckTargets)
 
+# Sanitizers for the project's own code and tests (README, "Sanitizers"):
+# e.g. -DSWELLCHECK_SANITIZE=address,undefined. The libraries from Debian are
+# not instrumented; tests/sanitizer/ holds the options and the leak
+# suppressions, with reasons, built into every executable.
+set(SWELLCHECK_SANITIZE "" CACHE STRING
+  "Sanitizers to build with (-fsanitize= list, e.g. address,undefined; empty: none)")
+if(SWELLCHECK_SANITIZE)
+  add_compile_options(-fsanitize=${SWELLCHECK_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SWELLCHECK_SANITIZE})
+endif()
+
 enable_testing()
 
 # The folders in their one-way order (SWELLCHECK_FOLDERS, SwellcheckTargets.cmake).

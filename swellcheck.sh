@@ -3,6 +3,8 @@
 # missing, configures a Release build in build/, builds, then
 #   ./swellcheck.sh verify [ARGS...]   runs `swellcheck verify --out runs ARGS...`
 #   ./swellcheck.sh test [ARGS...]     runs the whole test suite (ctest ARGS...)
+#   ./swellcheck.sh sanitize [ARGS...] builds build-sanitize/ with ASan and UBSan
+#                                      and runs the unit and property tests there
 #   ./swellcheck.sh ARGS...            runs `swellcheck ARGS...`
 # Idempotent: with everything installed and built it only checks and runs.
 set -euo pipefail
@@ -47,6 +49,20 @@ configure_and_build() {
 }
 
 install_missing_packages
+
+if [ "${1:-}" = sanitize ]; then
+  shift
+  sanitize_build="${SWELLCHECK_SANITIZE_BUILD_DIR:-$here/build-sanitize}"
+  if [ ! -f "$sanitize_build/CMakeCache.txt" ]; then
+    say "configuring a Release build with AddressSanitizer and UBSan in $sanitize_build"
+    cmake -S "$here" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release \
+      -DSWELLCHECK_SANITIZE=address,undefined >/dev/null
+  fi
+  cmake --build "$sanitize_build" --parallel "$(nproc)"
+  cd "$sanitize_build"
+  exec ctest --output-on-failure --parallel "$(nproc)" -L 'unit|property' "$@"
+fi
+
 configure_and_build
 
 binary="$build/app/swellcheck"

@@ -8,6 +8,15 @@ include(GoogleTest)
 function(swellcheck_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
     $<$<CONFIG:Release>:-O3 -DNDEBUG>)
+  # A sanitizer build: every executable carries the sanitizers' default
+  # options and the leak suppressions (tests/sanitizer/), so that tests and
+  # the subprocesses they start run alike without any environment.
+  get_target_property(type ${target} TYPE)
+  if(SWELLCHECK_SANITIZE AND type STREQUAL "EXECUTABLE")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer/default_options.cc)
+    target_compile_definitions(${target} PRIVATE
+      SWELLCHECK_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp")
+  endif()
 endfunction()
 
 # swellcheck_add_gtest(NAME n LABELS l... SOURCES s... LIBRARIES lib...

@@ -1,6 +1,7 @@
 #include "continuum/parameters.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace swellcheck::continuum
@@ -87,8 +88,20 @@ namespace swellcheck::continuum
     require(std::isfinite(p.minimum_step_size) && p.minimum_step_size >= 0.0,
             "minimum step size must be >= 0");
     require(p.max_steps >= 1, "max steps must be at least 1");
+    if (p.fixed_step_size > 0.0)
+      {
+        // ARKode's step budget holds per output interval.
+        const double steps = p.end_time / p.output_times / p.fixed_step_size;
+        std::ostringstream why;
+        why << "fixed step size " << p.fixed_step_size << " takes " << steps
+            << " steps per output interval (end time / output times / fixed step size), more than "
+               "max steps = "
+            << p.max_steps;
+        require(steps <= double(p.max_steps), why.str());
+      }
     require(p.blowup_radius_ratio > 1.0, "blow-up radius ratio must exceed 1");
-    require(p.collocation_points >= 4, "collocation points must be at least 4");
+    require(p.collocation_points >= 4 && p.collocation_points <= 40,
+            "collocation points must be in 4..40 (the cost grows like their sixth power)");
     require(p.profile_points >= 2, "profile points must be at least 2");
   }
 } // namespace swellcheck::continuum

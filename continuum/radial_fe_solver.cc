@@ -217,6 +217,11 @@ namespace swellcheck::continuum
       , dof_handler(triangulation)
       , quadrature(parameters.element_degree + 1)
     {
+      // In a Debug build deal.II's SUNDIALS wrappers assert on a negative
+      // solver status, which by default aborts the process; thrown instead,
+      // it becomes the stop integrate() and integrate_ida() report, as in
+      // Release. Process-wide: every failed deal.II assertion throws.
+      dealii::deal_II_exceptions::disable_abort_on_exception();
       validate(parameters);
       make_grid();
       setup_system();
@@ -492,6 +497,10 @@ namespace swellcheck::continuum
       std::string sundials_message;
       ode.custom_setup = [this, &sundials_message, &output_times](void *arkode_mem) {
         ARKStepSetMaxNumSteps(arkode_mem, parameters.max_steps);
+        // deal.II 9.4 keeps AdditionalData's minimum step size without
+        // passing it on; ARKode's default is no lower bound.
+        if (parameters.minimum_step_size > 0.0)
+          ARKStepSetMinStep(arkode_mem, parameters.minimum_step_size);
         // deal.II sets the stop time to the final time here, so the first
         // interval could step past its own output time; every later call
         // then set a stop time behind ARKode's time (ARK_ILL_INPUT, -22:
@@ -515,8 +524,8 @@ namespace swellcheck::continuum
       // solver_should_restart() after every ARKStepEvolve, from C++ code:
       // that is where a stop short of the requested time becomes an
       // exception that says why and when.
-      double target = 0.0;
-      ode.solver_should_restart = [&](const double t, dealii::Vector<double> &) -> bool {
+      double     target         = 0.0;
+      const auto stop_if_short = [&](const double t) {
         return stop_handler.stop_if_short("ARKode", t, target, [&](std::ostream &message) {
           double last_step = 0.0;
           ARKStepGetLastStep(ode.get_arkode_memory(), &last_step);
@@ -525,12 +534,29 @@ namespace swellcheck::continuum
                                                : sundials_message);
         });
       };
+      ode.solver_should_restart = [&](const double t, dealii::Vector<double> &) -> bool {
+        return stop_if_short(t);
+      };
 
       dealii::Vector<double> state = initial_state();
       for (const double output_time : output_times)
         {
           target = output_time;
-          ode.solve_ode_incrementally(state, target);
+          try
+            {
+              ode.solve_ode_incrementally(state, target);
+            }
+          catch (const dealii::SUNDIALS::ExcARKodeError &)
+            {
+              // A Debug build's wrapper asserts on ARKStepEvolve's negative
+              // status before it calls solver_should_restart (Release goes
+              // on to that call): the same stop, from ARKode's own time.
+              double t = 0.0;
+              ARKStepGetCurrentTime(ode.get_arkode_memory(), &t);
+              stop_if_short(t);
+              throw std::runtime_error("fe: ARKode failed at t = " + std::to_string(t) + ": " +
+                                       sundials_message);
+            }
           solution.snapshots.push_back(sample(target, state));
         }
 
@@ -678,13 +704,27 @@ namespace swellcheck::continuum
                                const dealii::Vector<double> &, const unsigned int) {};
           // As for ARKode: deal.II 9.4 ignores IDASolve's status in Release
           // and would loop; a stop short of the target becomes an exception.
-          ida.solver_should_restart = [&](const double t, dealii::Vector<double> &,
-                                          dealii::Vector<double> &) -> bool {
+          const auto stop_if_short = [&](const double t) {
             return stop_handler.stop_if_short("IDA", t, target, [](std::ostream &message) {
               message << ": step size collapse, Newton failure or too many steps";
             });
           };
-          ida.solve_dae(y, y_dot);
+          ida.solver_should_restart = [&](const double t, dealii::Vector<double> &,
+                                          dealii::Vector<double> &) -> bool { return stop_if_short(t); };
+          try
+            {
+              ida.solve_dae(y, y_dot);
+            }
+          catch (const IDA::ExcIDAError &)
+            {
+              // As for ARKode: a Debug build asserts on IDASolve's negative
+              // status before solver_should_restart. The wrapper keeps IDA's
+              // memory to itself; the last time a residual was asked for is
+              // where IDA stopped.
+              stop_if_short(last_time);
+              throw std::runtime_error("fe: IDA failed at t = " + std::to_string(last_time) +
+                                       ": step size collapse, Newton failure or too many steps");
+            }
           for (std::size_t k = 0; k < n_state; ++k)
             state[k] = y[k];
           solution.snapshots.push_back(sample(target, state));
@@ -731,6 +771,10 @@ namespace swellcheck::continuum
           throw std::invalid_argument("fe: output times must be positive and increasing");
       if (parameters.integrator == TimeIntegrator::ida && parameters.fixed_step_size > 0.0)
         throw std::invalid_argument("fe: fixed step sizes are an ARKode setting, not available with ida");
+      // deal.II 9.4's IDA wrapper neither passes a minimum step size on nor
+      // lets us reach IDA's memory to set one.
+      if (parameters.integrator == TimeIntegrator::ida && parameters.minimum_step_size > 0.0)
+        throw std::invalid_argument("fe: a minimum step size is an ARKode setting, not available with ida");
 
       const auto start = std::chrono::steady_clock::now();
       FESolution solution;

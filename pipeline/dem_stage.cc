@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <ostream>
@@ -23,6 +25,90 @@ namespace swellcheck::pipeline
   {
     constexpr double largest_dem_steps = 1e7;
   } // namespace
+
+  std::unique_ptr<dem::Simulation> admissible_simulation(const SceneRun &run, const dem::Sample &sample,
+                                                         const dem::Parameters &parameters)
+  {
+    const Scene &scene = run.scene;
+    if (parameters.loading.field == dem::SwellingField::single_particle && parameters.loading.particle >= 0 &&
+        std::find(sample.particles.id.begin(), sample.particles.id.end(),
+                  std::uint64_t(parameters.loading.particle)) == sample.particles.id.end())
+      throw rundir::InputError(scene.source() + ": Loading/particle = " + scene.get("Loading", "particle") +
+                               ": the sample has no disk with this id (" +
+                               std::to_string(sample.particles.size()) + " disks; -1 chooses the one "
+                               "nearest the centre)");
+    std::unique_ptr<dem::Simulation> simulation;
+    try
+      {
+        require_room_for_elastic_test(sample);
+        simulation = std::make_unique<dem::Simulation>(sample, parameters);
+      }
+    catch (const std::invalid_argument &error) // e.g. Loading/particle not in the sample
+      {
+        throw rundir::InputError(scene.source() + ": " + error.what());
+      }
+    catch (const rundir::InputError &error)
+      {
+        throw rundir::InputError(scene.source() + ": " + error.what());
+      }
+    // A run of more steps than a machine gets through in an hour or so is
+    // refused with the keys that set it.
+    const double steps = parameters.integration.end_time / simulation->time_step();
+    if (steps > largest_dem_steps)
+      {
+        std::ostringstream step;
+        step << simulation->time_step();
+        throw rundir::InputError(
+          scene.source() + ": Integration/end time = " + scene.get("Integration", "end time") +
+          " takes " + std::to_string(static_cast<long long>(std::min(steps, 1e18))) + " DEM steps of " +
+          step.str() + " (Integration/time step fraction = " +
+          scene.get("Integration", "time step fraction") + " of the critical step, which " +
+          "Sample/density, minimum diameter and Contact/normal stiffness set); at most " +
+          std::to_string(static_cast<long long>(largest_dem_steps)) +
+          ": lower the end time or raise the time step fraction");
+      }
+    // The swelling of one step must stay well inside a bond's elastic range:
+    // a pair's overlap changes by |alpha| D dt per step at most (the rate
+    // field's largest value; alpha D^exponent with a size exponent), and a
+    // bond yields at f_n^y / E_n. A larger step breaks bonds by the step,
+    // not by the load (the paper's rate moves about 2e-4 of the range per step).
+    {
+      const dem::Particles &p = sample.particles;
+      double                largest_rate = 0.0;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        largest_rate = std::max(largest_rate, std::abs(parameters.loading.swelling_rate) * p.diameter[k] *
+                                                std::pow(p.diameter[k], parameters.loading.diameter_exponent));
+      const double per_step      = largest_rate * simulation->time_step();
+      const double elastic_range = parameters.contact.normal_yield_force / parameters.contact.normal_stiffness;
+      if (!(per_step < elastic_range))
+        {
+          std::ostringstream message;
+          message << scene.source() << ": Loading/swelling rate = " << scene.get("Loading", "swelling rate")
+                  << " changes a bonded pair's overlap by up to " << per_step << " per DEM step of "
+                  << simulation->time_step() << ", more than a bond's elastic range f_n^y / E_n = "
+                  << elastic_range << " (Contact/normal yield force / normal stiffness): bonds would "
+                     "break by the step, not by the load; lower the swelling rate (the paper's 2e-6 "
+                     "moves about 2e-4 of the range per step)";
+          throw rundir::InputError(message.str());
+        }
+    }
+    // Compare's coarse graining: a central disk of Compare/inner radius, then
+    // annuli of Compare/annulus width (both in D_min) out to the sample's
+    // radius; the profiles need two annuli at least.
+    const compare::Parameters compare = scene.compare_parameters();
+    const double              d_min   = parameters.sample.minimum_diameter;
+    if (!(d_min * (compare.inner_radius + 2.0 * compare.annulus_width) < sample.initial_radius))
+      {
+        std::ostringstream message;
+        message << scene.source() << ": Compare/inner radius = " << scene.get("Compare", "inner radius")
+                << " and Compare/annulus width = " << scene.get("Compare", "annulus width")
+                << " (in D_min = " << d_min << ") leave fewer than two annuli inside the sample's radius R0 = "
+                << sample.initial_radius << " (" << sample.initial_radius / d_min
+                << " D_min): the inner radius plus two annulus widths must stay below it";
+        throw rundir::InputError(message.str());
+      }
+    return simulation;
+  }
 
   void run_dem_stage(const SceneRun &run)
   {
@@ -36,6 +122,7 @@ namespace swellcheck::pipeline
     if (run.mutation && run.mutation->sample)
       run.mutation->sample(sample);
     const std::size_t     particles  = sample.particles.size();
+    const std::unique_ptr<dem::Simulation> simulation = admissible_simulation(run, sample, parameters);
     // The separate elastic test of the same sample (compare's E_independent),
     // first: a sample too small for it is refused before the run writes
     // anything. Written after the run, with its results.
@@ -52,31 +139,6 @@ namespace swellcheck::pipeline
         }
     }();
     const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
-    std::optional<dem::Simulation> simulation;
-    try
-      {
-        simulation.emplace(sample, parameters);
-      }
-    catch (const std::invalid_argument &error)
-      {
-        throw rundir::InputError(run.scene.source() + ": " + error.what());
-      }
-    // A run of more steps than a machine gets through in an hour or so is
-    // refused with the keys that set it, before anything is written.
-    {
-      const double       steps = parameters.integration.end_time / simulation->time_step();
-      std::ostringstream step;
-      step << simulation->time_step();
-      if (steps > largest_dem_steps)
-        throw rundir::InputError(
-          run.scene.source() + ": Integration/end time = " + run.scene.get("Integration", "end time") +
-          " takes " + std::to_string(static_cast<long long>(std::min(steps, 1e18))) + " DEM steps of " +
-          step.str() + " (Integration/time step fraction = " +
-          run.scene.get("Integration", "time step fraction") + " of the critical step, which " +
-          "Sample/density, minimum diameter and Contact/normal stiffness set); at most " +
-          std::to_string(static_cast<long long>(largest_dem_steps)) +
-          ": lower the end time or raise the time step fraction");
-    }
     const auto start = std::chrono::steady_clock::now();
     if (run.progress_bar)
       {

@@ -11,8 +11,14 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace swellcheck::dem
+{
+  class Simulation;
+}
 
 namespace swellcheck::pipeline
 {
@@ -42,6 +48,13 @@ namespace swellcheck::pipeline
   void run_sample_stage(const SceneRun &run);
   /// The run's sample, acquired by run_sample_stage() if it has none yet.
   dem::Sample read_run_sample(const SceneRun &run);
+  /// The scene's DEM simulation on `sample` with `parameters`, once every
+  /// demand the scene makes of its sample holds (Loading/particle among its
+  /// ids, a step count within bounds, room for the elastic test and for
+  /// Compare's annuli); otherwise rundir::InputError naming the key. The
+  /// sample stage calls it before it writes anything, the DEM stage to run.
+  std::unique_ptr<dem::Simulation> admissible_simulation(const SceneRun &run, const dem::Sample &sample,
+                                                         const dem::Parameters &parameters);
   void run_dem_stage(const SceneRun &run);
   void run_continuum_stage(const SceneRun &run);
   /// The continuum parameters of a run: the scene's, with the sample's R0,

@@ -11,14 +11,42 @@
 
 namespace swellcheck::pipeline
 {
+  namespace
+  {
+    double smallest_diameter(const dem::Sample &sample)
+    {
+      double d_min = std::numeric_limits<double>::infinity();
+      for (const double D : sample.particles.diameter)
+        d_min = std::min(d_min, D);
+      return d_min;
+    }
+
+    [[noreturn]] void refuse_too_small(const dem::Sample &sample, const double d_min)
+    {
+      throw rundir::InputError(
+        "the sample (" + std::to_string(sample.particles.size()) + " disks, R0 = " +
+        std::to_string(sample.initial_radius) + ") is too small for the elastic test that measures "
+        "its moduli: it needs R0 above its boundary layer and margin, about " +
+        std::to_string((elastic_test_boundary_width_diameters + elastic_test_control_margin_diameters + 1.0) *
+                       d_min) +
+        "; raise Sample/particles (a few hundred disks at least)");
+    }
+  } // namespace
+
+  void require_room_for_elastic_test(const dem::Sample &sample)
+  {
+    const double d_min = smallest_diameter(sample);
+    if (!(sample.initial_radius >
+          (elastic_test_boundary_width_diameters + elastic_test_control_margin_diameters + 1.0) * d_min))
+      refuse_too_small(sample, d_min);
+  }
+
   rundir::ElasticTest measure_sample_moduli(const dem::Sample &sample,
                                             const dem::ContactParameters &contact,
                                             const double strain,
                                             const std::optional<double> relaxation_tolerance)
   {
-    double d_min = std::numeric_limits<double>::infinity();
-    for (const double D : sample.particles.diameter)
-      d_min = std::min(d_min, D);
+    const double        d_min = smallest_diameter(sample);
     rundir::ElasticTest test;
     test.strain         = strain;
     test.boundary_width = elastic_test_boundary_width_diameters * d_min;
@@ -35,12 +63,7 @@ namespace swellcheck::pipeline
       grid.centre         = {sample.centre_x, sample.centre_y};
       test.control_radius = outcome.interior_radius - elastic_test_control_margin_diameters * d_min;
       if (!(test.control_radius > d_min))
-        throw rundir::InputError(
-          "the sample (" + std::to_string(sample.particles.size()) + " disks, R0 = " +
-          std::to_string(sample.initial_radius) + ") is too small for the elastic test that measures "
-          "its moduli: it needs R0 above its boundary layer and margin, about " +
-          std::to_string((elastic_test_boundary_width_diameters + elastic_test_control_margin_diameters + 1.0) * d_min) +
-          "; raise Sample/particles (a few hundred disks at least)");
+        refuse_too_small(sample, d_min);
       grid.inner_radius   = test.control_radius;
       grid.width          = d_min;
       grid.outer_radius   = sample.initial_radius + d_min;

@@ -20,6 +20,12 @@ namespace swellcheck::pipeline
   inline constexpr double elastic_test_boundary_width_diameters = 2.5;
   inline constexpr double elastic_test_control_margin_diameters = 2.0;
 
+  /// Refuses (rundir::InputError, naming Sample/particles) a sample whose
+  /// radius cannot hold the held ring, the margin and a control disk of one
+  /// minimum diameter: the condition measure_sample_moduli() meets only after
+  /// its solve, checked before anything of the run is written.
+  void require_room_for_elastic_test(const dem::Sample &sample);
+
   /// The sample's 2D moduli under the imposed `strain`. By default the
   /// network's linear solve; with `relaxation_tolerance` a dynamic relaxation
   /// to that unbalanced-force ratio instead (the two agree: tests).

@@ -8,6 +8,7 @@
 #include "rundir/sample_files.h"
 
 #include "dem/sample_preparation.h"
+#include "dem/simulation.h"
 
 #include <chrono>
 #include <filesystem>
@@ -70,6 +71,7 @@ namespace swellcheck::pipeline
         throw rundir::InputError(run.scene.source() + ": " + error.what());
       }
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+    admissible_simulation(run, prepared.sample, parameters); // before anything is written
     rundir::write_sample_directory(run.directory, prepared.sample, parameters.sample,
                            statistics_json(prepared, wall.count()));
     print_statistics(*run.log, rundir::read_sample_information(
@@ -88,8 +90,7 @@ namespace swellcheck::pipeline
         texts  = {rundir::read_text_file(std::filesystem::path(directory) / "particles.csv"),
                   rundir::read_text_file(std::filesystem::path(directory) / "bonds.csv"),
                   rundir::read_text_file(std::filesystem::path(directory) / "sample.json")};
-        rundir::read_sample(texts, directory, wanted); // refuses a bad or mismatched sample
-        origin = directory;
+        origin = directory; // read_sample() below refuses a bad or mismatched sample
       }
     else
       {
@@ -106,8 +107,10 @@ namespace swellcheck::pipeline
         texts  = {std::string(*embedded_file("paper-sample/particles.csv")),
                   std::string(*embedded_file("paper-sample/bonds.csv")), std::string(*json)};
         origin = "the embedded default sample";
-        rundir::read_sample(texts, origin, wanted); // the embedded files are checked like any
       }
+    // The embedded files are checked like any; the scene's demands on the
+    // sample before anything is written.
+    admissible_simulation(run, rundir::read_sample(texts, origin, wanted), run.scene.dem_parameters());
     // Copied verbatim, so that the hash still holds.
     run.directory.write_text("sample/particles.csv", texts.particles_csv);
     run.directory.write_text("sample/bonds.csv", texts.bonds_csv);

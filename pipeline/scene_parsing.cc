@@ -179,6 +179,12 @@ namespace swellcheck::pipeline
                  scene.get("Integration", "end condition") + ")");
       if (scene.get("Continuum", "time integrator") == "ida" && changed("Continuum", "integrator order"))
         refuse("Continuum/integrator order", "IDA chooses its own order (Continuum/time integrator = ida)");
+      if (scene.get("Continuum", "time integrator") == "ida")
+        for (const auto *name : {"fixed step size", "minimum step size"})
+          if (changed("Continuum", name))
+            refuse(std::string("Continuum/") + name,
+                   "it is an ARKode setting; deal.II 9.4's IDA wrapper does not pass it on "
+                   "(Continuum/time integrator = ida)");
     }
   } // namespace
 

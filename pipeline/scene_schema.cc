@@ -53,8 +53,10 @@ namespace swellcheck::pipeline
     const OutputParameters      output;
     // --- Sample: the bonded polydisperse disk sample (paper: 1133 disks,
     // D uniform in [D_min, 1.2 D_min], mu = 0.1).
-    entry("Sample", "particles", text(dem.sample.particles), Patterns::Integer(2, 10000000),
-          "Number of disks in the circular sample.");
+    entry("Sample", "particles", text(dem.sample.particles), Patterns::Integer(200, 10000000),
+          "Number of disks in the circular sample; at least 200: a smaller one leaves no room for "
+          "Compare's annuli and the elastic test (radius about 7 D_min), and its compaction may not "
+          "settle (100 disks do not).");
     entry("Sample", "minimum diameter", text(dem.sample.minimum_diameter), Patterns::Double(1e-6, 1e6),
           "Smallest disk diameter D_min (the length unit).");
     entry("Sample", "diameter ratio", text(dem.sample.diameter_ratio), Patterns::Double(1.0, 10.0),
@@ -155,15 +157,16 @@ namespace swellcheck::pipeline
     entry("Continuum", "integrator order", text(continuum.integrator_order), Patterns::Integer(0, 8),
           "Order of the ARKode Butcher table; 0: deal.II's default (5). Not used by IDA.");
     entry("Continuum", "fixed step size", text(continuum.fixed_step_size), Patterns::Double(0.0, 1e12),
-          "Above 0: fixed ARKode steps of this size, without error control.");
+          "Above 0: fixed ARKode steps of this size, without error control. Not with IDA.");
     entry("Continuum", "minimum step size", text(continuum.minimum_step_size), Patterns::Double(0.0, 1e12),
-          "ARKode and IDA refuse steps below this (0: no limit): a collapsing step stops the run.");
+          "ARKode refuses steps below this (0: no limit): a collapsing step stops the run. Not with IDA.");
     entry("Continuum", "max steps", text(continuum.max_steps), Patterns::Integer(1, int_max),
           "ARKode steps allowed per output interval.");
     entry("Continuum", "blowup radius ratio", text(continuum.blowup_radius_ratio), Patterns::Double(1.001, 1e12),
           "Swelling: the integration stops with an error once R exceeds this times R0.");
-    entry("Continuum", "collocation points", text(continuum.collocation_points), Patterns::Integer(4, 1000),
-          "Chebyshev intervals of the rate-exact reference solution.");
+    entry("Continuum", "collocation points", text(continuum.collocation_points), Patterns::Integer(4, 40),
+          "Chebyshev intervals of the rate-exact reference solution. Its explicit integration "
+          "is stiff in them: 30 take 1.5 s, 40 6 s, 60 80 s.");
     entry("Continuum", "profile points", text(continuum.profile_points), Patterns::Integer(2, 10000),
           "Samples of r/R in [0, 1] per profile in continuum/profiles.csv.");
     entry("Continuum", "cost study", text(continuum.cost_study), Patterns::Bool(),

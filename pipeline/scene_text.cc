@@ -220,7 +220,7 @@ namespace swellcheck::pipeline
     };
     try
       {
-        (void)nlohmann::json::parse(text, callback);
+        [[maybe_unused]] const auto whole = nlohmann::json::parse(text, callback);
       }
     catch (const nlohmann::json::parse_error &)
       {

@@ -63,6 +63,22 @@ namespace swellcheck::continuum
     EXPECT_NE(message.find("ARKode stopped at t = "), std::string::npos) << message;
   }
 
+  TEST(Stability, MinimumStepSizeStopsACollapsingStep)
+  {
+    // With a tolerance that needs steps far below the minimum, ARKode fails
+    // its error test at the minimum step and the run stops (deal.II 9.4 does
+    // not pass the minimum on; without ARKStepSetMinStep this run passed).
+    Parameters p;
+    p.end_time           = 0.5 / p.swelling_rate;
+    p.relative_tolerance = 1e-12;
+    p.absolute_tolerance = 1e-12;
+    p.minimum_step_size  = p.end_time / 4.0;
+    const auto message = failure_message([&] { solve_radial_fe(p, {p.end_time}); });
+    EXPECT_NE(message.find("ARKode stopped at t = "), std::string::npos) << message;
+    p.minimum_step_size = 0.0;
+    EXPECT_NO_THROW(solve_radial_fe(p, {p.end_time}));
+  }
+
   TEST(Stability, ImplicitNewtonFailureWithHugeFixedStepsIsAnError)
   {
     // One DIRK step over alpha t = 0.25: Newton-Krylov does not converge;
@@ -83,6 +99,9 @@ namespace swellcheck::continuum
     Parameters p;
     p.integrator      = TimeIntegrator::ida;
     p.fixed_step_size = 1.0; // an ARKode setting
+    EXPECT_THROW(solve_radial_fe(p, {1.0}), std::invalid_argument);
+    p.fixed_step_size   = 0.0;
+    p.minimum_step_size = 1e-3; // an ARKode setting too
     EXPECT_THROW(solve_radial_fe(p, {1.0}), std::invalid_argument);
     p = Parameters{};
     EXPECT_THROW(solve_radial_fe(p, {}), std::invalid_argument);

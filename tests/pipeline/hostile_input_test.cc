@@ -135,7 +135,9 @@ namespace swellcheck::testing
             ADD_FAILURE() << "a verdict was left behind: " << v;
         // Refusals are quick: a bad input never runs a stage for long.
         if (c.at("exit").get<int>() == 2)
-          EXPECT_LT(wall.count(), 10.0) << "a refusal took " << wall.count() << " s";
+          {
+            EXPECT_LT(wall.count(), 10.0) << "a refusal took " << wall.count() << " s";
+          }
       }
   }
 } // namespace swellcheck::testing

@@ -4,12 +4,16 @@
 // relaxation on a prepared sample.
 #include "pipeline/sample_moduli.h"
 
+#include "rundir/errors.h"
+
 #include "dem/lattice_sample.h"
 #include "dem/sample_preparation.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 namespace swellcheck::pipeline
 {
@@ -54,5 +58,36 @@ namespace swellcheck::pipeline
     EXPECT_NEAR(linear.youngs, dynamic.youngs, 1e-3 * dynamic.youngs);
     EXPECT_NEAR(linear.poisson, dynamic.poisson, 1e-3);
     EXPECT_GT(linear.youngs, 0.0);
+  }
+
+  TEST(IndependentModulus, ASampleWithoutRoomForTheTestIsRefusedBeforeItsSolve)
+  {
+    // The held ring (2.5 D_min), the margin (2) and a control disk (1): a
+    // lattice of radius below 5.5 D_min has no room; the check before the
+    // solve and the solve itself refuse it alike, naming Sample/particles.
+    dem::SampleParameters small;
+    small.particles = 60;
+    const dem::Sample lattice = dem::make_bonded_triangular_lattice(small);
+    ASSERT_LT(lattice.initial_radius, 5.5);
+    const auto refusal = [](const std::function<void()> &run) {
+      try
+        {
+          run();
+        }
+      catch (const rundir::InputError &error)
+        {
+          return std::string(error.what());
+        }
+      return std::string();
+    };
+    for (const auto &message : {refusal([&] { require_room_for_elastic_test(lattice); }),
+                                refusal([&] { measure_sample_moduli(lattice, {}, 1e-4); })})
+      {
+        EXPECT_NE(message.find("too small for the elastic test"), std::string::npos) << message;
+        EXPECT_NE(message.find("Sample/particles"), std::string::npos) << message;
+      }
+    dem::SampleParameters large;
+    large.particles = 400;
+    EXPECT_NO_THROW(require_room_for_elastic_test(dem::make_bonded_triangular_lattice(large)));
   }
 } // namespace swellcheck::pipeline

@@ -67,8 +67,10 @@ namespace swellcheck::pipeline
   {
     const auto result = run_swellcheck({"params", "small-swelling"});
     ASSERT_EQ(result.status, rundir::exit_status::success) << result.err;
-    EXPECT_NE(result.out.find("# Number of disks in the circular sample.\n"
-                              "  # range: [Integer range 2...10000000 (inclusive)]; default: 1133\n"
+    EXPECT_NE(result.out.find("# Number of disks in the circular sample; at least 200: a smaller one "
+                              "leaves no room for Compare's annuli and the elastic test (radius about 7 "
+                              "D_min), and its compaction may not settle (100 disks do not).\n"
+                              "  # range: [Integer range 200...10000000 (inclusive)]; default: 1133\n"
                               "  set particles = 300\n"),
               std::string::npos)
       << result.out;
@@ -190,7 +192,7 @@ namespace swellcheck::pipeline
       BadInput{"UnknownSubsectionJson", "a.json", R"({"Samples": {"particles": 3}})",
                {"a.json", "Samples", "expected"}},
       BadInput{"OutOfRangePrm", "a.prm", "subsection Sample\n  set particles = -5\nend\n",
-               {"a.prm", "a.prm: line 2", "particles", "-5", "Integer range 2...10000000"}},
+               {"a.prm", "a.prm: line 2", "particles", "-5", "Integer range 200...10000000"}},
       BadInput{"OutOfRangeJson", "a.json", R"({"Contact": {"damping ratio": 11}})",
                {"a.json", "Contact/damping ratio", "11", "Double 0...0.99"}},
       BadInput{"WrongTypePrm", "a.prm", "subsection Loading\n  set swelling rate = fast\nend\n",
@@ -272,7 +274,7 @@ namespace swellcheck::pipeline
         if (!std::regex_search(entry.pattern, match, bounds))
           continue;
         const std::string key = entry.section + "/" + entry.name;
-        for (const std::string value : {match[2].str(), match[3].str()})
+        for (const std::string &value : {match[2].str(), match[3].str()})
           {
             if (value == "MAX_DOUBLE" || value == "MAX_INT")
               continue;

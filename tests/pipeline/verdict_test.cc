@@ -83,7 +83,9 @@ namespace swellcheck::pipeline
     // The paper's strength numbers say so too, outside the verdict.
     for (const auto &claim : summary.at("reproduction"))
       if (claim.at("claim").get<std::string>().find("sigma_th") != std::string::npos)
-        EXPECT_EQ(claim.at("status"), "not reproduced");
+        {
+          EXPECT_EQ(claim.at("status"), "not reproduced");
+        }
   }
 
   TEST(Verdict, AnElasticOnlySceneListsItsCrackChecksAsNotApplicable)
@@ -148,7 +150,9 @@ namespace swellcheck::pipeline
             }
         EXPECT_TRUE(found) << "the note in summary.json is not the table's";
         if (c.applicable)
-          EXPECT_EQ(c.pass, compare::passes(c.value, c.reference, c.tolerance, c.kind));
+          {
+            EXPECT_EQ(c.pass, compare::passes(c.value, c.reference, c.tolerance, c.kind));
+          }
       }
   }
   TEST(Verdict, ANetworkWithASoftTangentialSpringIsAMaterialNotBadInput)

@@ -118,7 +118,7 @@ namespace swellcheck::rundir
   {
     // On main before this test a CRLF header kept its '\r' ("missing
     // column(s) D") and a BOM hid the first column ("missing column id").
-    for (const std::string text : {std::string("id,D\r\n7,1.5\r\n"), std::string("\xEF\xBB\xBFid,D\n7,1.5\n")})
+    for (const std::string &text : {std::string("id,D\r\n7,1.5\r\n"), std::string("\xEF\xBB\xBFid,D\n7,1.5\n")})
       {
         const CsvTable table(text, "p.csv");
         table.require_columns({"id", "D"});

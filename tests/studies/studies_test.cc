@@ -227,20 +227,21 @@ namespace swellcheck::studies
     EXPECT_NE(read_file(dir / "study/adequacy/index.html").find("it does not need "), std::string::npos);
   }
 
-  TEST(Study, ASampleThatCannotBePreparedIsAStoppedPointNotTheEndOfTheSweep)
+  TEST(Study, ASampleSizeTheScenesRefuseEndsTheSweepWithTheKeyNamed)
   {
-    // Two disks: the preparation's relaxation does not reach equilibrium
-    // within its step budget. The size sweep records that point as stopped
-    // (with the reason, no errors) instead of losing the whole study.
+    // Two disks: below Sample/particles' 200, whose preparation did not
+    // settle (it was a stopped point of the sweep before the scenes refused
+    // it). A size the scenes refuse is the study's bad input, not data.
     const ScratchDirectory dir;
     std::ostringstream     log;
-    const auto points = sample_size_sweep(dir.path(), {2}, log);
-    ASSERT_EQ(points.size(), 1u);
-    EXPECT_NE(points[0].member.failure.find("sample preparation"), std::string::npos)
-      << points[0].member.failure;
-    EXPECT_NE(points[0].member.failure.find("did not reach equilibrium"), std::string::npos);
-    EXPECT_TRUE(std::isnan(points[0].E_error));
-    EXPECT_TRUE(std::isnan(points[0].R_error));
-    EXPECT_NE(log.str().find("stopped: sample preparation"), std::string::npos) << log.str();
+    try
+      {
+        sample_size_sweep(dir.path(), {2}, log);
+        ADD_FAILURE() << "a sweep over 2 disks ran";
+      }
+    catch (const rundir::InputError &error)
+      {
+        EXPECT_NE(std::string(error.what()).find("particles"), std::string::npos) << error.what();
+      }
   }
 } // namespace swellcheck::studies
