@@ -87,6 +87,28 @@ namespace swellcheck::app
       command->add_option("--out", arguments.out, "Run directory; results go to DIR/SCENE/")
         ->capture_default_str();
     }
+    std::vector<unsigned> parse_sizes(const std::string &text)
+    {
+      std::vector<unsigned> sizes;
+      std::size_t           start = 0;
+      for (;;)
+        {
+          const std::size_t end  = text.find(',', start);
+          const std::string item = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+          const bool digits = !item.empty() && item.size() <= 8 &&
+                              item.find_first_not_of("0123456789") == std::string::npos;
+          const unsigned long value = digits ? std::stoul(item) : 0;
+          if (!digits || value < 200 || value > 10000000)
+            throw rundir::InputError("--sizes " + rundir::printable(text) + ": item " +
+                                     std::to_string(sizes.size() + 1) + " is '" + rundir::printable(item) +
+                                     "' (expected whole numbers of disks in 200..10000000, comma separated, "
+                                     "e.g. 300,1133,4000)");
+          sizes.push_back(unsigned(value));
+          if (end == std::string::npos)
+            return sizes;
+          start = end + 1;
+        }
+    }
   } // namespace
 
   int run_command_line(const int argc, const char *const *argv, std::ostream &out, std::ostream &err)
@@ -144,12 +166,13 @@ namespace swellcheck::app
                                               "model adequacy, ensembles");
     study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names()));
     study->add_option("--out", study_out, "Run directory")->capture_default_str();
+    // Read whole, so that an empty item ("300,,1133", which CLI11's
+    // delimiter drops) is refused instead of ignored; Sample/particles' range.
+    std::string           study_sizes_text;
     std::vector<unsigned> study_sizes;
-    study->add_option("--sizes", study_sizes,
-                      "Sample sizes (disks) of work-precision's and ensemble's size sweeps "
-                      "(defaults 300,1133,4000,20000 and 300,1133,4000)")
-      ->delimiter(',')
-      ->check(CLI::Range(2u, 10000000u));
+    study->add_option("--sizes", study_sizes_text,
+                      "Sample sizes (disks, comma separated, each in 200..10000000) of work-precision's "
+                      "and ensemble's size sweeps (defaults 300,1133,4000,20000 and 300,1133,4000)");
 
     // An unknown command is named (CLI11 would only say that one is required).
     if (argc >= 2 && argv[1][0] != '-')
@@ -209,6 +232,8 @@ namespace swellcheck::app
         else if (study->parsed())
           {
             // CLI11 has restricted the name to the table's.
+            if (study->count("--sizes") > 0)
+              study_sizes = parse_sizes(study_sizes_text);
             rundir::require_writable_directory(study_out, "--out");
             return studies_by_name().at(study_name)(study_out, err, study_sizes);
           }

@@ -532,6 +532,8 @@ namespace swellcheck::continuum
           message << ", last step size " << last_step << ": "
                   << (sundials_message.empty() ? std::string("step size collapse or too many steps")
                                                : sundials_message);
+          if (sundials_message.find("mxstep") != std::string::npos)
+            message << " (at most " << parameters.max_steps << " per output interval: Continuum/max steps)";
         });
       };
       ode.solver_should_restart = [&](const double t, dealii::Vector<double> &) -> bool {

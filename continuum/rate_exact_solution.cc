@@ -346,8 +346,10 @@ namespace swellcheck::continuum
             else
               message << "rate-exact reference stopped at t = " << t << " (alpha t = "
                       << alpha * t << ") before reaching t = " << target << ": "
-                      << (status == GSL_EMAXITER ? "more than the allowed number of steps"
-                                                 : "the step size collapsed")
+                      << (status == GSL_EMAXITER
+                            ? "more than the allowed " + std::to_string(parameters.max_steps) +
+                                " steps per output interval (Continuum/max steps)"
+                            : std::string("the step size collapsed"))
                       << " (GSL status " << status << ", " << gsl_strerror(status) << ")";
             if (alpha > 0.0)
               message << "; the paper's R(t) blows up at t* = 3/(2 alpha) = "

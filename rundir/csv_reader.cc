@@ -5,8 +5,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace swellcheck::rundir
 {
@@ -30,12 +33,30 @@ namespace swellcheck::rundir
     std::error_code error;
     if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
       throw InputError(path.string() + ": not a regular file (a directory or device where a file belongs)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      throw InputError(path.string() + ": cannot be read (missing file?)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    // POSIX reads: a stream would take a read error (EIO from
+    // /proc/self/mem, a failing disk) for the end of an empty file.
+    const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor < 0)
+      throw InputError(path.string() + ": cannot be read (" + std::strerror(errno) + ")");
+    std::string text;
+    char        buffer[65536];
+    for (;;)
+      {
+        const ssize_t got = ::read(descriptor, buffer, sizeof buffer);
+        if (got < 0 && errno == EINTR)
+          continue;
+        if (got < 0)
+          {
+            const std::string why = std::strerror(errno);
+            ::close(descriptor);
+            throw InputError(path.string() + ": cannot be read (" + why + ")");
+          }
+        if (got == 0)
+          break;
+        text.append(buffer, std::size_t(got));
+      }
+    ::close(descriptor);
+    return text;
   }
 
   CsvTable CsvTable::read(const std::filesystem::path &path)

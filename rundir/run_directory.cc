@@ -124,6 +124,8 @@ namespace swellcheck::rundir
     const auto refuse = [&](const std::string &why) {
       throw InputError(option + " " + dir.string() + ": " + why + " (expected a directory swellcheck may write in)");
     };
+    if (dir.empty())
+      throw InputError(option + " is empty (expected a directory swellcheck may write in)");
     std::error_code error;
     if (fs::exists(dir, error) && !fs::is_directory(dir, error))
       refuse("exists and is not a directory");
