@@ -98,6 +98,22 @@ namespace swellcheck::compare
        "-sign(alpha) <f_n ring> / <|f_n| radial>: the orthoradial bonds around the particle "
        "(within 2 D) are tensile (compressive) on average (the paper's Fig. 2).",
        "single-particle"},
+      {"unloaded.broken_bonds", "", K::at_most, "0", "0",
+       "Broken bonds by the end of a run at alpha = 0: nothing loads the sample, and the continuum "
+       "says every stress stays zero, so no bond breaks.",
+       "unloaded"},
+      {"unloaded.max_radius_strain", "", K::at_most, "0", "1e-9",
+       "Max over the snapshots of |R/R(0) - 1| at alpha = 0: the continuum's R(t) = R0, and a "
+       "sample at rest moves its edge by round-off only (1e-16 a step, some 1e5 steps: 1e-11 at "
+       "most; 0 measured on the paper's sample to t = 2000); 1e-9 is a millionth of the paper "
+       "scenes' radial strain.",
+       "unloaded"},
+      {"unloaded.max_force_change_over_yield", "", K::at_most, "0", "1e-9",
+       "Max over the snapshots and contacts of |f_n(t) - f_n(0)| / f_n^y at alpha = 0: a sample at "
+       "rest keeps its contact forces (the prepared sample's, zero for its bonds) up to round-off "
+       "(2.3e-13 of f_n^y measured on the paper's sample to t = 2000); 1e-9 is 4000 times that "
+       "and a millionth of a break.",
+       "unloaded"},
     };
   } // namespace
 

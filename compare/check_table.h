@@ -23,7 +23,7 @@ namespace swellcheck::compare
     std::string   reference; ///< what the value is compared with
     std::string   tolerance; ///< the rule that gives the tolerance
     std::string   reasoning; ///< why that reference and that tolerance
-    std::string   scenes;    ///< the fields it belongs to: gradient, uniform, single-particle
+    std::string   scenes;    ///< the fields it belongs to: gradient, uniform, single-particle; unloaded (alpha = 0)
 
     /// The note a check of this spec carries: reference, tolerance, reasoning.
     std::string note() const;

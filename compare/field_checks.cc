@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <utility>
 #include <stdexcept>
 
 namespace swellcheck::compare
@@ -30,6 +32,32 @@ namespace swellcheck::compare
     const double impulse = rho * c * std::abs(in.swelling_rate) * in.initial_radius * d_max;
     return {make_table_check("uniform.max_force_over_startup_impulse", largest / impulse, 0.0, 3.0),
             make_table_check("uniform.max_force_over_yield", largest / in.normal_yield_force, 0.0, 0.1)};
+  }
+
+  std::vector<Check> unloaded_checks(const std::vector<DemSnapshot> &snapshots, const std::size_t broken_bonds,
+                                     const double normal_yield_force)
+  {
+    if (snapshots.empty())
+      throw std::invalid_argument("compare: no DEM snapshot");
+    const DemSnapshot &first = snapshots.front();
+    std::map<std::pair<std::uint64_t, std::uint64_t>, double> initial;
+    for (const auto &c : first.contacts)
+      initial[{std::min(c.first, c.second), std::max(c.first, c.second)}] = c.normal_force;
+    double radius_strain = 0.0, force_change = 0.0;
+    for (const auto &snapshot : snapshots)
+      {
+        radius_strain = std::max(radius_strain, std::abs(snapshot.radius / first.radius - 1.0));
+        for (const auto &c : snapshot.contacts)
+          {
+            // A contact that was not there at t = 0 started from no force.
+            const auto found = initial.find({std::min(c.first, c.second), std::max(c.first, c.second)});
+            force_change = std::max(force_change,
+                                    std::abs(c.normal_force - (found == initial.end() ? 0.0 : found->second)));
+          }
+      }
+    return {make_table_check("unloaded.broken_bonds", double(broken_bonds), 0.0, 0.0),
+            make_table_check("unloaded.max_radius_strain", radius_strain, 0.0, 1e-9),
+            make_table_check("unloaded.max_force_change_over_yield", force_change / normal_yield_force, 0.0, 1e-9)};
   }
 
   std::vector<Check> single_particle_checks(const DemSnapshot &final_state,

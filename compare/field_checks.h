@@ -28,6 +28,12 @@ namespace swellcheck::compare
   /// the rate; a gradient reaches f_n^y instead.
   std::vector<Check> uniform_field_checks(const UniformFieldInput &input);
 
+  /// A scene at alpha = 0, whatever its field: nothing loads the sample, so
+  /// nothing moves, no force changes and no bond breaks (the continuum's
+  /// stresses stay zero and R = R0). `broken_bonds` is the DEM's count.
+  std::vector<Check> unloaded_checks(const std::vector<DemSnapshot> &snapshots, std::size_t broken_bonds,
+                                     double normal_yield_force);
+
   /// One particle swells (alpha > 0) or shrinks: its own bonds turn
   /// compressive (tensile), and the ring of orthoradial bonds around it
   /// tensile (compressive) on average. `particle` is its global id.

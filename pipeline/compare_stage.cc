@@ -163,7 +163,8 @@ namespace swellcheck::pipeline
             << "]\n";
     }
 
-    // The uniform and single-particle scenes: their own checks, no fits.
+    // The uniform and single-particle scenes, and any scene at alpha = 0:
+    // their own checks, no fits.
     bool compare_field_scene(const std::filesystem::path &dir, const rundir::RunDirectory &run,
                              const dem::Parameters &dem_parameters,
                              const nlohmann::json &sample,
@@ -172,7 +173,11 @@ namespace swellcheck::pipeline
       const auto snapshots = rundir::read_dem_snapshots(dir / "dem");
       std::vector<compare::Check> checks;
       std::optional<std::uint64_t> swelling_particle;
-      if (dem_parameters.loading.field == dem::SwellingField::uniform)
+      const bool unloaded = dem_parameters.loading.swelling_rate == 0.0;
+      if (unloaded)
+        checks = compare::unloaded_checks(snapshots, rundir::read_dem_breaks(dir / "dem").size(),
+                                          dem_parameters.contact.normal_yield_force);
+      else if (dem_parameters.loading.field == dem::SwellingField::uniform)
         {
           compare::UniformFieldInput in;
           in.snapshots          = snapshots;
@@ -191,9 +196,15 @@ namespace swellcheck::pipeline
           checks            = compare::single_particle_checks(snapshots.back(), *swelling_particle,
                                                               dem_parameters.loading.swelling_rate);
         }
-      for (const auto &c : compare::checks_not_applicable_to(
-             dem::to_string(dem_parameters.loading.field),
-             "a check of another swelling field (this one fits no profile and breaks no bond by design)"))
+      for (const auto &c :
+           unloaded ? compare::checks_not_applicable_to(
+                        "unloaded", "a check of a loaded sample: at swelling rate 0 there is no stress "
+                                    "profile, modulus, strength or crack to compare; the unloaded "
+                                    "checks say what holds")
+                    : compare::checks_not_applicable_to(
+                        dem::to_string(dem_parameters.loading.field),
+                        "a check of another swelling field (this one fits no profile and breaks no bond "
+                        "by design)"))
         checks.push_back(c);
       nlohmann::json json_checks = nlohmann::json::array();
       for (const auto &c : checks)
@@ -208,6 +219,11 @@ namespace swellcheck::pipeline
                                 {"timing", timing_with_compare(dir, start)}};
       if (swelling_particle)
         summary["swelling_particle"] = *swelling_particle;
+      if (unloaded) // the report shows the force picture and the checks
+        summary["analysis"] = {{"completed", false},
+                               {"reason", "the swelling rate is zero: nothing loads the sample, so there is "
+                                          "no continuum stress to compare with; the unloaded checks say "
+                                          "what holds"}};
       run.write_text("summary.json", summary.dump(2) + "\n");
       log << "  compare (" << dem::to_string(dem_parameters.loading.field) << " field):\n";
       log_checks(log, checks);
@@ -224,7 +240,7 @@ namespace swellcheck::pipeline
     const dem::Parameters dem_parameters = scene.dem_parameters();
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
-    if (dem_parameters.loading.field != dem::SwellingField::gradient)
+    if (dem_parameters.loading.field != dem::SwellingField::gradient || dem_parameters.loading.swelling_rate == 0.0)
       return compare_field_scene(dir, run, dem_parameters, sample, start, log);
     compare::SceneInput in;
     in.swelling_rate      = dem_parameters.loading.swelling_rate;

@@ -38,6 +38,37 @@ namespace swellcheck::compare
     }
   } // namespace
 
+  TEST(UnloadedChecks, ASampleAtRestPassesAndAnyMotionForceOrBreakFails)
+  {
+    // Three snapshots of the hexagon at rest (forces of the prepared state,
+    // 1e-5, kept); each wrong model moves one thing.
+    std::vector<DemSnapshot> rest(3, hexagon(1e-5, 2e-5));
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      rest[k].time = 100.0 * k, rest[k].radius = 3.0;
+    const double yield = 1e-3;
+    EXPECT_TRUE(all_pass(unloaded_checks(rest, 0, yield)));
+    // A bond broke.
+    EXPECT_FALSE(unloaded_checks(rest, 1, yield)[0].pass);
+    // The edge moved by 1e-8 of R (a drift the DEM must not have).
+    auto moved = rest;
+    moved[2].radius = 3.0 * (1.0 + 1e-8);
+    const auto radius = unloaded_checks(moved, 0, yield)[1];
+    EXPECT_FALSE(radius.pass);
+    EXPECT_NEAR(radius.value, 1e-8, 1e-14);
+    // One bond's force changed by 1e-10 (1e-7 of the yield force).
+    auto loaded = rest;
+    loaded[1].contacts[3].normal_force += 1e-10;
+    const auto force = unloaded_checks(loaded, 0, yield)[2];
+    EXPECT_FALSE(force.pass);
+    EXPECT_NEAR(force.value, 1e-7, 1e-12);
+    // A contact absent at t = 0 counts from zero force.
+    auto fresh = rest;
+    fresh[2].contacts.push_back(fresh[2].contacts[0]);
+    fresh[2].contacts.back().first = 5, fresh[2].contacts.back().second = 9;
+    EXPECT_FALSE(unloaded_checks(fresh, 0, yield)[2].pass);
+    EXPECT_THROW(unloaded_checks({}, 0, yield), std::invalid_argument);
+  }
+
   TEST(SingleParticleChecks, SwellingPatternPassesAndItsInverseFails)
   {
     const auto swelling = single_particle_checks(hexagon(1e-4, -2e-5), 0, 1e-4);

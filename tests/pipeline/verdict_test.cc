@@ -88,6 +88,37 @@ namespace swellcheck::pipeline
         }
   }
 
+  TEST(Verdict, ASceneAtSwellingRateZeroPassesWhatHoldsAndListsTheRestAsNotApplicable)
+  {
+    // alpha = 0 is a scene a user can write: nothing moves. On main before
+    // this test compare stopped ("the swelling rate is zero: nothing to
+    // compare"), which failed every check of the table through
+    // compare.analysis.
+    const ScratchDirectory dir;
+    int                    status = -1;
+    std::string            err;
+    const auto summary = verify_variant(dir,
+                                        "subsection Loading\n  set swelling rate = 0\nend\n"
+                                        "subsection Integration\n  set end time = 200\nend\n"
+                                        "subsection Output\n  set snapshot interval = 20\nend\n",
+                                        status, &err);
+    EXPECT_EQ(status, rundir::exit_status::success) << err;
+    EXPECT_EQ(summary.at("verdict"), "pass");
+    for (const auto *name : {"unloaded.broken_bonds", "unloaded.max_radius_strain",
+                             "unloaded.max_force_change_over_yield"})
+      {
+        const auto &c = check_named(summary, name);
+        EXPECT_TRUE(c.at("applicable").get<bool>()) << c.dump();
+        EXPECT_TRUE(c.at("pass").get<bool>()) << c.dump();
+      }
+    for (const auto *name : {"compare.analysis", "fit.E_rate_exact_vs_independent", "crack.initiation_r_over_R"})
+      {
+        const auto &c = check_named(summary, name);
+        EXPECT_FALSE(c.at("applicable").get<bool>()) << c.dump();
+        EXPECT_NE(c.at("reason").get<std::string>().find("swelling rate 0"), std::string::npos) << c.dump();
+      }
+  }
+
   TEST(Verdict, AnElasticOnlySceneListsItsCrackChecksAsNotApplicable)
   {
     const ScratchDirectory dir;
