@@ -67,8 +67,10 @@ namespace swellcheck::pipeline
           "Mass per unit area of the disks.");
     entry("Sample", "seed", text(dem.sample.seed), Patterns::Integer(0, int_max),
           "Seed of the random numbers that place the disks.");
-    entry("Sample", "equilibrium tolerance", text(dem.sample.equilibrium_tolerance), Patterns::Double(1e-14, 1.0),
-          "Static equilibrium: largest unbalanced force over mean contact force below this.");
+    entry("Sample", "equilibrium tolerance", text(dem.sample.equilibrium_tolerance), Patterns::Double(1e-8, 1.0),
+          "Static equilibrium: largest unbalanced force over mean contact force below this; at least "
+          "1e-8 (a verify at 1e-8 took 8 s here; 1e-14 is below round-off, which the "
+          "relaxation met at 1.9e-11 after 400000 steps).");
     entry("Sample", "directory", "", Patterns::Anything(),
           "A prepared sample directory; empty: the embedded default sample if it "
           "matches the Sample section, else one prepared on the fly.");
@@ -173,10 +175,13 @@ namespace swellcheck::pipeline
           "Also run the sweep of integrator settings whose cost and error are recorded.");
 
     // --- Compare: coarse graining, fits and checks.
-    entry("Compare", "annulus width", text(compare.annulus_width), Patterns::Double(1e-3, 1e6),
-          "Width of the concentric annuli of the coarse-grained stress, in D_min.");
-    entry("Compare", "inner radius", text(compare.inner_radius), Patterns::Double(0.0, 1e6),
-          "The innermost region is a disk of this radius, in D_min.");
+    entry("Compare", "annulus width", text(compare.annulus_width), Patterns::Double(0.5, 1e6),
+          "Width of the concentric annuli of the coarse-grained stress, in D_min; at least 0.5: "
+          "a narrower annulus holds no disk in most of its sectors, and compare's cost grows with "
+          "the number of annuli (1e-3 ran over 5 minutes).");
+    entry("Compare", "inner radius", text(compare.inner_radius), Patterns::Double(1.0, 1e6),
+          "The innermost region is a disk of this radius, in D_min; at least 1 (a disk of no "
+          "radius holds no contact).");
     entry("Compare", "fit times", text(compare.fit_times), Patterns::Integer(1, 1000),
           "Number of snapshots before failure used by the fits of E.");
     entry("Compare", "independent test strain", text(compare.independent_test_strain), Patterns::Double(1e-12, 1e-1),
