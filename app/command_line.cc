@@ -98,11 +98,13 @@ namespace swellcheck::app
           const bool digits = !item.empty() && item.size() <= 8 &&
                               item.find_first_not_of("0123456789") == std::string::npos;
           const unsigned long value = digits ? std::stoul(item) : 0;
-          if (!digits || value < 200 || value > 10000000)
+          if (!digits || value < pipeline::smallest_sample || value > pipeline::largest_sample)
             throw rundir::InputError("--sizes " + rundir::printable(text) + ": item " +
                                      std::to_string(sizes.size() + 1) + " is '" + rundir::printable(item) +
-                                     "' (expected whole numbers of disks in 200..10000000, comma separated, "
-                                     "e.g. 300,1133,4000)");
+                                     "' (expected whole numbers of disks in " +
+                                     std::to_string(pipeline::smallest_sample) + ".." +
+                                     std::to_string(pipeline::largest_sample) +
+                                     " (Sample/particles' range), comma separated, e.g. 300,1133,4000)");
           sizes.push_back(unsigned(value));
           if (end == std::string::npos)
             return sizes;
@@ -171,8 +173,11 @@ namespace swellcheck::app
     std::string           study_sizes_text;
     std::vector<unsigned> study_sizes;
     study->add_option("--sizes", study_sizes_text,
-                      "Sample sizes (disks, comma separated, each in 200..10000000) of work-precision's "
-                      "and ensemble's size sweeps (defaults 300,1133,4000,20000 and 300,1133,4000)");
+                      "Sample sizes (disks, comma separated, each in Sample/particles' range " +
+                        std::to_string(pipeline::smallest_sample) + ".." +
+                        std::to_string(pipeline::largest_sample) +
+                        ") of work-precision's and ensemble's size sweeps (defaults 300,1133,4000,20000 "
+                        "and 300,1133,4000)");
 
     // An unknown command is named (CLI11 would only say that one is required).
     if (argc >= 2 && argv[1][0] != '-')

@@ -31,6 +31,9 @@ namespace swellcheck::pipeline
   /// The most DEM snapshots a scene may ask for (each is a pair of files).
   inline constexpr std::size_t largest_snapshot_count = 10000;
 
+  /// Sample/particles' range (scene_schema.cc), which `study --sizes` shares.
+  inline constexpr unsigned smallest_sample = 200, largest_sample = 10000000;
+
   struct ParameterEntry
   {
     std::string section;

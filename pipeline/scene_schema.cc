@@ -53,7 +53,7 @@ namespace swellcheck::pipeline
     const OutputParameters      output;
     // --- Sample: the bonded polydisperse disk sample (paper: 1133 disks,
     // D uniform in [D_min, 1.2 D_min], mu = 0.1).
-    entry("Sample", "particles", text(dem.sample.particles), Patterns::Integer(200, 10000000),
+    entry("Sample", "particles", text(dem.sample.particles), Patterns::Integer(smallest_sample, largest_sample),
           "Number of disks in the circular sample; at least 200: a smaller one leaves no room for "
           "Compare's annuli and the elastic test (radius about 7 D_min), and its compaction may not "
           "settle (100 disks do not).");

@@ -39,13 +39,20 @@ namespace swellcheck::pipeline
       return nlohmann::json::parse(read_file(dir / "runs/variant/summary.json"));
     }
 
+    // The Loading, Integration and Output lines of a run at swelling rate
+    // `rate` to `end_time`, a snapshot every `interval`.
+    std::string swelling_run(const std::string &rate, const std::string &end_time, const std::string &interval)
+    {
+      return "subsection Loading\n  set swelling rate = " + rate + "\nend\n" +
+             "subsection Integration\n  set end time = " + end_time + "\nend\n" +
+             "subsection Output\n  set snapshot interval = " + interval + "\nend\n";
+    }
+
     // E_t = 0.01, E_gamma = 0, to t = 200 (before the first break): the
     // elastic test gives nu = 0.72 on 300 disks.
     const std::string soft_tangential_network =
-      "subsection Contact\n  set tangential stiffness = 0.01\n  set rotational stiffness = 0\nend\n"
-      "subsection Loading\n  set swelling rate = 1e-5\nend\n"
-      "subsection Integration\n  set end time = 200\nend\n"
-      "subsection Output\n  set snapshot interval = 20\nend\n";
+      "subsection Contact\n  set tangential stiffness = 0.01\n  set rotational stiffness = 0\nend\n" +
+      swelling_run("1e-5", "200", "20");
 
     const nlohmann::json &check_named(const nlohmann::json &summary, const std::string &name)
     {
@@ -65,9 +72,7 @@ namespace swellcheck::pipeline
     const ScratchDirectory dir;
     int                    status = -1;
     const auto summary = verify_variant(dir,
-                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
-                                        "subsection Integration\n  set end time = 200\nend\n"
-                                        "subsection Output\n  set snapshot interval = 20\nend\n",
+                                        swelling_run("1e-5", "200", "20"),
                                         status);
     EXPECT_EQ(status, rundir::exit_status::failure);
     EXPECT_EQ(summary.at("verdict"), "fail");
@@ -98,9 +103,7 @@ namespace swellcheck::pipeline
     int                    status = -1;
     std::string            err;
     const auto summary = verify_variant(dir,
-                                        "subsection Loading\n  set swelling rate = 0\nend\n"
-                                        "subsection Integration\n  set end time = 200\nend\n"
-                                        "subsection Output\n  set snapshot interval = 20\nend\n",
+                                        swelling_run("0", "200", "20"),
                                         status, &err);
     EXPECT_EQ(status, rundir::exit_status::success) << err;
     EXPECT_EQ(summary.at("verdict"), "pass");
@@ -124,10 +127,8 @@ namespace swellcheck::pipeline
     const ScratchDirectory dir;
     int                    status = -1;
     const auto summary = verify_variant(dir,
-                                        "subsection Loading\n  set swelling rate = 1e-5\nend\n"
-                                        "subsection Integration\n  set end time = 200\nend\n"
-                                        "subsection Output\n  set snapshot interval = 20\nend\n"
-                                        "subsection Compare\n  set elastic only = true\nend\n",
+                                        swelling_run("1e-5", "200", "20") +
+                                          "subsection Compare\n  set elastic only = true\nend\n",
                                         status);
     EXPECT_EQ(status, rundir::exit_status::success);
     const auto &c = check_named(summary, "crack.initiation_r_over_R");
@@ -144,9 +145,7 @@ namespace swellcheck::pipeline
     int                    status = -1;
     std::string            err;
     const auto summary = verify_variant(dir,
-                                        "subsection Loading\n  set swelling rate = 1e-2\nend\n"
-                                        "subsection Integration\n  set end time = 60\nend\n"
-                                        "subsection Output\n  set snapshot interval = 2\nend\n",
+                                        swelling_run("1e-2", "60", "2"),
                                         status, &err, 60.0);
     EXPECT_EQ(status, rundir::exit_status::failure) << err;
     EXPECT_EQ(summary.at("verdict"), "fail");
