@@ -20,6 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(OpenMP REQUIRED)
 find_package(Git QUIET)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -35,6 +36,18 @@ if(SWELLCHECK_SANITIZE)
   add_compile_options(-fsanitize=${SWELLCHECK_SANITIZE} -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SWELLCHECK_SANITIZE})
+endif()
+
+# The DEM's step loops for this machine's CPU (dem/CMakeLists.txt); OFF
+# gives a binary that runs on any x86-64.
+option(SWELLCHECK_NATIVE "Build the DEM's step loops with -march=native" ON)
+include(CheckCXXCompilerFlag)
+if(SWELLCHECK_NATIVE)
+  check_cxx_compiler_flag(-march=native SWELLCHECK_HAS_MARCH_NATIVE)
+  if(NOT SWELLCHECK_HAS_MARCH_NATIVE)
+    message(STATUS "swellcheck: -march=native not supported, portable DEM loops")
+    set(SWELLCHECK_NATIVE OFF)
+  endif()
 endif()
 
 enable_testing()

@@ -17,9 +17,21 @@ swellcheck_add_library(swellcheck_dem
   static_relaxation.cc
   swelling.cc
   system.cc
+  threads.cc
   time_step.cc
   velocity_verlet.cc
   yield_surface.cc
-  PUBLIC Eigen3::Eigen GSL::gsl)
+  PUBLIC Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
 # sqrt and friends need not set errno: lets the inner loop inline them.
 target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)
+
+# The step's loops (the bond loop above all) for the CPU this is built on:
+# wide vectors, gathers and FMA (README, "Speed"). Only these files: they
+# hold no Eigen, whose aligned types must not mix vector widths across
+# translation units. -DSWELLCHECK_NATIVE=OFF builds a portable binary.
+if(SWELLCHECK_NATIVE)
+  set_source_files_properties(
+    bonds.cc contact_forces.cc neighbour_grid.cc simulation.cc swelling.cc system.cc velocity_verlet.cc
+    TARGET_DIRECTORY swellcheck_dem
+    PROPERTIES COMPILE_OPTIONS "-march=native;-mprefer-vector-width=256")
+endif()

@@ -2,6 +2,7 @@
 
 #include "dem/contact_damping.h"
 #include "dem/series_expansions.h"
+#include "dem/threads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -109,6 +110,152 @@ namespace swellcheck::dem
     b.damping_current = true;
   }
 
+  namespace
+  {
+    /// Sums and extremes of one block of bonds.
+    struct BondBlockSums
+    {
+      double bond_energy = 0.0, damping_power = 0.0, sum_tensile = 0.0, max_tensile = 0.0;
+      double max_zeta_intact = -1.0;   ///< over the bonds that hold
+      double max_zeta = -1.0;          ///< over all: >= 0 when one broke
+      std::uint64_t tensile_bonds = 0;
+    };
+
+    /// The bond loop over bonds [begin, end): branch-free so that it
+    /// vectorises (the rare rupture is a mask here; the caller records it
+    /// after the loop). Writes every bond's loads into s.bond_loads.
+    template <bool damped>
+    BondBlockSums evaluate_bond_block(System &s, const BondStiffness &stiffness, const YieldSurface &surface,
+                                      const std::size_t begin, const std::size_t end)
+    {
+      const PackedParticle *const P = s.packed.data();
+      const Bonds &b = s.bonds;
+      const std::uint32_t *const bond_i = b.i.data(), *const bond_j = b.j.data();
+      const double *const arm_i_x = b.arm_i_x.data(), *const arm_i_y = b.arm_i_y.data();
+      const double *const arm_j_x = b.arm_j_x.data(), *const arm_j_y = b.arm_j_y.data();
+      const double *const reference = b.rotation_reference.data();
+      const double *const c_normal = b.damping_normal.data(), *const c_tangential = b.damping_tangential.data();
+      const double *const c_rotational = b.damping_rotational.data();
+      BondLoads &out = s.bond_loads;
+      EndLoad *const out_end = out.end.data();
+      double *const out_zeta = out.zeta.data(), *const out_tension = out.tension.data();
+
+      double bond_energy = 0.0, damping_power = 0.0, sum_tensile = 0.0, max_tensile = 0.0;
+      double max_zeta_intact = -1.0, max_zeta = -1.0;
+      double tensile_bonds = 0.0; // a count, exact in a double: one vector type for the loop
+#pragma omp simd reduction(+ : bond_energy, damping_power, sum_tensile, tensile_bonds)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const PackedParticle &P_i = P[bond_i[k]], &P_j = P[bond_j[k]];
+          const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
+                              arm_i_x[k], arm_i_y[k]};
+          const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
+                              arm_j_x[k], arm_j_y[k]};
+          const BondAction a = evaluate_bond(end_i, end_j, reference[k], stiffness);
+          // zeta on the spring actions, not on the (numerical) damping forces.
+          const double zeta = bond_yield_function(a, surface);
+          // Factors, not branches: the loop stays one straight line, and a
+          // broken bond's loads are multiplied by 0 (the caller records the
+          // rupture). A NaN is no rupture: the stability check stops the run.
+          const double keep = zeta >= 0.0 ? 0.0 : 1.0; // a factor, not a branch
+          const double tensile = a.f_n < 0.0 ? keep : 0.0;
+          const double tension = tensile * -a.f_n;
+          tensile_bonds += tensile;
+          out_tension[k] = tension;
+          sum_tensile += tension;
+          bond_energy += keep * a.energy;
+
+          double fx = a.force_x, fy = a.force_y;
+          double torque_i = a.torque_i, torque_j = a.torque_j;
+          if constexpr (damped)
+            {
+              // Rate of the edge points' relative displacement, with the
+              // velocities at the evaluation time and the swelling of the radii.
+              const double vpi_x = P_i.vx - P_i.omega * a.edge_i_y + P_i.swelling_rate * a.edge_i_x;
+              const double vpi_y = P_i.vy + P_i.omega * a.edge_i_x + P_i.swelling_rate * a.edge_i_y;
+              const double vpj_x = P_j.vx - P_j.omega * a.edge_j_y + P_j.swelling_rate * a.edge_j_x;
+              const double vpj_y = P_j.vy + P_j.omega * a.edge_j_x + P_j.swelling_rate * a.edge_j_y;
+              const double rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
+              const double tx = -a.ny, ty = a.nx;
+              const double rate_n = rel_x * a.nx + rel_y * a.ny;
+              const double rate_t = rel_x * tx + rel_y * ty;
+              const double rate_rotation = P_j.omega - P_i.omega;
+              const double c_n = c_normal[k], c_t = c_tangential[k], c_r = c_rotational[k];
+              const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
+              const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
+              const double damping_moment = c_r * rate_rotation; // on i; minus on j
+              // Damping forces act at the contact point.
+              const double cj_x = a.contact_x - P_j.x, cj_y = a.contact_y - P_j.y;
+              const double ci_x = a.contact_x - P_i.x, ci_y = a.contact_y - P_i.y;
+              const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
+              const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
+              const double power = dfx * (P_j.vx - P_i.vx) + dfy * (P_j.vy - P_i.vy) + dtorque_j * P_j.omega +
+                                   dtorque_i * P_i.omega;
+              damping_power += keep * power;
+              fx += dfx;
+              fy += dfy;
+              torque_i += dtorque_i;
+              torque_j += dtorque_j;
+            }
+          // On i: minus the force on j (x - y is x + (-y) exactly).
+          out_end[2 * k] = {-(keep * fx), -(keep * fy), keep * torque_i, keep * a.energy_per_diameter_i};
+          out_end[2 * k + 1] = {keep * fx, keep * fy, keep * torque_j, keep * a.energy_per_diameter_j};
+          out_zeta[k] = zeta;
+        }
+      // The extremes in a second, short pass (max reductions in the loop
+      // above would stop it from vectorising).
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double zeta = out_zeta[k];
+          max_zeta = std::max(max_zeta, zeta);
+          if (!(zeta >= 0.0))
+            max_zeta_intact = std::max(max_zeta_intact, zeta);
+          max_tensile = std::max(max_tensile, out_tension[k]);
+        }
+      BondBlockSums sums;
+      sums.bond_energy = bond_energy;
+      sums.damping_power = damping_power;
+      sums.sum_tensile = sum_tensile;
+      sums.max_tensile = max_tensile;
+      sums.max_zeta_intact = max_zeta_intact;
+      sums.max_zeta = max_zeta;
+      sums.tensile_bonds = std::uint64_t(tensile_bonds);
+      return sums;
+    }
+
+    /// Adds each particle's bond loads, in ascending bond order, to its loads.
+    void gather_bond_loads(const Bonds &b, const BondLoads &in, ParticleLoads &loads, const std::size_t particle)
+    {
+      double fx = 0.0, fy = 0.0, torque = 0.0, energy_per_diameter = 0.0;
+      for (std::uint32_t m = b.incidence_offsets[particle]; m < b.incidence_offsets[particle + 1]; ++m)
+        {
+          const EndLoad &load = in.end[b.incidence[m]];
+          fx += load.fx;
+          fy += load.fy;
+          torque += load.torque;
+          energy_per_diameter += load.energy_per_diameter;
+        }
+      loads.fx[particle] += fx;
+      loads.fy[particle] += fy;
+      loads.torque[particle] += torque;
+      loads.energy_per_diameter[particle] += energy_per_diameter;
+    }
+
+    /// The bond's full action, recomputed by the scalar law for the rare
+    /// consumers of more than the loads (breaks, records): the same code as
+    /// in the loop, so the same numbers.
+    BondAction bond_action(const System &s, const std::size_t k, const BondStiffness &stiffness)
+    {
+      const Bonds &b = s.bonds;
+      const PackedParticle &P_i = s.packed[b.i[k]], &P_j = s.packed[b.j[k]];
+      const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
+                          b.arm_i_x[k], b.arm_i_y[k]};
+      const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
+                          b.arm_j_x[k], b.arm_j_y[k]};
+      return evaluate_bond(end_i, end_j, b.rotation_reference[k], stiffness);
+    }
+  } // namespace
+
   ContactEvaluation evaluate_contacts(System &s,
                                       const ContactLaw &law,
                                       const double time_step,
@@ -120,27 +267,17 @@ namespace swellcheck::dem
     ContactEvaluation e;
     Particles &p = s.particles;
     ParticleLoads &loads = s.loads;
-    const std::size_t n = p.size();
+    Bonds &b = s.bonds;
+    const std::size_t n = p.size(), bond_count = b.size();
     s.packed.resize(n);
-    s.packed_loads.assign(n, PackedLoad{0.0, 0.0, 0.0, 0.0});
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        PackedParticle &q = s.packed[k];
-        q.x = p.x[k];
-        q.y = p.y[k];
-        sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
-        q.rotation = p.rotation[k];
-        q.radius = 0.5 * p.diameter[k];
-        q.vx = s.vx_predicted[k];
-        q.vy = s.vy_predicted[k];
-        q.omega = s.omega_predicted[k];
-        q.swelling_rate = s.swelling_rate[k];
-      }
+    s.bond_loads.resize(bond_count);
     loads.set_zero();
-    if (!s.bonds.damping_current)
+    if (!b.damping_current)
       refresh_bond_damping(s, law);
+    if (!b.incidence_current || b.incidence_offsets.size() != n + 1)
+      b.refresh_incidence(n);
 
-    std::vector<ContactRecord> frictional_records;
+    std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
     std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
     const std::size_t existing_contacts = s.contacts.size();
     for (std::size_t k = 0; k < existing_contacts; ++k)
@@ -148,98 +285,51 @@ namespace swellcheck::dem
 
     const bool damped = law.damping_ratio > 0.0;
     const YieldSurface surface(law.strength);
-    std::vector<std::size_t> broken;
-    std::vector<double>      broken_normal_displacement; // d_n of each broken bond at rupture
-    Bonds &b = s.bonds;
-    // Local sums (kept in registers, not in e, which the frictional
-    // evaluation also writes).
+    const std::size_t blocks = reduction_blocks(bond_count);
+    std::vector<BondBlockSums> block_sums(blocks);
+    const long long particle_count = (long long)n, block_count = (long long)blocks;
+#pragma omp parallel if (n >= parallel_threshold)
+    {
+#pragma omp for schedule(static)
+      for (long long k = 0; k < particle_count; ++k)
+        {
+          PackedParticle &q = s.packed[k];
+          q.x = p.x[k];
+          q.y = p.y[k];
+          sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
+          q.rotation = p.rotation[k];
+          q.radius = 0.5 * p.diameter[k];
+          q.vx = s.vx_predicted[k];
+          q.vy = s.vy_predicted[k];
+          q.omega = s.omega_predicted[k];
+          q.swelling_rate = s.swelling_rate[k];
+        }
+#pragma omp for schedule(static)
+      for (long long block = 0; block < block_count; ++block)
+        {
+          const std::size_t begin = std::size_t(block) * reduction_block;
+          const std::size_t end = std::min(bond_count, begin + reduction_block);
+          block_sums[block] = damped ? evaluate_bond_block<true>(s, law.stiffness, surface, begin, end) :
+                                       evaluate_bond_block<false>(s, law.stiffness, surface, begin, end);
+        }
+#pragma omp for schedule(static)
+      for (long long k = 0; k < particle_count; ++k)
+        gather_bond_loads(b, s.bond_loads, loads, std::size_t(k));
+    }
+
+    // Block results in block order: the same sums for any thread count.
     double max_zeta = e.max_zeta, max_tensile = 0.0, sum_tensile = 0.0, bond_energy = 0.0;
-    double damping_power = 0.0, breaking_release = 0.0;
+    double damping_power = 0.0, max_zeta_all = -1.0;
     std::uint64_t tensile_bonds = 0;
-    for (std::size_t k = 0; k < b.size(); ++k)
+    for (const BondBlockSums &sums : block_sums)
       {
-        const std::uint32_t i = b.i[k], j = b.j[k];
-        const PackedParticle &P_i = s.packed[i], &P_j = s.packed[j];
-        const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
-                            b.arm_i_x[k], b.arm_i_y[k]};
-        const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
-                            b.arm_j_x[k], b.arm_j_y[k]};
-        const BondAction a = evaluate_bond(end_i, end_j, b.rotation_reference[k], law.stiffness);
-        // zeta on the spring actions, not on the (numerical) damping forces.
-        const double zeta = bond_yield_function(a, surface);
-        if (zeta >= 0.0)
-          {
-            // Irreversible rupture: recorded here, the only place bonds break.
-            breaks.push_back({time, step, p.id[i], p.id[j], a.contact_x, a.contact_y, 0.0,
-                              a.f_n, a.f_t, a.moment, zeta,
-                              surface.dominant(a.f_n, a.f_t, a.moment)});
-            breaking_release += a.energy;
-            broken.push_back(k);
-            broken_normal_displacement.push_back(a.d_n);
-            continue;
-          }
-        max_zeta = std::max(max_zeta, zeta);
-        if (a.f_n < 0.0)
-          {
-            ++tensile_bonds;
-            max_tensile = std::max(max_tensile, -a.f_n);
-            sum_tensile -= a.f_n;
-          }
-        bond_energy += a.energy;
-
-        double fx = a.force_x, fy = a.force_y;
-        double torque_i = a.torque_i, torque_j = a.torque_j;
-        if (damped)
-          {
-            // Rate of the edge points' relative displacement, with the
-            // velocities at the evaluation time and the swelling of the radii.
-            const double vpi_x = P_i.vx - P_i.omega * a.edge_i_y + P_i.swelling_rate * a.edge_i_x;
-            const double vpi_y = P_i.vy + P_i.omega * a.edge_i_x + P_i.swelling_rate * a.edge_i_y;
-            const double vpj_x = P_j.vx - P_j.omega * a.edge_j_y + P_j.swelling_rate * a.edge_j_x;
-            const double vpj_y = P_j.vy + P_j.omega * a.edge_j_x + P_j.swelling_rate * a.edge_j_y;
-            const double rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
-            const double tx = -a.ny, ty = a.nx;
-            const double rate_n = rel_x * a.nx + rel_y * a.ny;
-            const double rate_t = rel_x * tx + rel_y * ty;
-            const double rate_rotation = P_j.omega - P_i.omega;
-            const double c_n = b.damping_normal[k], c_t = b.damping_tangential[k], c_r = b.damping_rotational[k];
-            const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
-            const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
-            const double damping_moment = c_r * rate_rotation; // on i; minus on j
-            // Damping forces act at the contact point.
-            const double cj_x = a.contact_x - P_j.x, cj_y = a.contact_y - P_j.y;
-            const double ci_x = a.contact_x - P_i.x, ci_y = a.contact_y - P_i.y;
-            const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
-            const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
-            damping_power += dfx * (P_j.vx - P_i.vx) +
-                               dfy * (P_j.vy - P_i.vy) +
-                               dtorque_j * P_j.omega + dtorque_i * P_i.omega;
-            fx += dfx;
-            fy += dfy;
-            torque_i += dtorque_i;
-            torque_j += dtorque_j;
-          }
-        PackedLoad &L_i = s.packed_loads[i], &L_j = s.packed_loads[j];
-        L_j.fx += fx;
-        L_j.fy += fy;
-        L_i.fx -= fx;
-        L_i.fy -= fy;
-        L_i.torque += torque_i;
-        L_j.torque += torque_j;
-        L_i.energy_per_diameter += a.energy_per_diameter_i;
-        L_j.energy_per_diameter += a.energy_per_diameter_j;
-        if (records)
-          records->push_back({p.id[i], p.id[j], true, a.f_n, a.f_t, a.moment, zeta, fx, fy,
-                              a.contact_x, a.contact_y, p.x[j] - p.x[i], p.y[j] - p.y[i]});
-      }
-
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        const PackedLoad &L = s.packed_loads[k];
-        loads.fx[k] += L.fx;
-        loads.fy[k] += L.fy;
-        loads.torque[k] += L.torque;
-        loads.energy_per_diameter[k] += L.energy_per_diameter;
+        max_zeta = std::max(max_zeta, sums.max_zeta_intact);
+        max_zeta_all = std::max(max_zeta_all, sums.max_zeta);
+        max_tensile = std::max(max_tensile, sums.max_tensile);
+        sum_tensile += sums.sum_tensile;
+        bond_energy += sums.bond_energy;
+        damping_power += sums.damping_power;
+        tensile_bonds += sums.tensile_bonds;
       }
     e.max_zeta = max_zeta;
     e.max_tensile_force = max_tensile;
@@ -247,7 +337,35 @@ namespace swellcheck::dem
     e.tensile_bonds = tensile_bonds;
     e.elastic_bond_energy = bond_energy;
     e.damping_power += damping_power;
-    e.breaking_release += breaking_release;
+
+    // Irreversible rupture: recorded here, the only place bonds break, in
+    // bond order.
+    std::vector<std::size_t> broken;
+    std::vector<double>      broken_normal_displacement; // d_n of each broken bond at rupture
+    if (max_zeta_all >= 0.0)
+      for (std::size_t k = 0; k < bond_count; ++k)
+        {
+          const double zeta = s.bond_loads.zeta[k];
+          if (!(zeta >= 0.0))
+            continue;
+          const BondAction a = bond_action(s, k, law.stiffness);
+          breaks.push_back({time, step, p.id[b.i[k]], p.id[b.j[k]], a.contact_x, a.contact_y, 0.0, a.f_n, a.f_t,
+                            a.moment, zeta, surface.dominant(a.f_n, a.f_t, a.moment)});
+          e.breaking_release += a.energy;
+          broken.push_back(k);
+          broken_normal_displacement.push_back(a.d_n);
+        }
+    if (records)
+      for (std::size_t k = 0; k < bond_count; ++k)
+        {
+          const double zeta = s.bond_loads.zeta[k];
+          if (zeta >= 0.0)
+            continue; // broke in this evaluation
+          const std::uint32_t i = b.i[k], j = b.j[k];
+          const BondAction a = bond_action(s, k, law.stiffness);
+          records->push_back({p.id[i], p.id[j], true, a.f_n, a.f_t, a.moment, zeta, s.bond_loads.end[2 * k + 1].fx,
+                              s.bond_loads.end[2 * k + 1].fy, a.contact_x, a.contact_y, p.x[j] - p.x[i], p.y[j] - p.y[i]});
+        }
 
     // Broken bonds become frictional contacts, evaluated in this same pass
     // with a fresh tangential history.

@@ -8,7 +8,6 @@ namespace swellcheck::dem
     loads.resize(n);
     swelling_rate.assign(n, 0.0);
     packed.resize(n);
-    packed_loads.resize(n);
     set_predicted_velocities_to_current();
   }
 
@@ -23,10 +22,24 @@ namespace swellcheck::dem
                               &bonds.rotation_reference, &contacts.tangential_displacement,
                               &contacts.reference_overlap})
       bytes += vector_bytes(*field);
-    bytes += vector_bytes(packed) + vector_bytes(packed_loads);
+    bytes += vector_bytes(packed) + bond_loads.memory_bytes() + vector_bytes(bonds.damping_normal) +
+             vector_bytes(bonds.damping_tangential) + vector_bytes(bonds.damping_rotational) +
+             vector_bytes(bonds.incidence_offsets) + vector_bytes(bonds.incidence);
     bytes += vector_bytes(bonds.i) + vector_bytes(bonds.j) + vector_bytes(contacts.i) + vector_bytes(contacts.j) +
              vector_bytes(contacts.broken_bond);
     return bytes;
+  }
+
+  void BondLoads::resize(const std::size_t bonds)
+  {
+    end.resize(2 * bonds);
+    zeta.resize(bonds);
+    tension.resize(bonds);
+  }
+
+  std::size_t BondLoads::memory_bytes() const
+  {
+    return vector_bytes(end) + vector_bytes(zeta) + vector_bytes(tension);
   }
 
   void System::set_predicted_velocities_to_current()

@@ -18,10 +18,25 @@ namespace swellcheck::dem
     double x, y, cos_rotation, sin_rotation, rotation, radius, vx, vy, omega, swelling_rate;
   };
 
-  /// What the bond loop adds to a particle, packed likewise.
-  struct PackedLoad
+  /// What a bond exerts on one of its particles in one evaluation: force,
+  /// torque and dU/dD (one 32-byte record, added whole by the gather).
+  struct EndLoad
   {
     double fx, fy, torque, energy_per_diameter;
+  };
+
+  /// What each bond exerts in one evaluation, written by the vectorised bond
+  /// loop and read by the per-particle gather: for bond k, end[2 k] is what
+  /// it exerts on i and end[2 k + 1] on j (the entries of
+  /// Bonds::incidence), and its zeta and tensile force (-f_n, 0 in
+  /// compression). A bond that broke in the evaluation exerts nothing.
+  struct BondLoads
+  {
+    std::vector<EndLoad> end;
+    std::vector<double>  zeta, tension;
+
+    void resize(std::size_t bonds);
+    std::size_t memory_bytes() const;
   };
 
   struct System
@@ -35,7 +50,7 @@ namespace swellcheck::dem
     /// second-order accurate), used by the velocity-dependent damping.
     std::vector<double> vx_predicted, vy_predicted, omega_predicted;
     std::vector<PackedParticle> packed;       ///< work array of evaluate_contacts
-    std::vector<PackedLoad>     packed_loads; ///< work array of evaluate_contacts
+    BondLoads                   bond_loads;   ///< work array of evaluate_contacts
 
     /// Sizes the loads and work arrays to the particles (zeros, predicted
     /// velocities = current velocities).
