@@ -111,6 +111,16 @@ namespace swellcheck::app
           start = end + 1;
         }
     }
+
+    /// --threads N on a command that runs the DEM: N >= 1; absent: every core.
+    void add_threads_option(CLI::App *command, unsigned &threads)
+    {
+      command
+        ->add_option("--threads", threads,
+                     "Threads of the DEM's loops (default: every core; the results have the same bits "
+                     "for any count)")
+        ->check(CLI::Range(1u, 1024u));
+    }
   } // namespace
 
   int run_command_line(const int argc, const char *const *argv, std::ostream &out, std::ostream &err)
@@ -135,11 +145,14 @@ namespace swellcheck::app
       ->check(CLI::IsMember({"prm", "json"}))
       ->capture_default_str();
 
+    unsigned threads = 0; // every core
     SceneArguments prepare_arguments, dem_arguments, continuum_arguments;
     auto *prepare = app.add_subcommand("prepare", "Build the bonded sample of a scene");
     add_scene_arguments(prepare, prepare_arguments);
+    add_threads_option(prepare, threads);
     auto *dem = app.add_subcommand("dem", "Run the discrete-element simulation of a scene");
     add_scene_arguments(dem, dem_arguments);
+    add_threads_option(dem, threads);
     auto *continuum =
       app.add_subcommand("continuum", "Solve the continuum models: closed forms and FE solve");
     add_scene_arguments(continuum, continuum_arguments);
@@ -158,6 +171,7 @@ namespace swellcheck::app
       "verify", "Run every stage for each scene (default: paper-swelling, paper-shrinkage and single-particle, the paper Fig. 2)");
     verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
     verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
+    add_threads_option(verify, threads);
     pipeline::VerifyOptions verify_options;
     verify->add_flag("--require-reproduction", verify_options.require_reproduction,
                      "Count the reproduction table in the exit status: exit 1 if a claim of the "
@@ -168,6 +182,7 @@ namespace swellcheck::app
                                               "model adequacy, ensembles");
     study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names()));
     study->add_option("--out", study_out, "Run directory")->capture_default_str();
+    add_threads_option(study, threads);
     // Read whole, so that an empty item ("300,,1133", which CLI11's
     // delimiter drops) is refused instead of ignored; Sample/particles' range.
     std::string           study_sizes_text;
@@ -205,6 +220,7 @@ namespace swellcheck::app
         return status == 0 ? rundir::exit_status::success : rundir::exit_status::bad_input;
       }
 
+    pipeline::use_threads(threads);
     try
       {
         if (params->parsed())

@@ -287,35 +287,30 @@ namespace swellcheck::dem
     const YieldSurface surface(law.strength);
     const std::size_t blocks = reduction_blocks(bond_count);
     std::vector<BondBlockSums> block_sums(blocks);
-    const long long particle_count = (long long)n, block_count = (long long)blocks;
-#pragma omp parallel if (n >= parallel_threshold)
-    {
-#pragma omp for schedule(static)
-      for (long long k = 0; k < particle_count; ++k)
-        {
-          PackedParticle &q = s.packed[k];
-          q.x = p.x[k];
-          q.y = p.y[k];
-          sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
-          q.rotation = p.rotation[k];
-          q.radius = 0.5 * p.diameter[k];
-          q.vx = s.vx_predicted[k];
-          q.vy = s.vy_predicted[k];
-          q.omega = s.omega_predicted[k];
-          q.swelling_rate = s.swelling_rate[k];
-        }
-#pragma omp for schedule(static)
-      for (long long block = 0; block < block_count; ++block)
-        {
-          const std::size_t begin = std::size_t(block) * reduction_block;
-          const std::size_t end = std::min(bond_count, begin + reduction_block);
-          block_sums[block] = damped ? evaluate_bond_block<true>(s, law.stiffness, surface, begin, end) :
-                                       evaluate_bond_block<false>(s, law.stiffness, surface, begin, end);
-        }
-#pragma omp for schedule(static)
-      for (long long k = 0; k < particle_count; ++k)
-        gather_bond_loads(b, s.bond_loads, loads, std::size_t(k));
-    }
+    for_each_index(n, [&](const std::size_t k) {
+      PackedParticle &q = s.packed[k];
+      q.x = p.x[k];
+      q.y = p.y[k];
+      sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
+      q.rotation = p.rotation[k];
+      q.radius = 0.5 * p.diameter[k];
+      q.vx = s.vx_predicted[k];
+      q.vy = s.vy_predicted[k];
+      q.omega = s.omega_predicted[k];
+      q.swelling_rate = s.swelling_rate[k];
+    });
+    // Blocks of bonds (their count, not the thread count, fixes the sums).
+    const bool parallel_blocks = run_in_parallel(n);
+    const long long block_count = (long long)blocks;
+#pragma omp parallel for schedule(static) if (parallel_blocks)
+    for (long long block = 0; block < block_count; ++block)
+      {
+        const std::size_t begin = std::size_t(block) * reduction_block;
+        const std::size_t end = std::min(bond_count, begin + reduction_block);
+        block_sums[block] = damped ? evaluate_bond_block<true>(s, law.stiffness, surface, begin, end) :
+                                     evaluate_bond_block<false>(s, law.stiffness, surface, begin, end);
+      }
+    for_each_index(n, [&](const std::size_t k) { gather_bond_loads(b, s.bond_loads, loads, k); });
 
     // Block results in block order: the same sums for any thread count.
     double max_zeta = e.max_zeta, max_tensile = 0.0, sum_tensile = 0.0, bond_energy = 0.0;

@@ -3,6 +3,7 @@
 #include "dem/frictional_contacts.h"
 #include "dem/numerical_instability.h"
 #include "dem/system.h"
+#include "dem/threads.h"
 
 #include <algorithm>
 #include <iterator>
@@ -103,16 +104,23 @@ namespace swellcheck::dem
     if (x_at_build_.size() != p.size())
       return true;
     const double half_skin = 0.5 * skin_;
-    for (std::size_t k = 0; k < p.size(); ++k)
-      {
-        const double growth = std::max(0.0, 0.5 * p.diameter[k] - radius_at_build_[k]);
-        const double dx = p.x[k] - x_at_build_[k], dy = p.y[k] - y_at_build_[k];
-        const double allowed = half_skin - growth;
-        if (allowed < 0.0 || dx * dx + dy * dy > allowed * allowed)
-          return true;
-      }
-    return false;
+    // Whether any particle moved or grew past half the skin: a count, the
+    // same for any thread count.
+    const double moved = sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
+      double count = 0.0;
+#pragma omp simd reduction(+ : count)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double growth = std::max(0.0, 0.5 * p.diameter[k] - radius_at_build_[k]);
+          const double dx = p.x[k] - x_at_build_[k], dy = p.y[k] - y_at_build_[k];
+          const double allowed = half_skin - growth;
+          count += (allowed < 0.0) | (dx * dx + dy * dy > allowed * allowed) ? 1.0 : 0.0;
+        }
+      return count;
+    });
+    return moved > 0.0;
   }
+
   void update_frictional_contacts(System &system, NeighbourGrid &grid)
   {
     if (!grid.needs_rebuild(system.particles))

@@ -1,5 +1,6 @@
 #include "dem/simulation.h"
 
+#include "dem/threads.h"
 #include "dem/time_step.h"
 #include "dem/velocity_verlet.h"
 
@@ -173,9 +174,14 @@ namespace swellcheck::dem
     if (parameters_.loading.swelling_rate != 0.0)
       {
         const Particles &p = system_.particles;
-        for (std::size_t k = 0; k < p.size(); ++k)
-          work_of_swelling += 0.5 * (previous_energy_per_diameter_[k] + system_.loads.energy_per_diameter[k]) *
-                              (p.diameter[k] - previous_diameter_[k]);
+        work_of_swelling = sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
+          double work = 0.0;
+#pragma omp simd reduction(+ : work)
+          for (std::size_t k = begin; k < end; ++k)
+            work += 0.5 * (previous_energy_per_diameter_[k] + system_.loads.energy_per_diameter[k]) *
+                    (p.diameter[k] - previous_diameter_[k]);
+          return work;
+        });
       }
     const double kinetic = finish_kick(system_, dt);
     ledger_.book_step(kinetic, previous, evaluation_, dt, work_of_swelling, added_kinetic_step_);

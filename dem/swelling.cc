@@ -1,6 +1,7 @@
 #include "dem/swelling.h"
 
 #include "dem/series_expansions.h"
+#include "dem/threads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,11 +34,10 @@ namespace swellcheck::dem
     switch (loading.field)
       {
         case SwellingField::gradient:
-          for (std::size_t k = 0; k < p.size(); ++k)
-          {
+          for_each_index(p.size(), [&](const std::size_t k) {
             const double dx = p.x[k] - frame.centre_x, dy = p.y[k] - frame.centre_y;
             rates[k] = alpha * std::sqrt(dx * dx + dy * dy) / frame.initial_radius;
-          }
+          });
           break;
         case SwellingField::uniform:
           std::fill(rates.begin(), rates.end(), alpha);
@@ -48,31 +48,34 @@ namespace swellcheck::dem
           break;
       }
     if (loading.diameter_exponent != 0.0)
-      for (std::size_t k = 0; k < p.size(); ++k)
-        rates[k] *= std::pow(p.diameter[k], loading.diameter_exponent);
+      for_each_index(p.size(),
+                     [&](const std::size_t k) { rates[k] *= std::pow(p.diameter[k], loading.diameter_exponent); });
   }
 
   double swell_diameters(Particles &p, const std::vector<double> &rates, const double time_step,
                          const bool mass_follows_diameter)
   {
-    double added_kinetic = 0.0;
-    for (std::size_t k = 0; k < p.size(); ++k)
-      {
-        if (rates[k] == 0.0)
-          continue;
-        const double factor = exp_of_small(rates[k] * time_step);
-        p.diameter[k] *= factor;
-        if (mass_follows_diameter)
-          {
-            const double mass_factor = factor * factor;
-            const double added_mass = p.mass[k] * (mass_factor - 1.0);
-            const double added_inertia = p.inertia[k] * (mass_factor * mass_factor - 1.0);
-            added_kinetic += 0.5 * (added_mass * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
-                                    added_inertia * p.omega[k] * p.omega[k]);
-            p.mass[k] *= mass_factor;
-            p.inertia[k] *= mass_factor * mass_factor;
-          }
-      }
-    return added_kinetic;
+    return sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
+      double added_kinetic = 0.0;
+#pragma omp simd reduction(+ : added_kinetic)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          if (rates[k] == 0.0)
+            continue;
+          const double factor = exp_of_small(rates[k] * time_step);
+          p.diameter[k] *= factor;
+          if (mass_follows_diameter)
+            {
+              const double mass_factor = factor * factor;
+              const double added_mass = p.mass[k] * (mass_factor - 1.0);
+              const double added_inertia = p.inertia[k] * (mass_factor * mass_factor - 1.0);
+              added_kinetic += 0.5 * (added_mass * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
+                                      added_inertia * p.omega[k] * p.omega[k]);
+              p.mass[k] *= mass_factor;
+              p.inertia[k] *= mass_factor * mass_factor;
+            }
+        }
+      return added_kinetic;
+    });
   }
 } // namespace swellcheck::dem

@@ -4,16 +4,20 @@
 // count) whose partial results are combined in block order by one thread.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace swellcheck::dem
 {
   /// Items per block of a deterministic reduction.
   constexpr std::size_t reduction_block = 512;
 
-  /// Items below which a loop runs on one thread: forking costs more than
-  /// it saves (the results are the same either way).
-  constexpr std::size_t parallel_threshold = 1000;
+  /// Particles below which a loop runs on one thread: forking costs more
+  /// than it saves (the results are the same either way). Measured
+  /// (DemThreadScaling, 2 threads against 1): 0.65x at 1133 disks, 1.26x at
+  /// 4000, 1.8x at 20000.
+  constexpr std::size_t parallel_threshold = 3000;
 
   /// Number of blocks of reduction_block items covering n items.
   inline std::size_t reduction_blocks(const std::size_t n)
@@ -21,12 +25,72 @@ namespace swellcheck::dem
     return (n + reduction_block - 1) / reduction_block;
   }
 
+  /// Threads the DEM loops use.
+  unsigned thread_count();
+
+  /// Whether a loop over n items forks: n at least parallel_threshold and
+  /// more than one thread. A loop that does not runs inline, where it
+  /// vectorises (an OpenMP region's outlined body often does not).
+  inline bool run_in_parallel(const std::size_t n)
+  {
+    return n >= parallel_threshold && thread_count() > 1;
+  }
+
+  /// body(k) for every k < n, on the DEM's threads when n is large enough.
+  /// The calls must be independent (each writes only its own items).
+  template <typename Body>
+  void for_each_index(const std::size_t n, Body &&body)
+  {
+    if (!run_in_parallel(n))
+      {
+        // The calls are independent (the contract above): said to the
+        // compiler, which then vectorises the inlined loop without proving
+        // that the arrays do not alias.
+#pragma omp simd
+        for (std::size_t k = 0; k < n; ++k)
+          body(k);
+        return;
+      }
+    const long long count = (long long)n;
+#pragma omp parallel for schedule(static)
+    for (long long k = 0; k < count; ++k)
+      body(std::size_t(k));
+  }
+
+  /// The sum over blocks of body(begin, end), which returns the partial
+  /// result of items [begin, end) (and may update those items; its loop
+  /// vectorises under `#pragma omp simd reduction(+ : ...)`): the blocks
+  /// run on the DEM's threads, their partial results are added in block
+  /// order, so the sum has the same bits for any thread count.
+  template <typename Body>
+  double sum_over_blocks(const std::size_t n, Body &&body)
+  {
+    const std::size_t blocks = reduction_blocks(n);
+    std::vector<double> partial(blocks);
+    const auto block_sum = [&](const std::size_t block) {
+      const std::size_t begin = block * reduction_block;
+      partial[block] = body(begin, std::min(n, begin + reduction_block));
+    };
+    if (!run_in_parallel(n))
+      for (std::size_t block = 0; block < blocks; ++block)
+        block_sum(block);
+    else
+      {
+        const long long count = (long long)blocks;
+#pragma omp parallel for schedule(static)
+        for (long long block = 0; block < count; ++block)
+          block_sum(std::size_t(block));
+      }
+    double sum = 0.0;
+    for (const double value : partial)
+      sum += value;
+    return sum;
+  }
+
   /// Sets the threads the DEM loops use from now on; 0 means every core
   /// (available_cores()).
   void set_thread_count(unsigned threads);
 
-  /// Threads the DEM loops use.
-  unsigned thread_count();
 
   /// Cores this process may run on.
   unsigned available_cores();

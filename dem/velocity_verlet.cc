@@ -1,30 +1,44 @@
 #include "dem/velocity_verlet.h"
 
+#include "dem/threads.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace swellcheck::dem
 {
+  // The loops below read the arrays through restrict pointers taken once:
+  // through the vectors themselves the compiler reloads their data pointers
+  // at every item (a store could alias them) and does not vectorise.
+
   void kick_and_drift(System &s, const double dt)
   {
     Particles &p = s.particles;
     const ParticleLoads &l = s.loads;
     const double half = 0.5 * dt;
-    for (std::size_t k = 0; k < p.size(); ++k)
-      {
-        const double inverse_mass = 1.0 / p.mass[k];
-        const double ax = l.fx[k] * inverse_mass, ay = l.fy[k] * inverse_mass;
-        const double alpha = l.torque[k] / p.inertia[k];
-        p.vx[k] += half * ax;
-        p.vy[k] += half * ay;
-        p.omega[k] += half * alpha;
-        s.vx_predicted[k] = p.vx[k] + half * ax;
-        s.vy_predicted[k] = p.vy[k] + half * ay;
-        s.omega_predicted[k] = p.omega[k] + half * alpha;
-        p.x[k] += dt * p.vx[k];
-        p.y[k] += dt * p.vy[k];
-        p.rotation[k] += dt * p.omega[k];
-      }
+    const double *__restrict const mass = p.mass.data(), *__restrict const inertia = p.inertia.data();
+    const double *__restrict const fx = l.fx.data(), *__restrict const fy = l.fy.data();
+    const double *__restrict const torque = l.torque.data();
+    double *__restrict const vx = p.vx.data(), *__restrict const vy = p.vy.data();
+    double *__restrict const omega = p.omega.data();
+    double *__restrict const vx_predicted = s.vx_predicted.data(), *__restrict const vy_predicted = s.vy_predicted.data();
+    double *__restrict const omega_predicted = s.omega_predicted.data();
+    double *__restrict const x = p.x.data(), *__restrict const y = p.y.data();
+    double *__restrict const rotation = p.rotation.data();
+    for_each_index(p.size(), [=](const std::size_t k) {
+      const double inverse_mass = 1.0 / mass[k];
+      const double ax = fx[k] * inverse_mass, ay = fy[k] * inverse_mass;
+      const double alpha = torque[k] / inertia[k];
+      vx[k] += half * ax;
+      vy[k] += half * ay;
+      omega[k] += half * alpha;
+      vx_predicted[k] = vx[k] + half * ax;
+      vy_predicted[k] = vy[k] + half * ay;
+      omega_predicted[k] = omega[k] + half * alpha;
+      x[k] += dt * vx[k];
+      y[k] += dt * vy[k];
+      rotation[k] += dt * omega[k];
+    });
   }
 
   double finish_kick(System &s, const double dt)
@@ -32,16 +46,24 @@ namespace swellcheck::dem
     Particles &p = s.particles;
     const ParticleLoads &l = s.loads;
     const double half = 0.5 * dt;
-    double twice_kinetic = 0.0;
-    for (std::size_t k = 0; k < p.size(); ++k)
-      {
-        const double step_per_mass = half / p.mass[k];
-        p.vx[k] += step_per_mass * l.fx[k];
-        p.vy[k] += step_per_mass * l.fy[k];
-        p.omega[k] += half * l.torque[k] / p.inertia[k];
-        twice_kinetic += p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
-                         p.inertia[k] * p.omega[k] * p.omega[k];
-      }
+    const double *__restrict const mass = p.mass.data(), *__restrict const inertia = p.inertia.data();
+    const double *__restrict const fx = l.fx.data(), *__restrict const fy = l.fy.data();
+    const double *__restrict const torque = l.torque.data();
+    double *__restrict const vx = p.vx.data(), *__restrict const vy = p.vy.data();
+    double *__restrict const omega = p.omega.data();
+    const double twice_kinetic = sum_over_blocks(p.size(), [=](const std::size_t begin, const std::size_t end) {
+      double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double step_per_mass = half / mass[k];
+          vx[k] += step_per_mass * fx[k];
+          vy[k] += step_per_mass * fy[k];
+          omega[k] += half * torque[k] / inertia[k];
+          sum += mass[k] * (vx[k] * vx[k] + vy[k] * vy[k]) + inertia[k] * omega[k] * omega[k];
+        }
+      return sum;
+    });
     return 0.5 * twice_kinetic;
   }
 

@@ -7,6 +7,7 @@
 #include "pipeline/sample_moduli.h"
 
 #include "dem/simulation.h"
+#include "dem/threads.h"
 
 #include <nlohmann/json.hpp>
 
@@ -178,6 +179,7 @@ namespace swellcheck::pipeline
       {"breaks", result.breaks.size()},
       {"snapshots", result.snapshots.size() + 1},
       {"wall_s", wall.count()},
+      {"threads", dem::thread_count()},
       {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
     if (result.swelling_particle >= 0)
       info["swelling_particle"] = result.swelling_particle;
@@ -186,5 +188,14 @@ namespace swellcheck::pipeline
              << result.time_step / result.critical_time_step << " of critical), stopped at t = "
              << result.final_state.time << " (" << dem::to_string(result.stop_reason) << "), "
              << result.breaks.size() << " broken bonds, " << wall.count() << " s\n";
+  }
+  void use_threads(const unsigned threads)
+  {
+    dem::set_thread_count(threads);
+  }
+
+  unsigned threads_in_use()
+  {
+    return dem::thread_count();
   }
 } // namespace swellcheck::pipeline

@@ -79,6 +79,13 @@ namespace swellcheck::pipeline
   /// if it holds used.prm, else each of its subdirectories that does.
   std::vector<std::filesystem::path> scene_directories(const std::filesystem::path &dir);
 
+  /// Threads of the DEM's loops from now on (0: every core); its results
+  /// have the same bits for any count (dem/threads.h).
+  void use_threads(unsigned threads);
+
+  /// Threads the DEM's loops use.
+  unsigned threads_in_use();
+
   struct VerifyOptions
   {
     /// Count the reproduction table in the exit status too: a claim of the

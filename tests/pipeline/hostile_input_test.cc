@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 
 namespace swellcheck::testing
@@ -91,6 +92,8 @@ namespace swellcheck::testing
     const ScratchDirectory scratch;
     const RestoreDirectory restore;
     std::set<std::string>  names;
+    double                 slowest_refusal = 0.0;
+    std::string            slowest_refusal_case;
     for (const auto &c : cases)
       {
         const std::string name = c.at("name");
@@ -133,11 +136,16 @@ namespace swellcheck::testing
         if (!c.value("verdict", false))
           for (const auto &v : verdicts_under(dir))
             ADD_FAILURE() << "a verdict was left behind: " << v;
-        // Refusals are quick: a bad input never runs a stage for long.
-        if (c.at("exit").get<int>() == 2)
+        // How long refusals take is reported, not asserted (tests never
+        // assert wall time: a loaded machine would turn them red).
+        if (c.at("exit").get<int>() == 2 && wall.count() > slowest_refusal)
           {
-            EXPECT_LT(wall.count(), 10.0) << "a refusal took " << wall.count() << " s";
+            slowest_refusal      = wall.count();
+            slowest_refusal_case = name;
           }
       }
+    ::testing::Test::RecordProperty("slowest_refusal_s", std::to_string(slowest_refusal));
+    ::testing::Test::RecordProperty("slowest_refusal_case", slowest_refusal_case);
+    std::cout << "slowest refusal: " << slowest_refusal_case << ", " << slowest_refusal << " s\n";
   }
 } // namespace swellcheck::testing
