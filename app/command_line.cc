@@ -1,5 +1,7 @@
 #include "app/command_line.h"
 
+#include "app/verify_side_by_side.h"
+
 #include "rundir/errors.h"
 #include "rundir/run_directory.h"
 #include "pipeline/pipeline.h"
@@ -10,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -172,6 +175,16 @@ namespace swellcheck::app
     verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
     verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
     add_threads_option(verify, threads);
+    unsigned verify_jobs = 0; // every core
+    verify
+      ->add_option("--jobs", verify_jobs,
+                   "Scenes run side by side, each in its own process (default: as many as cores, at most "
+                   "the scenes; 1: one after another)")
+      ->check(CLI::Range(1u, 256u));
+    // One scene of a side-by-side verify (verify_side_by_side.h): its place
+    // in the progress lines, and no run index. Not for people: hidden.
+    std::string verify_part;
+    verify->add_option("--part", verify_part, "")->group("");
     pipeline::VerifyOptions verify_options;
     verify->add_flag("--require-reproduction", verify_options.require_reproduction,
                      "Count the reproduction table in the exit status: exit 1 if a claim of the "
@@ -248,7 +261,20 @@ namespace swellcheck::app
           {
             if (verify_scenes.empty())
               verify_scenes = {"paper-swelling", "paper-shrinkage", "single-particle"};
-            return pipeline::run_verify(verify_scenes, verify_out, err, verify_options);
+            if (!verify_part.empty())
+              {
+                unsigned part = 0, parts = 0;
+                char     extra = 0;
+                if (std::sscanf(verify_part.c_str(), "%u/%u%c", &part, &parts, &extra) != 2 || part == 0 ||
+                    part > parts)
+                  throw rundir::InputError("--part " + rundir::printable(verify_part) + ": expected I/N");
+                verify_options.write_index = false;
+                verify_options.first_label = part;
+                verify_options.label_total = parts;
+                return pipeline::run_verify(verify_scenes, verify_out, err, verify_options);
+              }
+            return run_verify_side_by_side(verify_scenes, verify_out, err, verify_options,
+                                           verify_jobs ? verify_jobs : pipeline::available_cores(), threads);
           }
         else if (study->parsed())
           {

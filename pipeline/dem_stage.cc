@@ -198,4 +198,9 @@ namespace swellcheck::pipeline
   {
     return dem::thread_count();
   }
+
+  unsigned available_cores()
+  {
+    return dem::available_cores();
+  }
 } // namespace swellcheck::pipeline

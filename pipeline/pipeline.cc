@@ -62,10 +62,7 @@ namespace swellcheck::pipeline
     return found;
   }
 
-  int run_verify(const std::vector<std::string> &scene_names,
-                 const std::filesystem::path    &out,
-                 std::ostream                   &log,
-                 const VerifyOptions            &options)
+  void check_verify_scenes(const std::vector<std::string> &scene_names, const std::filesystem::path &out)
   {
     // Every scene is read before anything runs: bad input stops the whole
     // verification at once, with nothing written.
@@ -81,6 +78,21 @@ namespace swellcheck::pipeline
                                    "; rename one of the files (a run is named by its scene file's stem)");
       }
     rundir::require_writable_directory(out, "--out");
+  }
+
+  void write_verify_index(const std::filesystem::path &out)
+  {
+    const auto all_scenes = scene_directories(out);
+    if (all_scenes.size() != 1 || all_scenes.front() != out)
+      reports::write_run_index(out, all_scenes);
+  }
+
+  int run_verify(const std::vector<std::string> &scene_names,
+                 const std::filesystem::path    &out,
+                 std::ostream                   &log,
+                 const VerifyOptions            &options)
+  {
+    check_verify_scenes(scene_names, out);
 
     bool                     all_checks_pass = true;
     std::vector<std::string> not_reproduced; // "SCENE: claim"
@@ -115,13 +127,14 @@ namespace swellcheck::pipeline
     for (const auto &name : scene_names)
       {
         ++index;
+        const std::size_t label = options.first_label - 1 + index;
+        const std::size_t total = options.label_total ? options.label_total : scene_names.size();
         const SceneRun        run = begin_scene_run(name, out, log);
         std::set<std::string> unavailable;
         nlohmann::json timing = nlohmann::json::object();
         for (const auto &stage : stages)
           {
-            const std::string prefix = "[" + std::to_string(index) + "/" +
-                                       std::to_string(scene_names.size()) + " " +
+            const std::string prefix = "[" + std::to_string(label) + "/" + std::to_string(total) + " " +
                                        run.scene.name() + "] " + stage.name;
             std::string missing;
             for (const auto &need : stage.needs)
@@ -154,9 +167,8 @@ namespace swellcheck::pipeline
       }
 
     // The pages over every scene of DIR, those of earlier runs included.
-    const auto all_scenes = scene_directories(out);
-    if (all_scenes.size() != 1 || all_scenes.front() != out)
-      reports::write_run_index(out, all_scenes);
+    if (options.write_index)
+      write_verify_index(out);
 
     if (!not_built.empty())
       {

@@ -86,13 +86,30 @@ namespace swellcheck::pipeline
   /// Threads the DEM's loops use.
   unsigned threads_in_use();
 
+  /// Cores this process may run on.
+  unsigned available_cores();
+
   struct VerifyOptions
   {
     /// Count the reproduction table in the exit status too: a claim of the
     /// paper's that is not reproduced fails the verification (it never
     /// does by default: the verdict is the verification checks').
     bool require_reproduction = false;
+    /// Write DIR/index.html and DIR/checks.xml at the end (a run that is one
+    /// of several side by side leaves them to the run that started it).
+    bool write_index = true;
+    /// The scenes' place in the progress lines "[i/n SCENE]": the first is
+    /// number first_label of label_total (0: of this run's own scenes).
+    std::size_t first_label = 1, label_total = 0;
   };
+
+  /// What run_verify checks before anything runs: every scene loads, no two
+  /// write one run directory, and DIR is writable; throws InputError.
+  void check_verify_scenes(const std::vector<std::string> &scenes, const std::filesystem::path &out);
+
+  /// DIR/index.html and DIR/checks.xml over every scene of DIR (earlier
+  /// runs' included), unless DIR is itself one scene's directory.
+  void write_verify_index(const std::filesystem::path &out);
 
   /// Runs every stage for each scene; returns the exit status (0 only if
   /// every stage ran and every check passed, and with require_reproduction

@@ -1,0 +1,79 @@
+// `swellcheck verify --jobs 2` runs its scenes side by side in child
+// processes (app/verify_side_by_side.h) and must give what one after another
+// gives: the same exit status, the same checks with the same values, the
+// progress of each scene in order, and one run index. Runs the real binary:
+// only it can start its children.
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace swellcheck::app
+{
+  namespace
+  {
+    using testing::ScratchDirectory;
+
+    struct Run
+    {
+      int         status = -1;
+      std::string output;
+    };
+
+    Run run_binary(const std::string &arguments)
+    {
+      const std::string command = std::string(SWELLCHECK_BINARY_DIR) + "/app/swellcheck " + arguments + " 2>&1";
+      Run run;
+      std::FILE *pipe = ::popen(command.c_str(), "r");
+      if (!pipe)
+        return run;
+      char buffer[4096];
+      std::size_t n;
+      while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        run.output.append(buffer, n);
+      const int status = ::pclose(pipe);
+      run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      return run;
+    }
+
+    /// The checks of a scene's summary.json: name -> (passed, value).
+    nlohmann::json checks_of(const std::filesystem::path &summary)
+    {
+      const auto json = nlohmann::json::parse(testing::read_file(summary));
+      nlohmann::json checks = nlohmann::json::object();
+      for (const auto &c : json.at("checks"))
+        checks[c.at("name").get<std::string>()] = {c.value("passed", false), c.value("value", nlohmann::json())};
+      return checks;
+    }
+  } // namespace
+
+  TEST(VerifySideBySide, GivesWhatOneAfterAnotherGives)
+  {
+    const ScratchDirectory dir;
+    const auto one_by_one = run_binary("verify small-swelling uniform --jobs 1 --out " + (dir / "serial").string());
+    const auto side_by_side =
+      run_binary("verify small-swelling uniform --jobs 2 --out " + (dir / "parallel").string());
+    EXPECT_EQ(side_by_side.status, one_by_one.status) << side_by_side.output;
+    EXPECT_NE(side_by_side.output.find("2 side by side"), std::string::npos) << side_by_side.output;
+    // Each scene's progress, relayed in the scenes' order.
+    const auto first = side_by_side.output.find("[1/2 small-swelling] dem");
+    const auto second = side_by_side.output.find("[2/2 uniform] dem");
+    ASSERT_NE(first, std::string::npos) << side_by_side.output;
+    ASSERT_NE(second, std::string::npos) << side_by_side.output;
+    EXPECT_LT(first, second);
+    for (const char *scene : {"small-swelling", "uniform"})
+      {
+        const auto serial = checks_of(dir / "serial" / scene / "summary.json");
+        const auto parallel = checks_of(dir / "parallel" / scene / "summary.json");
+        EXPECT_FALSE(serial.empty()) << scene;
+        EXPECT_EQ(parallel, serial) << scene;
+      }
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "parallel" / "index.html"));
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "parallel" / "checks.xml"));
+  }
+} // namespace swellcheck::app
