@@ -50,7 +50,7 @@ namespace swellcheck::dem
     damping_tangential.push_back(0.0);
     damping_rotational.push_back(0.0);
     damping_current = false;
-    incidence_current = false;
+    incidence.current = false;
   }
 
   void Bonds::remove(const std::size_t k)
@@ -77,27 +77,7 @@ namespace swellcheck::dem
     damping_normal.pop_back();
     damping_tangential.pop_back();
     damping_rotational.pop_back();
-    incidence_current = false;
+    incidence.current = false;
   }
 
-  void Bonds::refresh_incidence(const std::size_t particles)
-  {
-    incidence_offsets.assign(particles + 1, 0);
-    for (std::size_t k = 0; k < size(); ++k)
-      {
-        assert(i[k] < particles && j[k] < particles);
-        ++incidence_offsets[i[k] + 1];
-        ++incidence_offsets[j[k] + 1];
-      }
-    for (std::size_t p = 0; p < particles; ++p)
-      incidence_offsets[p + 1] += incidence_offsets[p];
-    incidence.resize(2 * size());
-    std::vector<std::uint32_t> next(incidence_offsets.begin(), incidence_offsets.end() - 1);
-    for (std::size_t k = 0; k < size(); ++k)
-      {
-        incidence[next[i[k]]++] = std::uint32_t(2 * k);
-        incidence[next[j[k]]++] = std::uint32_t(2 * k + 1);
-      }
-    incidence_current = true;
-  }
 } // namespace swellcheck::dem

@@ -7,6 +7,8 @@
 // points of every bond onto each other exactly (a homothety acts on no bond).
 #pragma once
 
+#include "dem/incidence.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,14 +29,9 @@ namespace swellcheck::dem
     /// row and neighbour-list build).
     std::vector<double> damping_normal, damping_tangential, damping_rotational;
     bool damping_current = false;
-    /// Each particle's bonds in ascending bond order, a cache of i and j
-    /// that evaluate_contacts() gathers the bond loads with (one pass per
-    /// particle, the same sums in the same order whatever the thread count):
-    /// the entries of particle p are incidence[incidence_offsets[p] ..
-    /// incidence_offsets[p + 1]), each 2 k + side (0: p is bond k's i, 1:
-    /// its j). add() and remove() mark it stale; refresh_incidence() builds it.
-    std::vector<std::uint32_t> incidence_offsets, incidence;
-    bool incidence_current = false;
+    /// Each particle's bonds (incidence.h), a cache of i and j that add()
+    /// and remove() mark stale.
+    Incidence incidence;
 
     std::size_t size() const { return i.size(); }
 
@@ -52,8 +49,5 @@ namespace swellcheck::dem
 
     /// Removes bond k by moving the last bond into its place.
     void remove(std::size_t k);
-
-    /// Builds the incidence of `particles` particles (every index < it).
-    void refresh_incidence(std::size_t particles);
   };
 } // namespace swellcheck::dem

@@ -227,9 +227,9 @@ namespace swellcheck::dem
     void gather_bond_loads(const Bonds &b, const BondLoads &in, ParticleLoads &loads, const std::size_t particle)
     {
       double fx = 0.0, fy = 0.0, torque = 0.0, energy_per_diameter = 0.0;
-      for (std::uint32_t m = b.incidence_offsets[particle]; m < b.incidence_offsets[particle + 1]; ++m)
+      for (std::uint32_t m = b.incidence.offsets[particle]; m < b.incidence.offsets[particle + 1]; ++m)
         {
-          const EndLoad &load = in.end[b.incidence[m]];
+          const EndLoad &load = in.end[b.incidence.entries[m]];
           fx += load.fx;
           fy += load.fy;
           torque += load.torque;
@@ -274,8 +274,8 @@ namespace swellcheck::dem
     loads.set_zero();
     if (!b.damping_current)
       refresh_bond_damping(s, law);
-    if (!b.incidence_current || b.incidence_offsets.size() != n + 1)
-      b.refresh_incidence(n);
+    if (!b.incidence.valid_for(n))
+      b.incidence.build(b.i, b.j, n);
 
     std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
     std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;

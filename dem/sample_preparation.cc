@@ -4,6 +4,7 @@
 #include "dem/neighbour_grid.h"
 #include "dem/static_relaxation.h"
 #include "dem/system.h"
+#include "dem/threads.h"
 
 #include <gsl/gsl_rng.h>
 
@@ -239,6 +240,11 @@ namespace swellcheck::dem
 
   void SamplePreparation::compact()
   {
+    // One thread: the compaction has no bonds, and the frictional loop
+    // that is its work runs on one thread; the few short parallel loops
+    // left cost more than they save (4000 disks: 12.0 s on 2 threads, 9.7
+    // s on one, SamplePreparation benchmark).
+    const ThreadLimit one_thread(1);
     System system;
     system.particles = std::move(sample_.particles);
     const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);

@@ -24,7 +24,7 @@ namespace swellcheck::dem
       bytes += vector_bytes(*field);
     bytes += vector_bytes(packed) + bond_loads.memory_bytes() + vector_bytes(bonds.damping_normal) +
              vector_bytes(bonds.damping_tangential) + vector_bytes(bonds.damping_rotational) +
-             vector_bytes(bonds.incidence_offsets) + vector_bytes(bonds.incidence);
+             bonds.incidence.memory_bytes();
     bytes += vector_bytes(bonds.i) + vector_bytes(bonds.j) + vector_bytes(contacts.i) + vector_bytes(contacts.j) +
              vector_bytes(contacts.broken_bond);
     return bytes;

@@ -28,7 +28,7 @@ namespace swellcheck::dem
   /// What each bond exerts in one evaluation, written by the vectorised bond
   /// loop and read by the per-particle gather: for bond k, end[2 k] is what
   /// it exerts on i and end[2 k + 1] on j (the entries of
-  /// Bonds::incidence), and its zeta and tensile force (-f_n, 0 in
+  /// Bonds::incidence, incidence.h), and its zeta and tensile force (-f_n, 0 in
   /// compression). A bond that broke in the evaluation exerts nothing.
   struct BondLoads
   {

@@ -94,4 +94,21 @@ namespace swellcheck::dem
 
   /// Cores this process may run on.
   unsigned available_cores();
+
+  /// At most `threads` threads while it lives (the count before it after).
+  class ThreadLimit
+  {
+  public:
+    explicit ThreadLimit(const unsigned threads)
+      : before_(thread_count())
+    {
+      set_thread_count(std::min(before_, std::max(1u, threads)));
+    }
+    ~ThreadLimit() { set_thread_count(before_); }
+    ThreadLimit(const ThreadLimit &) = delete;
+    ThreadLimit &operator=(const ThreadLimit &) = delete;
+
+  private:
+    unsigned before_;
+  };
 } // namespace swellcheck::dem
