@@ -265,7 +265,8 @@ namespace swellcheck::app
               {
                 unsigned part = 0, parts = 0;
                 char     extra = 0;
-                if (std::sscanf(verify_part.c_str(), "%u/%u%c", &part, &parts, &extra) != 2 || part == 0 ||
+                if (verify_part.find_first_not_of("0123456789/") != std::string::npos ||
+                    std::sscanf(verify_part.c_str(), "%u/%u%c", &part, &parts, &extra) != 2 || part == 0 ||
                     part > parts)
                   throw rundir::InputError("--part " + rundir::printable(verify_part) + ": expected I/N");
                 verify_options.write_index = false;

@@ -2,6 +2,8 @@
 
 #include "rundir/errors.h"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,8 +42,8 @@ namespace swellcheck::app
       return text;
     }
 
-    /// Starts `self verify SCENE ...` with its standard output and error in
-    /// an unnamed temporary file.
+    /// Starts `swellcheck verify ... -- SCENE` (this very program) with its
+    /// standard output and error in an unnamed temporary file.
     void start(Job &job, const std::string &self, const std::vector<std::string> &arguments)
     {
       job.output.reset(std::tmpfile());
@@ -49,6 +51,9 @@ namespace swellcheck::app
         throw std::runtime_error("verify: no temporary file for the output of scene " + job.scene + ": " +
                                  std::strerror(errno));
       const int fd = fileno(job.output.get());
+      // Not inherited by the other children (the dup2 below gives this one
+      // its copy without the flag).
+      ::fcntl(fd, F_SETFD, FD_CLOEXEC);
       posix_spawn_file_actions_t actions;
       posix_spawn_file_actions_init(&actions);
       posix_spawn_file_actions_adddup2(&actions, fd, STDOUT_FILENO);
@@ -57,7 +62,9 @@ namespace swellcheck::app
       for (const auto &a : arguments)
         argv.push_back(const_cast<char *>(a.c_str()));
       argv.push_back(nullptr);
-      const int failed = posix_spawn(&job.pid, self.c_str(), &actions, nullptr, argv.data(), environ);
+      // /proc/self/exe itself: the binary this process runs, even if the
+      // file of that name is replaced meanwhile (a rebuild).
+      const int failed = posix_spawn(&job.pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
       posix_spawn_file_actions_destroy(&actions);
       if (failed != 0)
         throw std::runtime_error("verify: could not start " + self + " for scene " + job.scene + ": " +
@@ -87,6 +94,27 @@ namespace swellcheck::app
         << std::flush;
 
     std::vector<Job> all(scenes.size());
+    // If this process fails while children run, they are stopped and reaped
+    // before the error goes on: none is left writing into DIR.
+    struct StopChildren
+    {
+      std::vector<Job> &jobs;
+      bool              armed = true;
+      ~StopChildren()
+      {
+        if (!armed)
+          return;
+        for (Job &job : jobs)
+          if (job.pid > 0 && !job.done)
+            {
+              ::kill(job.pid, SIGTERM);
+              int status = 0;
+              while (::waitpid(job.pid, &status, 0) < 0 && errno == EINTR)
+                {
+                }
+            }
+      }
+    } stop_children{all};
     std::size_t next = 0, running = 0, relayed = 0;
     while (relayed < all.size())
       {
@@ -95,10 +123,11 @@ namespace swellcheck::app
             Job &job = all[next];
             job.scene = scenes[next];
             std::vector<std::string> arguments = {
-              self, "verify", job.scene, "--out", out.string(), "--threads", std::to_string(threads),
+              self, "verify", "--out", out.string(), "--threads", std::to_string(threads),
               "--part", std::to_string(next + 1) + "/" + std::to_string(all.size())};
             if (options.require_reproduction)
               arguments.push_back("--require-reproduction");
+            arguments.insert(arguments.end(), {"--", job.scene}); // a scene may begin with '-'
             start(job, self, arguments);
             ++next;
             ++running;
@@ -111,7 +140,8 @@ namespace swellcheck::app
               continue;
             throw std::runtime_error(std::string("verify: waiting for the scenes failed: ") + std::strerror(errno));
           }
-        const auto found = std::find_if(all.begin(), all.end(), [&](const Job &j) { return j.pid == pid; });
+        const auto found =
+          std::find_if(all.begin(), all.end(), [&](const Job &j) { return j.pid == pid && !j.done; });
         if (found == all.end())
           continue; // not one of ours
         found->done = true;
@@ -128,14 +158,16 @@ namespace swellcheck::app
         // In order: a scene's lines once every earlier scene's are out.
         while (relayed < all.size() && all[relayed].done)
           {
-            const Job &job = all[relayed];
+            Job &job = all[relayed];
             log << whole_file(job.output.get());
+            job.output.reset(); // closed once relayed
             if (!job.ending.empty())
               log << "swellcheck: failed: scene " << job.scene << ": its run " << job.ending << '\n';
             log << std::flush;
             ++relayed;
           }
       }
+    stop_children.armed = false;
 
     if (options.write_index)
       pipeline::write_verify_index(out);

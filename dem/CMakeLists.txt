@@ -32,6 +32,5 @@ target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)
 if(SWELLCHECK_NATIVE)
   set_source_files_properties(
     bonds.cc contact_forces.cc neighbour_grid.cc simulation.cc swelling.cc system.cc velocity_verlet.cc
-    TARGET_DIRECTORY swellcheck_dem
     PROPERTIES COMPILE_OPTIONS "-march=native;-mprefer-vector-width=256")
 endif()

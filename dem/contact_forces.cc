@@ -159,7 +159,7 @@ namespace swellcheck::dem
           // rupture). A NaN is no rupture: the stability check stops the run.
           const double keep = zeta >= 0.0 ? 0.0 : 1.0; // a factor, not a branch
           const double tensile = a.f_n < 0.0 ? keep : 0.0;
-          const double tension = tensile * -a.f_n;
+          const double tension = a.f_n < 0.0 ? keep * -a.f_n : 0.0; // a NaN f_n is no tension
           tensile_bonds += tensile;
           out_tension[k] = tension;
           sum_tensile += tension;

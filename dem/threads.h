@@ -67,19 +67,15 @@ namespace swellcheck::dem
   {
     const std::size_t blocks = reduction_blocks(n);
     std::vector<double> partial(blocks);
-    const auto block_sum = [&](const std::size_t block) {
-      const std::size_t begin = block * reduction_block;
-      partial[block] = body(begin, std::min(n, begin + reduction_block));
-    };
-    if (!run_in_parallel(n))
-      for (std::size_t block = 0; block < blocks; ++block)
-        block_sum(block);
-    else
+    // One compiled copy of the body, forked or not: the serial and the
+    // parallel run execute the same instructions on each block.
+    const bool      parallel = run_in_parallel(n);
+    const long long count = (long long)blocks;
+#pragma omp parallel for schedule(static) if (parallel)
+    for (long long block = 0; block < count; ++block)
       {
-        const long long count = (long long)blocks;
-#pragma omp parallel for schedule(static)
-        for (long long block = 0; block < count; ++block)
-          block_sum(std::size_t(block));
+        const std::size_t begin = std::size_t(block) * reduction_block;
+        partial[std::size_t(block)] = body(begin, std::min(n, begin + reduction_block));
       }
     double sum = 0.0;
     for (const double value : partial)

@@ -179,7 +179,8 @@ namespace swellcheck::pipeline
       {"breaks", result.breaks.size()},
       {"snapshots", result.snapshots.size() + 1},
       {"wall_s", wall.count()},
-      {"threads", dem::thread_count()},
+      // The threads the loops ran on: one below dem::parallel_threshold.
+      {"threads", dem::run_in_parallel(particles) ? dem::thread_count() : 1u},
       {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
     if (result.swelling_particle >= 0)
       info["swelling_particle"] = result.swelling_particle;

@@ -30,8 +30,11 @@ namespace
     for (auto _ : state)
       {
         state.PauseTiming();
-        Simulation probe(sample, parameters);
-        parameters.integration.end_time = double(steps) * probe.time_step();
+        {
+          // Its time step only: gone before the measured run is built.
+          const Simulation probe(sample, parameters);
+          parameters.integration.end_time = double(steps) * probe.time_step();
+        }
         Simulation simulation(sample, parameters);
         state.ResumeTiming();
         const RunResult result = simulation.run();

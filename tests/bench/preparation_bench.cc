@@ -17,16 +17,20 @@ namespace
   {
     SampleParameters sample;
     sample.particles = unsigned(state.range(0));
-    double compaction = 0.0, relaxation = 0.0;
+    double compaction = 0.0, relaxation = 0.0, solid_fraction = 0.0, coordination = 0.0;
     for (auto _ : state)
       {
         const PreparedSample prepared = SamplePreparation(sample, ContactParameters{}).run();
         compaction = double(prepared.stages.at(0).steps);
         relaxation = double(prepared.stages.at(1).steps);
+        solid_fraction = prepared.statistics.solid_fraction;
+        coordination = prepared.statistics.coordination_without_rattlers;
         benchmark::DoNotOptimize(prepared.sample.particles.x.data());
       }
     state.counters["compaction_steps"]  = compaction;
     state.counters["relaxation_steps"]  = relaxation;
+    state.counters["solid_fraction"]    = solid_fraction;
+    state.counters["coordination"]      = coordination;
     state.counters["particle_steps_per_second"] = benchmark::Counter(
       double(state.iterations()) * double(sample.particles) * (compaction + relaxation),
       benchmark::Counter::kIsRate);
