@@ -57,6 +57,14 @@ namespace swellcheck::dem
       body(std::size_t(k));
   }
 
+  /// body(begin, end) over block `block` of n items (sum_over_blocks).
+  template <typename Body>
+  [[gnu::noinline]] double block_partial(Body &body, const std::size_t n, const std::size_t block)
+  {
+    const std::size_t begin = block * reduction_block;
+    return body(begin, std::min(n, begin + reduction_block));
+  }
+
   /// The sum over blocks of body(begin, end), which returns the partial
   /// result of items [begin, end) (and may update those items; its loop
   /// vectorises under `#pragma omp simd reduction(+ : ...)`): the blocks
@@ -67,15 +75,19 @@ namespace swellcheck::dem
   {
     const std::size_t blocks = reduction_blocks(n);
     std::vector<double> partial(blocks);
-    // One compiled copy of the body, forked or not: the serial and the
-    // parallel run execute the same instructions on each block.
-    const bool      parallel = run_in_parallel(n);
-    const long long count = (long long)blocks;
-#pragma omp parallel for schedule(static) if (parallel)
-    for (long long block = 0; block < count; ++block)
+    // Both paths call one compiled copy of the body (block_partial is not
+    // inlined), so a block's partial result has the same bits forked or
+    // not; the serial path does not pay for an OpenMP region (measured: 9%
+    // of a step at 1133 disks when it did).
+    if (!run_in_parallel(n))
+      for (std::size_t block = 0; block < blocks; ++block)
+        partial[block] = block_partial(body, n, block);
+    else
       {
-        const std::size_t begin = std::size_t(block) * reduction_block;
-        partial[std::size_t(block)] = body(begin, std::min(n, begin + reduction_block));
+        const long long count = (long long)blocks;
+#pragma omp parallel for schedule(static)
+        for (long long block = 0; block < count; ++block)
+          partial[std::size_t(block)] = block_partial(body, n, std::size_t(block));
       }
     double sum = 0.0;
     for (const double value : partial)
