@@ -36,25 +36,35 @@ namespace swellcheck::dem
     return n >= parallel_threshold && thread_count() > 1;
   }
 
+  /// body(k) for k in [begin, end): the one compiled copy of a
+  /// for_each_index loop, run whole or by each thread on its share. The
+  /// calls are independent (for_each_index's contract): said to the
+  /// compiler, which then vectorises the loop without proving that the
+  /// arrays do not alias.
+  template <typename Body>
+  [[gnu::noinline]] void for_index_range(Body &body, const std::size_t begin, const std::size_t end)
+  {
+#pragma omp simd
+    for (std::size_t k = begin; k < end; ++k)
+      body(k);
+  }
+
   /// body(k) for every k < n, on the DEM's threads when n is large enough.
-  /// The calls must be independent (each writes only its own items).
+  /// The calls must be independent (each writes only its own items). Forked
+  /// or not, the same compiled loop does the work.
   template <typename Body>
   void for_each_index(const std::size_t n, Body &&body)
   {
     if (!run_in_parallel(n))
       {
-        // The calls are independent (the contract above): said to the
-        // compiler, which then vectorises the inlined loop without proving
-        // that the arrays do not alias.
-#pragma omp simd
-        for (std::size_t k = 0; k < n; ++k)
-          body(k);
+        for_index_range(body, 0, n);
         return;
       }
-    const long long count = (long long)n;
+    const long long shares = (long long)thread_count();
 #pragma omp parallel for schedule(static)
-    for (long long k = 0; k < count; ++k)
-      body(std::size_t(k));
+    for (long long share = 0; share < shares; ++share)
+      for_index_range(body, n * std::size_t(share) / std::size_t(shares),
+                      n * std::size_t(share + 1) / std::size_t(shares));
   }
 
   /// body(begin, end) over block `block` of n items (sum_over_blocks).
