@@ -171,21 +171,14 @@ namespace swellcheck::app
 
     if (options.write_index)
       pipeline::write_verify_index(out);
-    int worst = rundir::exit_status::success;
-    for (const Job &job : all)
-      {
-        const int s = job.status;
-        const auto rank = [](const int code) {
-          return code == rundir::exit_status::bad_input       ? 3 :
-                 code == rundir::exit_status::not_built_yet   ? 2 :
-                 code != rundir::exit_status::success         ? 1 : 0;
-        };
-        if (rank(s) > rank(worst))
-          worst = s == rundir::exit_status::bad_input || s == rundir::exit_status::not_built_yet ||
-                      s == rundir::exit_status::success ?
-                    s :
-                    rundir::exit_status::failure;
-      }
-    return worst;
+    // The worst of the children's statuses, any other code counting as a failure.
+    namespace status = rundir::exit_status;
+    const std::vector<int> worst_first = {status::bad_input, status::not_built_yet, status::failure};
+    for (const int code : worst_first)
+      if (std::any_of(all.begin(), all.end(), [&](const Job &job) {
+            return code == status::failure ? job.status != status::success : job.status == code;
+          }))
+        return code;
+    return status::success;
   }
 } // namespace swellcheck::app

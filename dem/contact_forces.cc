@@ -121,6 +121,21 @@ namespace swellcheck::dem
       std::uint64_t tensile_bonds = 0;
     };
 
+    /// The law (bond_law.h) on two packed particles and a bond's body-frame
+    /// arms and rotation reference: the one expression the vectorised loop
+    /// and bond_action() both evaluate, so they give the same numbers.
+    inline BondAction evaluate_packed_bond(const PackedParticle &P_i, const PackedParticle &P_j,
+                                           const double arm_i_x, const double arm_i_y, const double arm_j_x,
+                                           const double arm_j_y, const double rotation_reference,
+                                           const BondStiffness &stiffness)
+    {
+      const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
+                          arm_i_x, arm_i_y};
+      const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
+                          arm_j_x, arm_j_y};
+      return evaluate_bond(end_i, end_j, rotation_reference, stiffness);
+    }
+
     /// The bond loop over bonds [begin, end): branch-free so that it
     /// vectorises (the rare rupture is a mask here; the caller records it
     /// after the loop). Writes every bond's loads into s.bond_loads.
@@ -147,11 +162,8 @@ namespace swellcheck::dem
       for (std::size_t k = begin; k < end; ++k)
         {
           const PackedParticle &P_i = P[bond_i[k]], &P_j = P[bond_j[k]];
-          const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
-                              arm_i_x[k], arm_i_y[k]};
-          const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
-                              arm_j_x[k], arm_j_y[k]};
-          const BondAction a = evaluate_bond(end_i, end_j, reference[k], stiffness);
+          const BondAction a =
+            evaluate_packed_bond(P_i, P_j, arm_i_x[k], arm_i_y[k], arm_j_x[k], arm_j_y[k], reference[k], stiffness);
           // zeta on the spring actions, not on the (numerical) damping forces.
           const double zeta = bond_yield_function(a, surface);
           // Factors, not branches: the loop stays one straight line, and a
@@ -241,18 +253,14 @@ namespace swellcheck::dem
       loads.energy_per_diameter[particle] += energy_per_diameter;
     }
 
-    /// The bond's full action, recomputed by the scalar law for the rare
-    /// consumers of more than the loads (breaks, records): the same code as
-    /// in the loop, so the same numbers.
+    /// The bond's full action, recomputed for the rare consumers of more
+    /// than the loads (breaks, records) by evaluate_packed_bond, as in the
+    /// loop.
     BondAction bond_action(const System &s, const std::size_t k, const BondStiffness &stiffness)
     {
       const Bonds &b = s.bonds;
-      const PackedParticle &P_i = s.packed[b.i[k]], &P_j = s.packed[b.j[k]];
-      const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
-                          b.arm_i_x[k], b.arm_i_y[k]};
-      const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
-                          b.arm_j_x[k], b.arm_j_y[k]};
-      return evaluate_bond(end_i, end_j, b.rotation_reference[k], stiffness);
+      return evaluate_packed_bond(s.packed[b.i[k]], s.packed[b.j[k]], b.arm_i_x[k], b.arm_i_y[k], b.arm_j_x[k],
+                                  b.arm_j_y[k], b.rotation_reference[k], stiffness);
     }
   } // namespace
 

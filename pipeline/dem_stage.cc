@@ -195,11 +195,6 @@ namespace swellcheck::pipeline
     dem::set_thread_count(threads);
   }
 
-  unsigned threads_in_use()
-  {
-    return dem::thread_count();
-  }
-
   unsigned available_cores()
   {
     return dem::available_cores();

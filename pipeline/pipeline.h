@@ -83,9 +83,6 @@ namespace swellcheck::pipeline
   /// have the same bits for any count (dem/threads.h).
   void use_threads(unsigned threads);
 
-  /// Threads the DEM's loops use.
-  unsigned threads_in_use();
-
   /// Cores this process may run on.
   unsigned available_cores();
 
