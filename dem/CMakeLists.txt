@@ -6,6 +6,7 @@ swellcheck_add_library(swellcheck_dem
   crack_tracker.cc
   energy.cc
   frictional_contacts.cc
+  front_packing.cc
   lattice_sample.cc
   neighbour_grid.cc
   elastic_test.cc

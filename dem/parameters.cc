@@ -56,6 +56,19 @@ namespace swellcheck::dem
                                 "': expected end time, first break or crack through");
   }
 
+  std::string to_string(const Placement placement)
+  {
+    return placement == Placement::random ? "random" : "front";
+  }
+
+  Placement placement_from_string(const std::string &name)
+  {
+    for (const auto placement : {Placement::random, Placement::front})
+      if (to_string(placement) == name)
+        return placement;
+    throw std::invalid_argument("unknown placement '" + name + "': expected random or front");
+  }
+
   void validate(const Parameters &p)
   {
     const auto require = [](const bool ok, const char *field, const double value, const char *expected) {

@@ -31,6 +31,16 @@ namespace swellcheck::dem
   std::string   to_string(EndCondition condition);
   EndCondition  end_condition_from_string(const std::string &name);
 
+  /// How the disks are placed before the compaction (sample_preparation.h).
+  enum class Placement
+  {
+    random, ///< at random without overlap in a loose disk, which falls together
+    front   ///< a dense touching packing grown by an advancing front
+  };
+
+  std::string to_string(Placement placement);
+  Placement   placement_from_string(const std::string &name);
+
   struct SampleParameters
   {
     unsigned int  particles            = 1133;
@@ -40,6 +50,7 @@ namespace swellcheck::dem
     double        density              = 1.0;
     std::uint64_t seed                 = 1;
     double        equilibrium_tolerance = 1e-4; ///< max unbalanced / mean contact force
+    Placement     placement            = Placement::random;
   };
 
   struct ContactParameters

@@ -1,6 +1,7 @@
 #include "dem/sample_preparation.h"
 
 #include "dem/contact_forces.h"
+#include "dem/front_packing.h"
 #include "dem/neighbour_grid.h"
 #include "dem/static_relaxation.h"
 #include "dem/system.h"
@@ -168,11 +169,33 @@ namespace swellcheck::dem
     std::vector<double> diameters(total);
     for (double &D : diameters)
       D = d_min + (d_max - d_min) * gsl_rng_uniform(rng.get());
+    Particles &p = sample_.particles;
+    p.reserve(total);
+    if (sp.placement == Placement::front)
+      {
+        // In the order drawn (sorted, the sizes would segregate radially).
+        const FrontPacking packing = advancing_front_packing(diameters);
+        for (std::size_t n = 0; n < total; ++n)
+          p.add(n, packing.x[n], packing.y[n], diameters[n], sp.density);
+      }
+    else
+      place_at_random(diameters, std::sqrt(total * mean_area / (placement_solid_fraction * pi)), rng.get());
+    // The gravity that gives the compaction overlap at the centre:
+    // pressure ~ phi rho g R, contact force ~ pressure D_mean = E_n overlap.
+    const double R_packed = std::sqrt(total * mean_area / (packed_solid_fraction * pi));
+    body_force_ = compaction_overlap * d_min * contact_parameters_.normal_stiffness /
+                  (packed_solid_fraction * sp.density * R_packed * d_mean);
+  }
+
+  void SamplePreparation::place_at_random(std::vector<double> diameters, const double placement_radius,
+                                          gsl_rng *const rng)
+  {
+    const SampleParameters &sp    = sample_parameters_;
+    const double            d_max = sp.diameter_ratio * sp.minimum_diameter;
+    const std::size_t       total = diameters.size();
     // Largest first: random sequential addition then never stalls.
     std::sort(diameters.begin(), diameters.end(), std::greater<>());
 
-    const double placement_radius =
-      std::sqrt(total * mean_area / (placement_solid_fraction * pi));
     // A coarse grid of placed disks for the overlap test.
     const double cell  = d_max;
     const int    cells = static_cast<int>(std::ceil(2 * placement_radius / cell)) + 1;
@@ -181,15 +204,14 @@ namespace swellcheck::dem
       return std::clamp(static_cast<int>((v + placement_radius) / cell), 0, cells - 1);
     };
     Particles &p = sample_.particles;
-    p.reserve(total);
     for (std::size_t n = 0; n < total; ++n)
       {
         const double D      = diameters[n];
         bool         placed = false;
         for (int attempt = 0; attempt < 100000 && !placed; ++attempt)
           {
-            const double r     = (placement_radius - 0.5 * D) * std::sqrt(gsl_rng_uniform(rng.get()));
-            const double angle = 2 * pi * gsl_rng_uniform(rng.get());
+            const double r     = (placement_radius - 0.5 * D) * std::sqrt(gsl_rng_uniform(rng));
+            const double angle = 2 * pi * gsl_rng_uniform(rng);
             const double x = r * std::cos(angle), y = r * std::sin(angle);
             const int    cx = cell_of(x), cy = cell_of(y);
             bool         free = true;
@@ -211,11 +233,6 @@ namespace swellcheck::dem
           throw std::runtime_error("sample preparation: could not place disk " + std::to_string(n) +
                                    " without overlap");
       }
-    // The gravity that gives the compaction overlap at the centre:
-    // pressure ~ phi rho g R, contact force ~ pressure D_mean = E_n overlap.
-    const double R_packed = std::sqrt(total * mean_area / (packed_solid_fraction * pi));
-    body_force_ = compaction_overlap * d_min * contact_parameters_.normal_stiffness /
-                  (packed_solid_fraction * sp.density * R_packed * d_mean);
   }
 
   namespace
@@ -248,8 +265,10 @@ namespace swellcheck::dem
     System system;
     system.particles = std::move(sample_.particles);
     const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);
-    // No drag here: it would slow the fall and loosen the packing (1000
-    // disks: 12 times the steps, solid fraction 0.823 against 0.841).
+    // No drag: it would slow the fall and loosen the packing (1000 disks:
+    // 12 times the steps, solid fraction 0.823 against 0.841). After a
+    // front placement too: the dense packing must still rearrange to its
+    // jammed state, and the drag made that 6.7 times slower at 4000 disks.
     result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_, 0.0,
                                        compaction_tolerance, sample_parameters_.minimum_diameter,
                                        "compaction"));

@@ -2,7 +2,10 @@
 //
 //   1. place_disks:        N' > N polydisperse disks (D uniform in
 //                          [D_min, ratio D_min]) at random, without overlap,
-//                          in a loose disk (solid fraction 0.45);
+//                          in a loose disk (solid fraction 0.45); or, with
+//                          Sample/placement = front, in a dense touching
+//                          packing grown by an advancing front
+//                          (dem/front_packing.h);
 //   2. compact:            a centripetal body force (constant magnitude g
 //                          towards the centre) packs them into a round,
 //                          non-cohesive, frictional assembly (mu = Sample/
@@ -32,6 +35,8 @@
 
 #include "dem/parameters.h"
 #include "dem/sample.h"
+
+#include <gsl/gsl_rng.h>
 
 #include <cstdint>
 #include <string>
@@ -92,6 +97,8 @@ namespace swellcheck::dem
 
   private:
     void place_disks();
+    /// Random sequential addition in a disk of this radius.
+    void place_at_random(std::vector<double> diameters, double placement_radius, gsl_rng *rng);
     void compact();
     void cut_circle();
     void switch_on_bonds();

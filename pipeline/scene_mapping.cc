@@ -28,6 +28,7 @@ namespace swellcheck::pipeline
     out.sample.density               = p.get_double({"Sample"}, "density");
     out.sample.seed                  = p.get_integer({"Sample"}, "seed");
     out.sample.equilibrium_tolerance = p.get_double({"Sample"}, "equilibrium tolerance");
+    out.sample.placement             = dem::placement_from_string(p.get({"Sample"}, "placement"));
 
     out.contact.normal_stiffness       = p.get_double({"Contact"}, "normal stiffness");
     out.contact.tangential_stiffness   = p.get_double({"Contact"}, "tangential stiffness");

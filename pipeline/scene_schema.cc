@@ -71,6 +71,11 @@ namespace swellcheck::pipeline
           "Static equilibrium: largest unbalanced force over mean contact force below this; at least "
           "1e-8 (a verify at 1e-8 took 8 s here; 1e-14 is below round-off, which the "
           "relaxation met at 1.9e-11 after 400000 steps).");
+    entry("Sample", "placement", dem::to_string(dem.sample.placement), Patterns::Selection("random|front"),
+          "How the disks are placed before the compaction: random, at random without overlap in a "
+          "loose disk that then falls together (the paper's procedure); front, a dense touching "
+          "packing grown by an advancing front, which the compaction then only settles (README, "
+          "\"Sample preparation\").");
     entry("Sample", "directory", "", Patterns::Anything(),
           "A prepared sample directory; empty: the embedded default sample if it "
           "matches the Sample section, else one prepared on the fly.");

@@ -136,13 +136,18 @@ namespace swellcheck::rundir
 
   nlohmann::json sample_parameters_json(const dem::SampleParameters &p)
   {
-    return {{"particles", p.particles},
+    nlohmann::json json = {{"particles", p.particles},
             {"minimum diameter", p.minimum_diameter},
             {"diameter ratio", p.diameter_ratio},
             {"compaction friction", p.compaction_friction},
             {"density", p.density},
             {"seed", p.seed},
             {"equilibrium tolerance", p.equilibrium_tolerance}};
+    // Only when not the first procedure's: samples written before the key
+    // existed (the embedded one among them) still match their parameters.
+    if (p.placement != dem::Placement::random)
+      json["placement"] = dem::to_string(p.placement);
+    return json;
   }
 
   void write_sample_directory(const RunDirectory &directory, const dem::Sample &sample,

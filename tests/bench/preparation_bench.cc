@@ -17,12 +17,15 @@ namespace
   {
     SampleParameters sample;
     sample.particles = unsigned(state.range(0));
+    sample.placement = state.range(1) ? Placement::front : Placement::random;
     double compaction = 0.0, relaxation = 0.0, solid_fraction = 0.0, coordination = 0.0;
     for (auto _ : state)
       {
         const PreparedSample prepared = SamplePreparation(sample, ContactParameters{}).run();
-        compaction = double(prepared.stages.at(0).steps);
-        relaxation = double(prepared.stages.at(1).steps);
+        compaction = 0.0;
+        for (std::size_t k = 0; k + 1 < prepared.stages.size(); ++k)
+          compaction += double(prepared.stages[k].steps);
+        relaxation = double(prepared.stages.back().steps);
         solid_fraction = prepared.statistics.solid_fraction;
         coordination = prepared.statistics.coordination_without_rattlers;
         benchmark::DoNotOptimize(prepared.sample.particles.x.data());
@@ -37,4 +40,10 @@ namespace
   }
 } // namespace
 
-BENCHMARK(SamplePreparationOfNDisks)->Arg(300)->Arg(1133)->Arg(4000)->Unit(benchmark::kSecond)->Iterations(1);
+// Second argument: the placement, 0 random (the paper's), 1 front.
+BENCHMARK(SamplePreparationOfNDisks)
+  ->ArgsProduct({{300, 1133, 4000}, {0, 1}})
+  ->Args({20000, 1})
+  ->Args({100000, 1})
+  ->Unit(benchmark::kSecond)
+  ->Iterations(1);
