@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <algorithm>
@@ -46,10 +47,64 @@ namespace swellcheck::dem
     outcome.relaxation     = relax_to_equilibrium(system, law, contact, settings, "elastic test");
     return outcome;
   }
-  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample,
-                                                 const ContactParameters &contact,
-                                                 const HomogeneousStrain &strain,
-                                                 const double             boundary_width)
+  namespace
+  {
+    // Per bond: the rows of d_n, d_t and gamma over (u_i, v_i, theta_i,
+    // u_j, v_j, theta_j), at the reference state (edge points coincide).
+    struct BondRows
+    {
+      std::array<double, 6> normal, tangential, rotation;
+      double nx, ny, tx, ty, contact_x, contact_y;
+    };
+
+    // The bonds' actions for the displacements u (every degree of freedom),
+    // in the reference geometry, with the force on j.
+    ElasticTestOutcome bond_actions(const Sample &sample, const ContactParameters &contact,
+                                    const std::vector<BondRows> &rows, const Eigen::VectorXd &u)
+    {
+      const Particles   &p = sample.particles;
+      const Bonds       &b = sample.bonds;
+      ElasticTestOutcome outcome;
+      auto              &contacts = outcome.relaxation.contacts;
+      contacts.reserve(b.size());
+      for (std::size_t k = 0; k < b.size(); ++k)
+        {
+          const BondRows &r = rows[k];
+          const std::uint32_t i = b.i[k], j = b.j[k];
+          const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
+                                                    3 * j, 3 * j + 1, 3 * j + 2};
+          double d_n = 0.0, d_t = 0.0, gamma = 0.0;
+          for (int a = 0; a < 6; ++a)
+            {
+              d_n += r.normal[a] * u[index[a]];
+              d_t += r.tangential[a] * u[index[a]];
+              gamma += r.rotation[a] * u[index[a]];
+            }
+          ContactRecord c{};
+          c.particle_i       = p.id[i];
+          c.particle_j       = p.id[j];
+          c.bonded           = true;
+          c.normal_force     = contact.normal_stiffness * d_n;
+          c.tangential_force = contact.tangential_stiffness * d_t;
+          c.moment           = contact.rotational_stiffness * gamma;
+          c.zeta             = 0.0;
+          c.force_x          = c.normal_force * r.nx + c.tangential_force * r.tx;
+          c.force_y          = c.normal_force * r.ny + c.tangential_force * r.ty;
+          c.contact_x        = r.contact_x;
+          c.contact_y        = r.contact_y;
+          c.branch_x         = p.x[j] - p.x[i];
+          c.branch_y         = p.y[j] - p.y[i];
+          contacts.push_back(c);
+        }
+      outcome.relaxation.criterion = "linear solve (sparse LDL^T)";
+      return outcome;
+    }
+  } // namespace
+
+  std::vector<ElasticTestOutcome> linear_strained_equilibria(const Sample &sample,
+                                                             const ContactParameters &contact,
+                                                             const std::vector<HomogeneousStrain> &strains,
+                                                             const double boundary_width)
   {
     if (!(boundary_width > 0.0) || !(boundary_width < sample.initial_radius))
       throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
@@ -58,16 +113,11 @@ namespace swellcheck::dem
     const std::size_t n = p.size(), dofs = 3 * n;
     const double cx = sample.centre_x, cy = sample.centre_y;
 
-    // Per bond: the rows of d_n, d_t and gamma over (u_i, v_i, theta_i,
-    // u_j, v_j, theta_j), at the reference state (edge points coincide).
-    struct BondRows
-    {
-      std::array<double, 6> normal, tangential, rotation;
-      double nx, ny, tx, ty, contact_x, contact_y;
-    };
     std::vector<BondRows> rows(b.size());
+    // Lower triangle only (K is symmetric; the solver and the products
+    // below read that half): 21 entries a bond instead of 36.
     std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(36 * b.size());
+    entries.reserve(21 * b.size());
     std::vector<std::size_t> bonds_of(n, 0);
     for (std::size_t k = 0; k < b.size(); ++k)
       {
@@ -102,101 +152,96 @@ namespace swellcheck::dem
                                                   3 * j, 3 * j + 1, 3 * j + 2};
         for (int a = 0; a < 6; ++a)
           for (int c = 0; c < 6; ++c)
-            entries.emplace_back(index[a], index[c],
+            if (index[a] >= index[c])
+              entries.emplace_back(index[a], index[c],
                                  contact.normal_stiffness * r.normal[a] * r.normal[c] +
                                    contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
                                    contact.rotational_stiffness * r.rotation[a] * r.rotation[c]);
       }
-    Eigen::SparseMatrix<double> K(dofs, dofs);
-    K.setFromTriplets(entries.begin(), entries.end());
+    auto K = std::make_unique<Eigen::SparseMatrix<double>>(dofs, dofs); // lower triangle
+    K->setFromTriplets(entries.begin(), entries.end());
+    std::vector<Eigen::Triplet<double>>().swap(entries);
 
-    // Held degrees of freedom and their values.
-    ElasticTestOutcome outcome;
-    outcome.interior_radius = sample.initial_radius - boundary_width;
+    // Held degrees of freedom (the same for every strain).
+    const double        interior_radius = sample.initial_radius - boundary_width;
+    std::size_t         held_particles  = 0;
     std::vector<char>   held(dofs, 0);
-    Eigen::VectorXd     u = Eigen::VectorXd::Zero(dofs);
     for (std::size_t q = 0; q < n; ++q)
-      {
-        const double dx = p.x[q] - cx, dy = p.y[q] - cy;
-        u[3 * q]        = strain.xx * dx + strain.xy * dy;
-        u[3 * q + 1]    = strain.xy * dx + strain.yy * dy;
-        if (std::hypot(dx, dy) > outcome.interior_radius || bonds_of[q] == 0)
-          {
-            held[3 * q] = held[3 * q + 1] = held[3 * q + 2] = 1;
-            ++outcome.held_particles;
-          }
-      }
+      if (std::hypot(p.x[q] - cx, p.y[q] - cy) > interior_radius || bonds_of[q] == 0)
+        {
+          held[3 * q] = held[3 * q + 1] = held[3 * q + 2] = 1;
+          ++held_particles;
+        }
     // A degree of freedom with no stiffness of its own (to round-off of the
-    // largest) would make K_ff singular: it is held.
+    // largest) would make K_ff singular: it is held (a rotation at zero, a
+    // translation at its affine value).
     double largest_diagonal = 0.0;
     for (std::size_t d = 0; d < dofs; ++d)
-      largest_diagonal = std::max(largest_diagonal, K.coeff(d, d));
+      largest_diagonal = std::max(largest_diagonal, K->coeff(d, d));
     for (std::size_t d = 0; d < dofs; ++d)
-      if (K.coeff(d, d) <= 1e-12 * largest_diagonal)
-        held[d] = 1, u[d] = (d % 3 == 2) ? 0.0 : u[d];
+      if (K->coeff(d, d) <= 1e-12 * largest_diagonal)
+        held[d] = 1;
     std::vector<std::ptrdiff_t> free_index(dofs, -1);
     std::ptrdiff_t              free_count = 0;
     for (std::size_t d = 0; d < dofs; ++d)
       if (!held[d])
         free_index[d] = free_count++;
 
-    // K_ff u_f = -K_fh u_h
+    // Each strain's held values, the affine displacement.
+    std::vector<Eigen::VectorXd> u(strains.size(), Eigen::VectorXd::Zero(dofs));
+    for (std::size_t s = 0; s < strains.size(); ++s)
+      for (std::size_t q = 0; q < n; ++q)
+        {
+          const double dx = p.x[q] - cx, dy = p.y[q] - cy;
+          const HomogeneousStrain &e = strains[s];
+          u[s][3 * q]     = e.xx * dx + e.xy * dy;
+          u[s][3 * q + 1] = e.xy * dx + e.yy * dy;
+        }
+
+    // K_ff u_f = -K_fh u_h for every strain; K (its lower half) read once.
     std::vector<Eigen::Triplet<double>> free_entries;
-    Eigen::VectorXd                     rhs = Eigen::VectorXd::Zero(free_count);
-    for (int column = 0; column < K.outerSize(); ++column)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(K, column); it; ++it)
+    std::vector<Eigen::VectorXd>        rhs(strains.size(), Eigen::VectorXd::Zero(free_count));
+    for (int column = 0; column < K->outerSize(); ++column)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(*K, column); it; ++it)
         {
           const auto r = free_index[it.row()], c = free_index[it.col()];
-          if (r < 0)
-            continue;
-          if (c >= 0)
-            free_entries.emplace_back(r, c, it.value());
-          else
-            rhs[r] -= it.value() * u[it.col()];
+          if (r >= 0 && c >= 0)
+            free_entries.emplace_back(r, c, it.value()); // lower: r >= c as row >= col
+          // The entry stands for (row, col) and (col, row).
+          for (std::size_t s = 0; s < strains.size(); ++s)
+            {
+              if (r >= 0 && c < 0)
+                rhs[s][r] -= it.value() * u[s][it.col()];
+              if (c >= 0 && r < 0)
+                rhs[s][c] -= it.value() * u[s][it.row()];
+            }
         }
+    K.reset();
     Eigen::SparseMatrix<double> K_ff(free_count, free_count);
     K_ff.setFromTriplets(free_entries.begin(), free_entries.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K_ff);
+    std::vector<Eigen::Triplet<double>>().swap(free_entries);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver(K_ff);
     if (solver.info() != Eigen::Success)
       throw std::runtime_error("elastic test: the bond network's stiffness matrix is singular "
                                "(a mechanism among the free particles)");
-    const Eigen::VectorXd u_free = solver.solve(rhs);
-    for (std::size_t d = 0; d < dofs; ++d)
-      if (free_index[d] >= 0)
-        u[d] = u_free[free_index[d]];
-
-    auto &contacts = outcome.relaxation.contacts;
-    contacts.reserve(b.size());
-    for (std::size_t k = 0; k < b.size(); ++k)
+    std::vector<ElasticTestOutcome> outcomes(strains.size());
+    for (std::size_t s = 0; s < strains.size(); ++s)
       {
-        const BondRows &r = rows[k];
-        const std::uint32_t i = b.i[k], j = b.j[k];
-        const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
-                                                  3 * j, 3 * j + 1, 3 * j + 2};
-        double d_n = 0.0, d_t = 0.0, gamma = 0.0;
-        for (int a = 0; a < 6; ++a)
-          {
-            d_n += r.normal[a] * u[index[a]];
-            d_t += r.tangential[a] * u[index[a]];
-            gamma += r.rotation[a] * u[index[a]];
-          }
-        ContactRecord c{};
-        c.particle_i       = p.id[i];
-        c.particle_j       = p.id[j];
-        c.bonded           = true;
-        c.normal_force     = contact.normal_stiffness * d_n;
-        c.tangential_force = contact.tangential_stiffness * d_t;
-        c.moment           = contact.rotational_stiffness * gamma;
-        c.zeta             = 0.0;
-        c.force_x          = c.normal_force * r.nx + c.tangential_force * r.tx;
-        c.force_y          = c.normal_force * r.ny + c.tangential_force * r.ty;
-        c.contact_x        = r.contact_x;
-        c.contact_y        = r.contact_y;
-        c.branch_x         = p.x[j] - p.x[i];
-        c.branch_y         = p.y[j] - p.y[i];
-        contacts.push_back(c);
+        const Eigen::VectorXd u_free = solver.solve(rhs[s]);
+        for (std::size_t d = 0; d < dofs; ++d)
+          if (free_index[d] >= 0)
+            u[s][d] = u_free[free_index[d]];
+        outcomes[s] = bond_actions(sample, contact, rows, u[s]);
+        outcomes[s].interior_radius = interior_radius;
+        outcomes[s].held_particles  = held_particles;
       }
-    outcome.relaxation.criterion = "linear solve (sparse LDL^T)";
-    return outcome;
+    return outcomes;
+  }
+
+  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample, const ContactParameters &contact,
+                                                 const HomogeneousStrain &strain,
+                                                 const double             boundary_width)
+  {
+    return linear_strained_equilibria(sample, contact, {strain}, boundary_width).front();
   }
 } // namespace swellcheck::dem

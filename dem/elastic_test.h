@@ -46,4 +46,11 @@ namespace swellcheck::dem
                                                  const ContactParameters &contact,
                                                  const HomogeneousStrain &strain,
                                                  double                   boundary_width);
+
+  /// The same for several strains of one sample, with one factorisation;
+  /// the outcomes in the order of `strains`.
+  std::vector<ElasticTestOutcome> linear_strained_equilibria(const Sample &sample,
+                                                             const ContactParameters &contact,
+                                                             const std::vector<HomogeneousStrain> &strains,
+                                                             double boundary_width);
 } // namespace swellcheck::dem

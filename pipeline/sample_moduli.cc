@@ -50,12 +50,15 @@ namespace swellcheck::pipeline
     rundir::ElasticTest test;
     test.strain         = strain;
     test.boundary_width = elastic_test_boundary_width_diameters * d_min;
-    const auto stress = [&](const dem::HomogeneousStrain &imposed) {
-      const auto outcome =
-        relaxation_tolerance
-          ? dem::strained_equilibrium(sample, contact, imposed, test.boundary_width,
-                                      *relaxation_tolerance)
-          : dem::linear_strained_equilibrium(sample, contact, imposed, test.boundary_width);
+    const std::vector<dem::HomogeneousStrain> strains = {{strain, 0.0, strain}, {strain, 0.0, -strain}};
+    std::vector<dem::ElasticTestOutcome>      outcomes;
+    if (relaxation_tolerance)
+      for (const auto &imposed : strains)
+        outcomes.push_back(dem::strained_equilibrium(sample, contact, imposed, test.boundary_width,
+                                                     *relaxation_tolerance));
+    else // one factorisation for both
+      outcomes = dem::linear_strained_equilibria(sample, contact, strains, test.boundary_width);
+    const auto stress = [&](const dem::ElasticTestOutcome &outcome) {
       std::vector<compare::ContactForce> contacts;
       for (const auto &record : outcome.relaxation.contacts)
         contacts.push_back(rundir::to_contact_force(record));
@@ -69,8 +72,7 @@ namespace swellcheck::pipeline
       grid.outer_radius   = sample.initial_radius + d_min;
       return compare::annulus_stress_profile(contacts, grid).front().cartesian;
     };
-    test.moduli = compare::moduli_from_strain_tests(stress({strain, 0.0, strain}),
-                                                    stress({strain, 0.0, -strain}), strain);
+    test.moduli = compare::moduli_from_strain_tests(stress(outcomes[0]), stress(outcomes[1]), strain);
     return test;
   }
 } // namespace swellcheck::pipeline

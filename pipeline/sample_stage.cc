@@ -41,18 +41,32 @@ namespace swellcheck::pipeline
               {"preparation_wall_s", wall_seconds}};
     }
 
-    void print_statistics(std::ostream &log, const nlohmann::json &info)
+    // The statistics sample.json gives; those it lacks (a sample written by
+    // hand or by another program) computed from the sample, and said so.
+    void print_statistics(std::ostream &log, const nlohmann::json &info, const dem::Sample &sample)
     {
-      log << "  sample: " << info.at("n_particles") << " disks, " << info.at("n_bonds")
-          << " bonds, R0 = " << info.at("R0").get<double>()
-          << ", solid fraction " << info.at("solid_fraction").get<double>()
-          << " (whole circle " << info.at("solid_fraction_whole_circle").get<double>() << ")"
-          << ", coordination " << info.at("coordination").get<double>() << " ("
-          << info.at("coordination_without_rattlers").get<double>() << " without "
-          << info.at("rattlers") << " rattlers), residual unbalanced force "
-          << info.at("residual_unbalanced_force_ratio").get<double>() << " of the mean";
-      if (info.contains("preparation_wall_s"))
-        log << ", prepared in " << info.at("preparation_wall_s").get<double>() << " s";
+      const dem::SampleStatistics s = dem::sample_statistics(sample);
+      bool                        computed = false;
+      const auto number = [&](const char *key, const double fallback) {
+        const auto found = info.find(key);
+        if (found != info.end() && found->is_number())
+          return found->get<double>();
+        computed = true;
+        return fallback;
+      };
+      log << "  sample: " << s.n_particles << " disks, " << s.n_bonds
+          << " bonds, R0 = " << s.R0 << ", solid fraction " << number("solid_fraction", s.solid_fraction)
+          << " (whole circle " << number("solid_fraction_whole_circle", s.solid_fraction_whole) << ")"
+          << ", coordination " << number("coordination", s.coordination) << " ("
+          << number("coordination_without_rattlers", s.coordination_without_rattlers) << " without "
+          << number("rattlers", double(s.rattlers)) << " rattlers)";
+      if (info.contains("residual_unbalanced_force_ratio") && info["residual_unbalanced_force_ratio"].is_number())
+        log << ", residual unbalanced force " << info["residual_unbalanced_force_ratio"].get<double>()
+            << " of the mean";
+      if (info.contains("preparation_wall_s") && info["preparation_wall_s"].is_number())
+        log << ", prepared in " << info["preparation_wall_s"].get<double>() << " s";
+      if (computed)
+        log << " (statistics sample.json lacks computed from the sample)";
       log << '\n';
     }
   } // namespace
@@ -74,9 +88,11 @@ namespace swellcheck::pipeline
     admissible_simulation(run, prepared.sample, parameters); // before anything is written
     rundir::write_sample_directory(run.directory, prepared.sample, parameters.sample,
                            statistics_json(prepared, wall.count()));
-    print_statistics(*run.log, rundir::read_sample_information(
-                                 rundir::read_text_file(run.directory.path("sample/sample.json")),
-                                 run.directory.path("sample").string()));
+    print_statistics(*run.log,
+                     rundir::read_sample_information(
+                       rundir::read_text_file(run.directory.path("sample/sample.json")),
+                       run.directory.path("sample").string()),
+                     prepared.sample);
   }
 
   void run_sample_stage(const SceneRun &run)
@@ -110,13 +126,14 @@ namespace swellcheck::pipeline
       }
     // The embedded files are checked like any; the scene's demands on the
     // sample before anything is written.
-    admissible_simulation(run, rundir::read_sample(texts, origin, wanted), run.scene.dem_parameters());
+    const dem::Sample sample = rundir::read_sample(texts, origin, wanted);
+    admissible_simulation(run, sample, run.scene.dem_parameters());
     // Copied verbatim, so that the hash still holds.
     run.directory.write_text("sample/particles.csv", texts.particles_csv);
     run.directory.write_text("sample/bonds.csv", texts.bonds_csv);
     run.directory.write_text("sample/sample.json", texts.sample_json);
     *run.log << "  sample from " << origin << '\n';
-    print_statistics(*run.log, rundir::read_sample_information(texts.sample_json, origin));
+    print_statistics(*run.log, rundir::read_sample_information(texts.sample_json, origin), sample);
   }
 
   dem::Sample read_run_sample(const SceneRun &run)

@@ -8,3 +8,8 @@ add_executable(swellcheck-bench
 )
 target_link_libraries(swellcheck-bench PRIVATE swellcheck_pipeline benchmark::benchmark_main)
 swellcheck_target_defaults(swellcheck-bench)
+
+# A lattice sample directory for whole-run measurements (write_lattice_sample.cc).
+add_executable(swellcheck-lattice-sample write_lattice_sample.cc)
+target_link_libraries(swellcheck-lattice-sample PRIVATE swellcheck_rundir swellcheck_dem)
+swellcheck_target_defaults(swellcheck-lattice-sample)

@@ -1,6 +1,7 @@
 // Static relaxation with the background drag (dem/static_relaxation.h): the
 // drag leaves the equilibrium where it is, and with it the preparation's
 // relaxation grows with the sample's radius, not its area.
+#include "dem/elastic_test.h"
 #include "dem/sample_preparation.h"
 #include "dem/static_relaxation.h"
 
@@ -179,5 +180,46 @@ namespace swellcheck::dem
     };
     const double small = relaxation_steps(200), large = relaxation_steps(800);
     EXPECT_LT(large / small, 2.5) << small << " -> " << large << " steps";
+  }
+} // namespace swellcheck::dem
+
+namespace swellcheck::dem
+{
+  TEST(LinearElasticTest, SeveralStrainsWithOneFactorisationGiveEachStrainsOwnSolve)
+  {
+    // linear_strained_equilibria factorises once for all strains and reads
+    // K's lower half; each outcome must be the single-strain solve's.
+    SampleParameters parameters;
+    parameters.particles = 400;
+    const Sample sample  = make_bonded_triangular_lattice(parameters);
+    // A lattice deforms affinely: distort it so the solve has work to do.
+    Sample distorted = sample;
+    for (std::size_t k = 0; k < distorted.particles.size(); ++k)
+      distorted.particles.x[k] += 0.01 * std::sin(3.0 * k);
+    Bonds rebonded;
+    for (std::size_t k = 0; k < sample.bonds.size(); ++k)
+      rebonded.add(distorted.particles, sample.bonds.i[k], sample.bonds.j[k]);
+    distorted.bonds = rebonded;
+    const ContactParameters              contact;
+    const std::vector<HomogeneousStrain> strains = {{1e-4, 0.0, 1e-4}, {1e-4, 0.0, -1e-4}, {0.0, 2e-4, 0.0}};
+    const auto together = linear_strained_equilibria(distorted, contact, strains, 3.0);
+    ASSERT_EQ(together.size(), strains.size());
+    for (std::size_t s = 0; s < strains.size(); ++s)
+      {
+        const auto alone = linear_strained_equilibrium(distorted, contact, strains[s], 3.0);
+        ASSERT_EQ(alone.relaxation.contacts.size(), together[s].relaxation.contacts.size());
+        double largest = 0.0, difference = 0.0;
+        for (std::size_t c = 0; c < alone.relaxation.contacts.size(); ++c)
+          {
+            const auto &a = alone.relaxation.contacts[c], &b = together[s].relaxation.contacts[c];
+            largest    = std::max(largest, std::abs(a.normal_force));
+            difference = std::max({difference, std::abs(a.normal_force - b.normal_force),
+                                   std::abs(a.tangential_force - b.tangential_force),
+                                   std::abs(a.moment - b.moment)});
+          }
+        EXPECT_GT(largest, 0.0);
+        EXPECT_EQ(difference, 0.0) << "strain " << s;
+        EXPECT_EQ(alone.held_particles, together[s].held_particles);
+      }
   }
 } // namespace swellcheck::dem
