@@ -3,10 +3,9 @@
 #include "dem/contact_forces.h"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 
 #include <array>
-#include <memory>
 #include <vector>
 
 #include <algorithm>
@@ -49,6 +48,9 @@ namespace swellcheck::dem
   }
   namespace
   {
+    // Relative residual |K_ff u - f| / |f| the linear elastic test stops at.
+    constexpr double linear_solve_tolerance = 1e-12;
+
     // Per bond: the rows of d_n, d_t and gamma over (u_i, v_i, theta_i,
     // u_j, v_j, theta_j), at the reference state (edge points coincide).
     struct BondRows
@@ -96,7 +98,8 @@ namespace swellcheck::dem
           c.branch_y         = p.y[j] - p.y[i];
           contacts.push_back(c);
         }
-      outcome.relaxation.criterion = "linear solve (sparse LDL^T)";
+      outcome.relaxation.criterion = "linear solve (conjugate gradients, relative residual < " +
+                                     std::to_string(linear_solve_tolerance) + ")";
       return outcome;
     }
   } // namespace
@@ -114,11 +117,18 @@ namespace swellcheck::dem
     const double cx = sample.centre_x, cy = sample.centre_y;
 
     std::vector<BondRows> rows(b.size());
-    // Lower triangle only (K is symmetric; the solver and the products
-    // below read that half): 21 entries a bond instead of 36.
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(21 * b.size());
     std::vector<std::size_t> bonds_of(n, 0);
+    // K's diagonal, for the degrees of freedom without stiffness.
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(dofs);
+    const auto index_of = [&](const std::size_t k) {
+      const std::uint32_t i = b.i[k], j = b.j[k];
+      return std::array<std::size_t, 6>{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
+    };
+    const auto stiffness = [&](const BondRows &r, const int a, const int c) {
+      return contact.normal_stiffness * r.normal[a] * r.normal[c] +
+             contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
+             contact.rotational_stiffness * r.rotation[a] * r.rotation[c];
+    };
     for (std::size_t k = 0; k < b.size(); ++k)
       {
         const std::uint32_t i = b.i[k], j = b.j[k];
@@ -148,19 +158,10 @@ namespace swellcheck::dem
         r.normal     = row(r.nx, r.ny);
         r.tangential = row(r.tx, r.ty);
         r.rotation   = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
-        const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
-                                                  3 * j, 3 * j + 1, 3 * j + 2};
+        const auto index = index_of(k);
         for (int a = 0; a < 6; ++a)
-          for (int c = 0; c < 6; ++c)
-            if (index[a] >= index[c])
-              entries.emplace_back(index[a], index[c],
-                                 contact.normal_stiffness * r.normal[a] * r.normal[c] +
-                                   contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
-                                   contact.rotational_stiffness * r.rotation[a] * r.rotation[c]);
+          diagonal[Eigen::Index(index[a])] += stiffness(r, a, a);
       }
-    auto K = std::make_unique<Eigen::SparseMatrix<double>>(dofs, dofs); // lower triangle
-    K->setFromTriplets(entries.begin(), entries.end());
-    std::vector<Eigen::Triplet<double>>().swap(entries);
 
     // Held degrees of freedom (the same for every strain).
     const double        interior_radius = sample.initial_radius - boundary_width;
@@ -175,11 +176,9 @@ namespace swellcheck::dem
     // A degree of freedom with no stiffness of its own (to round-off of the
     // largest) would make K_ff singular: it is held (a rotation at zero, a
     // translation at its affine value).
-    double largest_diagonal = 0.0;
+    const double largest_diagonal = dofs ? diagonal.maxCoeff() : 0.0;
     for (std::size_t d = 0; d < dofs; ++d)
-      largest_diagonal = std::max(largest_diagonal, K->coeff(d, d));
-    for (std::size_t d = 0; d < dofs; ++d)
-      if (K->coeff(d, d) <= 1e-12 * largest_diagonal)
+      if (diagonal[Eigen::Index(d)] <= 1e-12 * largest_diagonal)
         held[d] = 1;
     std::vector<std::ptrdiff_t> free_index(dofs, -1);
     std::ptrdiff_t              free_count = 0;
@@ -198,40 +197,74 @@ namespace swellcheck::dem
           u[s][3 * q + 1] = e.xy * dx + e.yy * dy;
         }
 
-    // K_ff u_f = -K_fh u_h for every strain; K (its lower half) read once.
-    std::vector<Eigen::Triplet<double>> free_entries;
-    std::vector<Eigen::VectorXd>        rhs(strains.size(), Eigen::VectorXd::Zero(free_count));
-    for (int column = 0; column < K->outerSize(); ++column)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(*K, column); it; ++it)
-        {
-          const auto r = free_index[it.row()], c = free_index[it.col()];
-          if (r >= 0 && c >= 0)
-            free_entries.emplace_back(r, c, it.value()); // lower: r >= c as row >= col
-          // The entry stands for (row, col) and (col, row).
-          for (std::size_t s = 0; s < strains.size(); ++s)
+    // K_ff (its lower half) assembled in place, bond by bond, and
+    // K_ff u_f = -K_fh u_h for every strain: no triplets and no whole K
+    // (at 100000 disks they had been 220 MB of the peak).
+    Eigen::VectorXi per_column = Eigen::VectorXi::Zero(free_count);
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const auto index = index_of(k);
+        for (int a = 0; a < 6; ++a)
+          for (int c = 0; c < 6; ++c)
             {
-              if (r >= 0 && c < 0)
-                rhs[s][r] -= it.value() * u[s][it.col()];
-              if (c >= 0 && r < 0)
-                rhs[s][c] -= it.value() * u[s][it.row()];
+              const auto r = free_index[index[a]], col = free_index[index[c]];
+              if (r >= 0 && col >= 0 && r >= col)
+                ++per_column[col];
             }
-        }
-    K.reset();
+      }
     Eigen::SparseMatrix<double> K_ff(free_count, free_count);
-    K_ff.setFromTriplets(free_entries.begin(), free_entries.end());
-    std::vector<Eigen::Triplet<double>>().swap(free_entries);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver(K_ff);
-    if (solver.info() != Eigen::Success)
-      throw std::runtime_error("elastic test: the bond network's stiffness matrix is singular "
-                               "(a mechanism among the free particles)");
+    K_ff.reserve(per_column);
+    std::vector<Eigen::VectorXd> rhs(strains.size(), Eigen::VectorXd::Zero(free_count));
+    for (std::size_t k = 0; k < b.size(); ++k)
+      {
+        const BondRows &bond  = rows[k];
+        const auto      index = index_of(k);
+        for (int a = 0; a < 6; ++a)
+          {
+            const auto r = free_index[index[a]];
+            if (r < 0)
+              continue;
+            for (int c = 0; c < 6; ++c)
+              {
+                const double value = stiffness(bond, a, c);
+                const auto   col   = free_index[index[c]];
+                if (col < 0)
+                  for (std::size_t s = 0; s < strains.size(); ++s)
+                    rhs[s][r] -= value * u[s][Eigen::Index(index[c])];
+                else if (r >= col)
+                  K_ff.coeffRef(r, col) += value;
+              }
+          }
+      }
+    K_ff.makeCompressed();
+    // Conjugate gradients preconditioned by the diagonal: memory of K_ff's
+    // order (a sparse LDL^T's factor took 540 MB at 100000 disks, this
+    // solve under 100 MB) and 2.7 times faster there (6.7 s against 17.7
+    // s; 1100 iterations), the same E and nu to six digits.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+    solver.setTolerance(linear_solve_tolerance);
+    // Its iterations grow as the sample's radius (1100 at 100000 disks, 229
+    // at 1133): a budget a hundred times that tells a mechanism in time.
+    const auto budget = Eigen::Index(1000 + 100 * std::sqrt(double(free_count)));
+    solver.setMaxIterations(budget);
+    solver.compute(K_ff);
     std::vector<ElasticTestOutcome> outcomes(strains.size());
     for (std::size_t s = 0; s < strains.size(); ++s)
       {
         const Eigen::VectorXd u_free = solver.solve(rhs[s]);
+        if (solver.info() != Eigen::Success)
+          throw std::runtime_error(
+            "elastic test: conjugate gradients stopped at a relative residual of " +
+            std::to_string(solver.error()) + " after " + std::to_string(solver.iterations()) +
+            " iterations (needed " + std::to_string(linear_solve_tolerance) +
+            "): the free particles' bond network has a mechanism");
+        outcomes[s].relaxation.steps = std::uint64_t(solver.iterations());
         for (std::size_t d = 0; d < dofs; ++d)
           if (free_index[d] >= 0)
             u[s][d] = u_free[free_index[d]];
-        outcomes[s] = bond_actions(sample, contact, rows, u[s]);
+        const std::uint64_t iterations = outcomes[s].relaxation.steps;
+        outcomes[s]                    = bond_actions(sample, contact, rows, u[s]);
+        outcomes[s].relaxation.steps   = iterations;
         outcomes[s].interior_radius = interior_radius;
         outcomes[s].held_particles  = held_particles;
       }

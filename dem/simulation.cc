@@ -334,9 +334,16 @@ namespace swellcheck::dem
     // A snapshot is taken at the end of the first step reaching its time.
     while (next_snapshot_ < snapshot_times_.size() && snapshot_times_[next_snapshot_] <= time_)
       {
-        result_.snapshots.push_back(make_snapshot());
+        Snapshot snapshot = make_snapshot();
         if (observer_.on_snapshot)
-          observer_.on_snapshot(result_.snapshots.back());
+          observer_.on_snapshot(snapshot);
+        if (!observer_.keep_snapshots)
+          {
+            // Moved-from temporaries: `= {}` would keep the vectors' capacity.
+            snapshot.particles = ParticleSnapshot();
+            snapshot.contacts  = std::vector<ContactRecord>();
+          }
+        result_.snapshots.push_back(std::move(snapshot));
         ++next_snapshot_;
       }
   }
@@ -352,6 +359,9 @@ namespace swellcheck::dem
     // Re-evaluating the same state with a zero step reproduces this step's
     // actions exactly (histories and loads unchanged, no new rupture).
     std::vector<BreakRecord> breaks;
+    // At most every bond and every frictional pair: one allocation, not a
+    // doubling vector's 1.5 to 2 times (a third of a 100000-disk run's peak).
+    snapshot.contacts.reserve(system_.bonds.size() + system_.contacts.size());
     evaluate_contacts(system_, law_, 0.0, time_, step_, breaks, &snapshot.contacts);
     if (!breaks.empty())
       throw std::logic_error("snapshot re-evaluation broke a bond");

@@ -36,6 +36,11 @@ namespace swellcheck::dem
     std::function<void(const SeriesRow &)>   on_series;
     std::function<void(const BreakRecord &)> on_break;
     std::function<void(const Snapshot &)>    on_snapshot;
+    /// false: RunResult::snapshots keeps each requested snapshot's time,
+    /// step and radius only, its particles and contacts handed to
+    /// on_snapshot and dropped (a large run's snapshots need not all sit in
+    /// memory). The final state is kept whole either way.
+    bool keep_snapshots = true;
   };
 
   class Simulation

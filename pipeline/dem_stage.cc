@@ -141,35 +141,40 @@ namespace swellcheck::pipeline
     }();
     const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
     const auto start = std::chrono::steady_clock::now();
+    // The snapshots go to their files as they come, staged until the run
+    // has ended well (a run that throws leaves none of them).
+    rundir::SnapshotFiles snapshot_files(run.directory, run.scene.output_parameters().write_vtu);
+    dem::RunObserver      observer;
+    observer.on_snapshot    = [&snapshot_files](const dem::Snapshot &s) { snapshot_files.add(s); };
+    observer.keep_snapshots = false;
     if (run.progress_bar)
       {
         // Fraction of the end time simulated, and the time left at the rate so far.
         const double end_time = parameters.integration.end_time;
-        simulation->set_observer({[&run, start, end_time](const dem::SeriesRow &row) {
-                                    const double fraction = std::min(1.0, row.time / end_time);
-                                    const std::chrono::duration<double> wall =
-                                      std::chrono::steady_clock::now() - start;
-                                    const int filled = int(30 * fraction);
-                                    *run.log << "\r  dem [" << std::string(filled, '#')
-                                             << std::string(30 - filled, '.') << "] "
-                                             << int(100 * fraction) << "%, t = " << int(row.time)
-                                             << ", about "
-                                             << (fraction > 0 ? int(wall.count() * (1 - fraction) / fraction) : 0)
-                                             << " s left   " << std::flush;
-                                  },
-                                  {}, {}});
+        observer.on_series = [&run, start, end_time](const dem::SeriesRow &row) {
+          const double fraction = std::min(1.0, row.time / end_time);
+          const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+          const int filled = int(30 * fraction);
+          *run.log << "\r  dem [" << std::string(filled, '#') << std::string(30 - filled, '.') << "] "
+                   << int(100 * fraction) << "%, t = " << int(row.time) << ", about "
+                   << (fraction > 0 ? int(wall.count() * (1 - fraction) / fraction) : 0) << " s left   "
+                   << std::flush;
+        };
       }
+    simulation->set_observer(observer);
     const dem::RunResult result = simulation->run(); // NumericalInstability: nothing is written
     if (run.progress_bar)
       *run.log << '\r' << std::string(72, ' ') << '\r';
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
 
-    rundir::write_dem_results(run.directory, result, run.scene.output_parameters().write_vtu);
+    rundir::write_dem_results(run.directory, result, snapshot_files);
 
     rundir::write_elastic_test(run.directory, elastic);
     *run.log << "  elastic test: E = " << elastic.moduli.youngs << ", nu = " << elastic.moduli.poisson
              << " (" << elastic_wall.count() << " s)\n";
     const double particle_steps = double(result.steps) * double(particles);
+    // The loop's own time: the requested snapshots were written during it.
+    const double stepping_s = wall.count() - snapshot_files.seconds_writing();
     nlohmann::json info = {
       {"stop_reason", dem::to_string(result.stop_reason)},
       {"end_time", result.final_state.time},
@@ -179,16 +184,18 @@ namespace swellcheck::pipeline
       {"breaks", result.breaks.size()},
       {"snapshots", result.snapshots.size() + 1},
       {"wall_s", wall.count()},
+      {"snapshot_files_s", snapshot_files.seconds_writing()},
       // The threads the loops ran on: one below dem::parallel_threshold.
       {"threads", dem::run_in_parallel(particles) ? dem::thread_count() : 1u},
-      {"particle_steps_per_second", wall.count() > 0.0 ? particle_steps / wall.count() : 0.0}};
+      {"particle_steps_per_second", stepping_s > 0.0 ? particle_steps / stepping_s : 0.0}};
     if (result.swelling_particle >= 0)
       info["swelling_particle"] = result.swelling_particle;
     run.directory.write_text("dem/run.json", info.dump(2) + "\n");
     *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
              << result.time_step / result.critical_time_step << " of critical), stopped at t = "
              << result.final_state.time << " (" << dem::to_string(result.stop_reason) << "), "
-             << result.breaks.size() << " broken bonds, " << wall.count() << " s\n";
+             << result.breaks.size() << " broken bonds, " << wall.count() << " s ("
+             << snapshot_files.seconds_writing() << " s of it writing snapshots)\n";
   }
   void use_threads(const unsigned threads)
   {

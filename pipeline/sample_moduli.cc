@@ -56,7 +56,7 @@ namespace swellcheck::pipeline
       for (const auto &imposed : strains)
         outcomes.push_back(dem::strained_equilibrium(sample, contact, imposed, test.boundary_width,
                                                      *relaxation_tolerance));
-    else // one factorisation for both
+    else // one assembly for both
       outcomes = dem::linear_strained_equilibria(sample, contact, strains, test.boundary_width);
     const auto stress = [&](const dem::ElasticTestOutcome &outcome) {
       std::vector<compare::ContactForce> contacts;

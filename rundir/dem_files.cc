@@ -4,7 +4,9 @@
 
 #include "rundir/csv_writer.h"
 
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -63,44 +65,78 @@ namespace swellcheck::rundir
       csv.row({c.particle_i, c.particle_j, c.bonded, c.normal_force, c.tangential_force, c.moment,
                c.zeta, c.force_x, c.force_y, c.contact_x, c.contact_y, c.branch_x, c.branch_y});
   }
-  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
-                         const bool vtu)
+  SnapshotFiles::SnapshotFiles(const RunDirectory &directory, const bool vtu)
+    : directory_(directory)
+    , vtu_(vtu)
+  {}
+
+  SnapshotFiles::~SnapshotFiles()
   {
-    directory.write("dem/series.csv", [&](std::ostream &out) { write_series(out, result.series); });
-    directory.write("dem/breaks.csv", [&](std::ostream &out) { write_breaks(out, result.breaks); });
-    std::vector<const dem::Snapshot *> snapshots;
-    for (const auto &snapshot : result.snapshots)
-      snapshots.push_back(&snapshot);
-    snapshots.push_back(&result.final_state);
-    std::vector<std::pair<double, std::string>> particle_records, contact_records;
-    directory.write("dem/snapshots.csv", [&](std::ostream &out) {
+    std::error_code ignored;
+    for (const auto &[temporary, final] : staged_)
+      std::filesystem::remove(temporary, ignored);
+  }
+
+  void SnapshotFiles::add(const dem::Snapshot &snapshot)
+  {
+    const auto        start = std::chrono::steady_clock::now();
+    const std::size_t k     = rows_.size();
+    const auto        stage = [&](const std::string &what, const std::string &extension,
+                           const std::function<void(std::ostream &)> &write) {
+      const auto final = directory_.path("dem/snapshots/" + snapshot_file(k, what, extension));
+      staged_.emplace_back(write_staged_file(final, write), final);
+    };
+    stage("particles", "csv", [&](std::ostream &out) { write_snapshot_particles(out, snapshot); });
+    stage("contacts", "csv", [&](std::ostream &out) { write_snapshot_contacts(out, snapshot); });
+    if (vtu_)
+      {
+        const auto cycle = static_cast<unsigned>(k);
+        stage("particles", "vtu", [&](std::ostream &out) { write_particles_vtu(out, snapshot, cycle); });
+        stage("contacts", "vtu", [&](std::ostream &out) { write_contacts_vtu(out, snapshot, cycle); });
+      }
+    rows_.push_back({snapshot.time, snapshot.step, snapshot.radius});
+    seconds_writing_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  void SnapshotFiles::commit()
+  {
+    for (const auto &[temporary, final] : staged_)
+      std::filesystem::rename(temporary, final);
+    staged_.clear();
+    directory_.write("dem/snapshots.csv", [&](std::ostream &out) {
       CsvWriter csv(out, {"index", "t", "step", "R", "particles", "contacts"});
-      for (std::size_t k = 0; k < snapshots.size(); ++k)
-        csv.row({k, snapshots[k]->time, snapshots[k]->step, snapshots[k]->radius,
+      for (std::size_t k = 0; k < rows_.size(); ++k)
+        csv.row({k, rows_[k].time, rows_[k].step, rows_[k].radius,
                  "snapshots/" + snapshot_file(k, "particles", "csv"),
                  "snapshots/" + snapshot_file(k, "contacts", "csv")});
     });
-    for (std::size_t k = 0; k < snapshots.size(); ++k)
+    if (!vtu_)
+      return;
+    std::vector<std::pair<double, std::string>> particle_records, contact_records;
+    for (std::size_t k = 0; k < rows_.size(); ++k)
       {
-        const dem::Snapshot &snapshot = *snapshots[k];
-        directory.write("dem/snapshots/" + snapshot_file(k, "particles", "csv"),
-                        [&](std::ostream &out) { write_snapshot_particles(out, snapshot); });
-        directory.write("dem/snapshots/" + snapshot_file(k, "contacts", "csv"),
-                        [&](std::ostream &out) { write_snapshot_contacts(out, snapshot); });
-        if (!vtu)
-          continue;
-        const auto cycle = static_cast<unsigned>(k);
-        directory.write("dem/snapshots/" + snapshot_file(k, "particles", "vtu"),
-                        [&](std::ostream &out) { write_particles_vtu(out, snapshot, cycle); });
-        directory.write("dem/snapshots/" + snapshot_file(k, "contacts", "vtu"),
-                        [&](std::ostream &out) { write_contacts_vtu(out, snapshot, cycle); });
-        particle_records.emplace_back(snapshot.time, "snapshots/" + snapshot_file(k, "particles", "vtu"));
-        contact_records.emplace_back(snapshot.time, "snapshots/" + snapshot_file(k, "contacts", "vtu"));
+        particle_records.emplace_back(rows_[k].time, "snapshots/" + snapshot_file(k, "particles", "vtu"));
+        contact_records.emplace_back(rows_[k].time, "snapshots/" + snapshot_file(k, "contacts", "vtu"));
       }
-    if (vtu)
-      {
-        directory.write("dem/particles.pvd", [&](std::ostream &out) { write_pvd(out, particle_records); });
-        directory.write("dem/contacts.pvd", [&](std::ostream &out) { write_pvd(out, contact_records); });
-      }
+    directory_.write("dem/particles.pvd", [&](std::ostream &out) { write_pvd(out, particle_records); });
+    directory_.write("dem/contacts.pvd", [&](std::ostream &out) { write_pvd(out, contact_records); });
+  }
+
+  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
+                         SnapshotFiles &streamed)
+  {
+    directory.write("dem/series.csv", [&](std::ostream &out) { write_series(out, result.series); });
+    directory.write("dem/breaks.csv", [&](std::ostream &out) { write_breaks(out, result.breaks); });
+    streamed.add(result.final_state);
+    streamed.commit();
+  }
+
+  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
+                         const bool vtu)
+  {
+    SnapshotFiles files(directory, vtu);
+    for (const auto &snapshot : result.snapshots)
+      files.add(snapshot);
+    write_dem_results(directory, result, files);
   }
 } // namespace swellcheck::rundir

@@ -7,6 +7,8 @@
 
 #include "dem/records.h"
 
+#include <cstdint>
+#include <filesystem>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -31,6 +33,43 @@ namespace swellcheck::rundir
   /// dem/snapshots.csv, and with `vtu` the .vtu files and dem/particles.pvd,
   /// dem/contacts.pvd.
   void write_dem_results(const RunDirectory &directory, const dem::RunResult &result, bool vtu);
+
+  /// A run's snapshot files written as the snapshots come (their memory
+  /// freed as the run goes on), each staged under its temporary name:
+  /// commit() renames them all into place and writes dem/snapshots.csv and
+  /// the PVD files, so a run that fails leaves none of them (the destructor
+  /// removes what was staged). Snapshot k gets index k, in order of add().
+  class SnapshotFiles
+  {
+  public:
+    SnapshotFiles(const RunDirectory &directory, bool vtu);
+    ~SnapshotFiles();
+    SnapshotFiles(const SnapshotFiles &)            = delete;
+    SnapshotFiles &operator=(const SnapshotFiles &) = delete;
+
+    void add(const dem::Snapshot &snapshot);
+    void commit();
+    /// Wall time spent in add() so far, in seconds.
+    double seconds_writing() const { return seconds_writing_; }
+
+  private:
+    struct Row
+    {
+      double        time;
+      std::uint64_t step;
+      double        radius;
+    };
+    const RunDirectory &directory_;
+    bool                vtu_;
+    double              seconds_writing_ = 0.0;
+    std::vector<Row>    rows_;
+    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_; ///< temporary, final
+  };
+
+  /// write_dem_results for a run whose requested snapshots went to
+  /// `streamed` as they came: series, breaks, the final state, then commit.
+  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
+                         SnapshotFiles &streamed);
 
   /// The snapshot file names, shared by the writer and the readers.
   std::string snapshot_file(std::size_t index, const std::string &what, const std::string &extension);

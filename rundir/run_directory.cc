@@ -89,8 +89,8 @@ namespace swellcheck::rundir
     return name;
   }
 
-  void write_file_atomically(const std::filesystem::path                &path,
-                             const std::function<void(std::ostream &)> &write)
+  std::filesystem::path write_staged_file(const std::filesystem::path                &path,
+                                          const std::function<void(std::ostream &)> &write)
   {
     namespace fs = std::filesystem;
     if (path.has_parent_path())
@@ -99,15 +99,30 @@ namespace swellcheck::rundir
     InFlight       guard(temporary);
     try
       {
-        {
-          std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-          if (!out)
-            throw std::runtime_error(temporary.string() + ": cannot be opened for writing");
-          write(out);
-          out.flush();
-          if (!out)
-            throw std::runtime_error(path.string() + ": writing failed");
-        }
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out)
+          throw std::runtime_error(temporary.string() + ": cannot be opened for writing");
+        write(out);
+        out.flush();
+        if (!out)
+          throw std::runtime_error(path.string() + ": writing failed");
+      }
+    catch (...)
+      {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw;
+      }
+    return temporary;
+  }
+
+  void write_file_atomically(const std::filesystem::path                &path,
+                             const std::function<void(std::ostream &)> &write)
+  {
+    namespace fs = std::filesystem;
+    const fs::path temporary = write_staged_file(path, write);
+    try
+      {
         fs::rename(temporary, path);
       }
     catch (...)

@@ -19,6 +19,12 @@ namespace swellcheck::rundir
   void write_file_atomically(const std::filesystem::path                &path,
                              const std::function<void(std::ostream &)> &write);
 
+  /// The first half of write_file_atomically: the complete file under
+  /// temporary_name(path), returned; renaming it to `path` is the caller's
+  /// (files that must appear together). On an exception nothing is left.
+  std::filesystem::path write_staged_file(const std::filesystem::path                &path,
+                                          const std::function<void(std::ostream &)> &write);
+
   /// The name under which `path` is written while incomplete.
   std::filesystem::path temporary_name(const std::filesystem::path &path);
 

@@ -185,9 +185,9 @@ namespace swellcheck::dem
 
 namespace swellcheck::dem
 {
-  TEST(LinearElasticTest, SeveralStrainsWithOneFactorisationGiveEachStrainsOwnSolve)
+  TEST(LinearElasticTest, SeveralStrainsAssembledOnceGiveEachStrainsOwnSolve)
   {
-    // linear_strained_equilibria factorises once for all strains and reads
+    // linear_strained_equilibria assembles once for all strains and reads
     // K's lower half; each outcome must be the single-strain solve's.
     SampleParameters parameters;
     parameters.particles = 400;

@@ -112,3 +112,66 @@ namespace swellcheck::rundir
     EXPECT_EQ(pipeline::scene_directories(dir / "a"), (std::vector<std::filesystem::path>{dir / "a"}));
   }
 } // namespace swellcheck::rundir
+
+#include "rundir/dem_files.h"
+
+namespace swellcheck::rundir
+{
+  namespace
+  {
+    dem::Snapshot small_snapshot(const double time)
+    {
+      dem::Snapshot s;
+      s.time      = time;
+      s.step      = std::uint64_t(10 * time);
+      s.radius    = 5.0;
+      s.particles = {{1, 2}, {0.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+      s.contacts  = {{1, 2, true, 0.1, 0.0, 0.0, -0.9, 0.0, 0.1, 0.5, 0.0, 1.0, 0.0}};
+      return s;
+    }
+
+    std::vector<std::string> files_under(const std::filesystem::path &dir)
+    {
+      std::vector<std::string> files;
+      for (const auto &entry : std::filesystem::recursive_directory_iterator(dir))
+        if (entry.is_regular_file())
+          files.push_back(std::filesystem::relative(entry.path(), dir).string());
+      std::sort(files.begin(), files.end());
+      return files;
+    }
+  } // namespace
+
+  TEST(SnapshotFiles, StreamedSnapshotsGiveTheFilesOfTheInMemoryWriter)
+  {
+    dem::RunResult result;
+    result.snapshots   = {small_snapshot(0.0), small_snapshot(1.0)};
+    result.final_state = small_snapshot(1.5);
+    const ScratchDirectory a, b;
+    write_dem_results(RunDirectory(a.path(), "s"), result, true);
+    {
+      const RunDirectory run(b.path(), "s");
+      SnapshotFiles      streamed(run, true);
+      for (const auto &snapshot : result.snapshots)
+        streamed.add(snapshot);
+      write_dem_results(run, result, streamed);
+    }
+    const auto names = files_under(a.path());
+    ASSERT_EQ(names, files_under(b.path()));
+    EXPECT_EQ(names.size(), 2u + 1u + 3u * 4u + 2u); // series, breaks; index; 3 x 4 snapshot files; 2 pvd
+    for (const auto &name : names)
+      EXPECT_EQ(read_file(a.path() / name), read_file(b.path() / name)) << name;
+  }
+
+  TEST(SnapshotFiles, ARunThatEndsWithoutCommitLeavesNoSnapshotFile)
+  {
+    const ScratchDirectory dir;
+    {
+      const RunDirectory run(dir.path(), "s");
+      SnapshotFiles      streamed(run, true);
+      streamed.add(small_snapshot(0.0));
+      streamed.add(small_snapshot(1.0));
+      // The run throws here (a numerical instability, say): no commit.
+    }
+    EXPECT_TRUE(files_under(dir.path()).empty());
+  }
+} // namespace swellcheck::rundir
