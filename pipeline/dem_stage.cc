@@ -123,7 +123,11 @@ namespace swellcheck::pipeline
     if (run.mutation && run.mutation->sample)
       run.mutation->sample(sample);
     const std::size_t     particles  = sample.particles.size();
-    const std::unique_ptr<dem::Simulation> simulation = admissible_simulation(run, sample, parameters);
+    // Built to refuse a scene the sample cannot run, then freed: the
+    // elastic test does not need its state, which had doubled the peak
+    // memory of a large run; it is built again after the test.
+    std::unique_ptr<dem::Simulation> simulation = admissible_simulation(run, sample, parameters);
+    simulation.reset();
     // The separate elastic test of the same sample (compare's E_independent),
     // first: a sample too small for it is refused before the run writes
     // anything. Written after the run, with its results.
@@ -140,6 +144,7 @@ namespace swellcheck::pipeline
         }
     }();
     const std::chrono::duration<double> elastic_wall = std::chrono::steady_clock::now() - elastic_start;
+    simulation = std::make_unique<dem::Simulation>(std::move(sample), parameters); // admitted above
     const auto start = std::chrono::steady_clock::now();
     // The snapshots go to their files as they come, staged until the run
     // has ended well (a run that throws leaves none of them).
