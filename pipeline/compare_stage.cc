@@ -1,6 +1,7 @@
 // The compare stage: a finished run's DEM snapshots against the continuum,
 // the fits of E, failure and cracks, and the checks; writes DIR/SCENE/
 // compare/*.csv and summary.json (DESIGN.md section 3).
+#include "rundir/dem_contract.h"
 #include "rundir/check_json.h"
 #include "rundir/csv_reader.h"
 #include "rundir/csv_writer.h"
@@ -32,6 +33,13 @@ namespace swellcheck::pipeline
 {
   namespace
   {
+    // Who wrote the DEM files (the report names it).
+    nlohmann::json dem_engine_json(const std::filesystem::path &dem_directory)
+    {
+      const rundir::DemEngine engine = rundir::read_dem_engine(dem_directory);
+      return {{"name", engine.name}, {"version", engine.version}, {"dem_contract", engine.contract}};
+    }
+
     nlohmann::json read_json_if_exists(const std::filesystem::path &path)
     {
       if (!std::filesystem::exists(path))
@@ -214,6 +222,7 @@ namespace swellcheck::pipeline
                                 {"verdict", pass ? "pass" : "fail"},
                                 {"field", dem::to_string(dem_parameters.loading.field)},
                                 {"sample", sample_summary(sample)},
+      {"dem_engine", dem_engine_json(dir / "dem")},
                                 {"checks", json_checks},
                                 {"reproduction", nlohmann::json::array()},
                                 {"timing", timing_with_compare(dir, start)}};
@@ -237,6 +246,8 @@ namespace swellcheck::pipeline
     const Scene  scene = Scene::load((dir / "used.prm").string());
     const rundir::RunDirectory run(dir.parent_path(), dir.filename().string());
     run.invalidate_verdicts();
+    // The DEM files against the contract, whoever wrote them, before any is read.
+    rundir::check_dem_directory(dir / "dem");
     const dem::Parameters dem_parameters = scene.dem_parameters();
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
@@ -324,6 +335,7 @@ namespace swellcheck::pipeline
                                       {"field", dem::to_string(dem_parameters.loading.field)},
                                       {"analysis", {{"completed", false}, {"reason", reason}}},
                                       {"sample", sample_summary(sample)},
+      {"dem_engine", dem_engine_json(dir / "dem")},
                                       {"checks", json_checks},
                                       {"reproduction", rundir::claims_to_json(compare::reproduction_table(reproduction))},
                                       {"timing", timing_with_compare(dir, start)}};
@@ -419,6 +431,7 @@ namespace swellcheck::pipeline
       {"verdict", pass ? "pass" : "fail"},
       {"field", dem::to_string(dem_parameters.loading.field)},
       {"sample", sample_summary(sample)},
+      {"dem_engine", dem_engine_json(dir / "dem")},
       {"fit",
        {{"E", a.fit_rate_exact.E},
         {"E_ci95", {a.fit_rate_exact.ci95_low, a.fit_rate_exact.ci95_high}},

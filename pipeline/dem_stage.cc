@@ -1,8 +1,10 @@
 // The DEM stage: the scene's discrete simulation on its sample, written to
 // DIR/SCENE/dem/.
+#include "rundir/dem_contract.h"
 #include "rundir/dem_data.h"
 #include "rundir/dem_files.h"
 #include "rundir/errors.h"
+#include "rundir/version.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/sample_moduli.h"
 
@@ -181,6 +183,10 @@ namespace swellcheck::pipeline
     // The loop's own time: the requested snapshots were written during it.
     const double stepping_s = wall.count() - snapshot_files.seconds_writing();
     nlohmann::json info = {
+      // The DEM contract's keys (docs/dem-contract.md): who wrote these files.
+      {"engine", "swellcheck"},
+      {"engine_version", rundir::version_line()},
+      {"dem_contract", rundir::dem_contract_version},
       {"stop_reason", dem::to_string(result.stop_reason)},
       {"end_time", result.final_state.time},
       {"time_step", result.time_step},

@@ -1,6 +1,7 @@
 #include "reports/report_inputs.h"
 
 #include "rundir/csv_reader.h"
+#include "rundir/dem_contract.h"
 #include "rundir/errors.h"
 
 #include <unordered_map>
@@ -11,7 +12,7 @@ namespace swellcheck::reports
   {
     const auto     dem_directory = scene_directory / "dem";
     const rundir::CsvTable table         = rundir::CsvTable::read(dem_directory / "snapshots.csv");
-    table.require_columns({"t", "particles", "contacts"});
+    table.require_columns(rundir::contract_columns("snapshots.csv"));
     std::vector<SnapshotEntry> entries;
     for (std::size_t row = 0; row < table.rows(); ++row)
       entries.push_back({table.number(row, "t"), dem_directory / table.text(row, "particles"),
@@ -26,7 +27,7 @@ namespace swellcheck::reports
     SnapshotPicture picture;
     picture.time = entry.time;
     const rundir::CsvTable particles = rundir::CsvTable::read(entry.particles);
-    particles.require_columns({"id", "x", "y", "D"});
+    particles.require_columns(rundir::contract_columns("snapshot particles"));
     std::unordered_map<std::uint64_t, std::size_t> index_of;
     for (std::size_t row = 0; row < particles.rows(); ++row)
       {
@@ -36,7 +37,7 @@ namespace swellcheck::reports
            particles.unsigned_integer(row, "id")});
       }
     const rundir::CsvTable contacts = rundir::CsvTable::read(entry.contacts);
-    contacts.require_columns({"i", "j", "bonded", "normal_force"});
+    contacts.require_columns(rundir::contract_columns("snapshot contacts"));
     for (std::size_t row = 0; row < contacts.rows(); ++row)
       {
         const auto i = index_of.find(contacts.unsigned_integer(row, "i"));
@@ -58,7 +59,7 @@ namespace swellcheck::reports
     if (!std::filesystem::exists(path))
       return {};
     const rundir::CsvTable table = rundir::CsvTable::read(path);
-    table.require_columns({"t", "x", "y", "r_over_R"});
+    table.require_columns(rundir::contract_columns("breaks.csv"));
     std::vector<BrokenBond> bonds;
     for (std::size_t row = 0; row < table.rows(); ++row)
       bonds.push_back({table.number(row, "t"), table.number(row, "x"), table.number(row, "y"),

@@ -336,6 +336,21 @@ namespace swellcheck::reports
 
   namespace
   {
+    // Who wrote the DEM files the verdict judges (summary.json's dem_engine,
+    // from dem/run.json: docs/dem-contract.md); nothing for a summary
+    // written before the key.
+    std::string dem_engine_line(const json &summary)
+    {
+      if (!summary.contains("dem_engine") || !summary["dem_engine"].is_object())
+        return "";
+      const json &engine = summary["dem_engine"];
+      const std::string version = text_at(engine, "version", "");
+      return "<p>DEM files written by <b>" + html_escape(text_at(engine, "name", "unknown")) + "</b>" +
+             (version.empty() ? std::string() : " " + html_escape(version)) + " (DEM contract " +
+             (engine.contains("dem_contract") ? engine["dem_contract"].dump() : std::string("?")) +
+             ").</p>\n";
+    }
+
     // The page's header: scene, verdict, what the scene is (HTML), the units,
     // and a table of contents (HTML, may be empty).
     std::string page_header(const SceneReport &report, const std::string &what,
@@ -348,7 +363,7 @@ namespace swellcheck::reports
              "<p class=\"note\">Units: dimensionless throughout, D<sub>min</sub> = 1 (smallest "
              "diameter), particle density 1, E<sub>n</sub> = 1 (normal stiffness); compression "
              "positive.</p>\n" +
-             contents + "</header>\n";
+             dem_engine_line(report.summary) + contents + "</header>\n";
     }
 
     // The uniform and single-particle scenes, and a gradient scene whose

@@ -14,6 +14,7 @@ add_library(swellcheck_rundir STATIC
   check_json.cc
   csv_reader.cc
   csv_writer.cc
+  dem_contract.cc
   dem_data.cc
   dem_files.cc
   dem_vtu.cc

@@ -1,6 +1,7 @@
 #include "rundir/dem_data.h"
 
 #include "rundir/csv_reader.h"
+#include "rundir/dem_contract.h"
 #include "rundir/dem_files.h"
 #include "rundir/errors.h"
 
@@ -32,18 +33,16 @@ namespace swellcheck::rundir
   {
     std::vector<compare::DemSnapshot> snapshots;
     const CsvTable index = CsvTable::read(dem_directory / "snapshots.csv");
-    index.require_columns({"t", "R", "particles", "contacts"});
+    index.require_columns(contract_columns("snapshots.csv"));
     for (std::size_t k = 0; k < index.rows(); ++k)
       {
         const CsvTable p = CsvTable::read(dem_directory / index.text(k, "particles"));
-        p.require_columns({"x", "y", "D"});
+        p.require_columns(contract_columns("snapshot particles"));
         const CsvTable c = CsvTable::read(dem_directory / index.text(k, "contacts"));
-        c.require_columns({"i", "j", "bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y",
-                           "branch_x", "branch_y"});
+        c.require_columns(contract_columns("snapshot contacts"));
         compare::DemSnapshot snapshot;
         snapshot.time   = index.number(k, "t");
         snapshot.radius = index.number(k, "R");
-        p.require_columns({"id"});
         for (std::size_t r = 0; r < p.rows(); ++r)
           {
             snapshot.disks.push_back({p.number(r, "x"), p.number(r, "y"), p.number(r, "D")});
@@ -77,7 +76,7 @@ namespace swellcheck::rundir
   std::vector<compare::BreakEvent> read_dem_breaks(const std::filesystem::path &dem_directory)
   {
     const CsvTable table = CsvTable::read(dem_directory / "breaks.csv");
-    table.require_columns({"t", "i", "j", "x", "y", "r_over_R"});
+    table.require_columns(contract_columns("breaks.csv"));
     std::vector<compare::BreakEvent> breaks;
     for (std::size_t r = 0; r < table.rows(); ++r)
       {
@@ -96,7 +95,7 @@ namespace swellcheck::rundir
   tensile_force_series(const std::filesystem::path &dem_directory)
   {
     const CsvTable table = CsvTable::read(dem_directory / "series.csv");
-    table.require_columns({"t", "max_tensile_force", "mean_tensile_force"});
+    table.require_columns(contract_columns("series.csv"));
     std::vector<std::pair<double, compare::TensileForces>> series;
     for (std::size_t r = 0; r < table.rows(); ++r)
       series.push_back({table.number(r, "t"),
