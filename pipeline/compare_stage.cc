@@ -33,6 +33,24 @@ namespace swellcheck::pipeline
 {
   namespace
   {
+    // The keys of sample.json that compare reads (docs/dem-contract.md):
+    // one message naming the file and the key, not a JSON exception.
+    void require_sample_keys(const nlohmann::json &sample, const std::filesystem::path &path)
+    {
+      const auto refuse = [&](const std::string &key, const std::string &expected) {
+        throw rundir::InputError(path.string() + ": key '" + key + "' missing or not " + expected);
+      };
+      if (!sample.is_object())
+        throw rundir::InputError(path.string() + ": expected a JSON object");
+      if (!sample.contains("n_particles") || !sample["n_particles"].is_number_unsigned())
+        refuse("n_particles", "a count of disks");
+      if (!sample.contains("R0") || !sample["R0"].is_number() || !(sample["R0"].get<double>() > 0.0))
+        refuse("R0", "a radius > 0");
+      if (!sample.contains("centre") || !sample["centre"].is_array() || sample["centre"].size() != 2 ||
+          !sample["centre"][0].is_number() || !sample["centre"][1].is_number())
+        refuse("centre", "[x, y]");
+    }
+
     // Who wrote the DEM files (the report names it).
     nlohmann::json dem_engine_json(const std::filesystem::path &dem_directory)
     {
@@ -251,6 +269,7 @@ namespace swellcheck::pipeline
     const dem::Parameters dem_parameters = scene.dem_parameters();
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
+    require_sample_keys(sample, dir / "sample/sample.json");
     if (dem_parameters.loading.field != dem::SwellingField::gradient || dem_parameters.loading.swelling_rate == 0.0)
       return compare_field_scene(dir, run, dem_parameters, sample, start, log);
     compare::SceneInput in;

@@ -134,3 +134,47 @@ namespace swellcheck::pipeline
     EXPECT_FALSE(std::filesystem::exists(run / "summary.json"));
   }
 } // namespace swellcheck::pipeline
+
+#include "dem/lattice_sample.h"
+#include "rundir/run_directory.h"
+#include "rundir/sample_files.h"
+
+#include <fstream>
+
+namespace swellcheck::pipeline
+{
+  TEST(Pipeline, ASampleWithoutPreparationStatisticsRunsAndABadSampleJsonIsRefusedByName)
+  {
+    // A sample not written by `prepare` (here a lattice; another program's
+    // in general) has no preparation statistics in sample.json: the DEM
+    // stage computes them and says so (it had stopped on a JSON exception
+    // after copying the sample).
+    const ScratchDirectory dir;
+    dem::SampleParameters  parameters;
+    parameters.particles = 300;
+    const rundir::RunDirectory lattice(dir.path(), "lattice");
+    rundir::write_sample_directory(lattice, dem::make_bonded_triangular_lattice(parameters), parameters,
+                                   {{"procedure", "triangular lattice"}});
+    const auto scene = dir / "lattice.prm";
+    std::ofstream(scene) << "subsection Sample\n  set particles = 300\n  set directory = "
+                         << (dir / "lattice" / "sample").string()
+                         << "\nend\nsubsection Integration\n  set end condition = end time\n"
+                            "  set end time = 5\nend\n";
+    const auto out = (dir / "runs").string();
+    const auto dem = run_swellcheck({"dem", scene.string(), "--out", out});
+    ASSERT_EQ(dem.status, rundir::exit_status::success) << dem.err;
+    EXPECT_NE((dem.out + dem.err).find("statistics sample.json lacks computed from the sample"), std::string::npos)
+      << dem.out << dem.err;
+
+    // compare reads R0 of sample.json: without it, one message naming the
+    // file and the key (it had been a JSON exception).
+    const auto run         = dir / "runs" / "lattice";
+    const auto sample_json = run / "sample/sample.json";
+    auto       json        = nlohmann::json::parse(read_file(sample_json));
+    json.erase("R0");
+    std::ofstream(sample_json, std::ios::trunc) << json.dump();
+    const auto compare = run_swellcheck({"compare", run.string()});
+    EXPECT_EQ(compare.status, rundir::exit_status::bad_input);
+    EXPECT_NE(compare.err.find("sample.json: key 'R0' missing"), std::string::npos) << compare.err;
+  }
+} // namespace swellcheck::pipeline
