@@ -43,7 +43,6 @@ namespace
 // Second argument: the placement, 0 random (the paper's), 1 front.
 BENCHMARK(SamplePreparationOfNDisks)
   ->ArgsProduct({{300, 1133, 4000}, {0, 1}})
-  ->Args({20000, 1})
-  ->Args({100000, 1})
+  ->Args({20000, 0})
   ->Unit(benchmark::kSecond)
   ->Iterations(1);
