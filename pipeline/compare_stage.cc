@@ -8,6 +8,7 @@
 #include "rundir/dem_data.h"
 #include "rundir/errors.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/sample_moduli.h"
 #include "rundir/json_file.h"
 #include "rundir/sample_files.h"
 
@@ -49,6 +50,24 @@ namespace swellcheck::pipeline
       if (!sample.contains("centre") || !sample["centre"].is_array() || sample["centre"].size() != 2 ||
           !sample["centre"][0].is_number() || !sample["centre"][1].is_number())
         refuse("centre", "[x, y]");
+    }
+
+    // The elastic test is the sample's and the law's, not the engine's: a
+    // run whose engine wrote none (docs/dem-contract.md) gets swellcheck's,
+    // from its sample/ and the scene's contact law, in dem/elastic_test.json.
+    void provide_elastic_test(const std::filesystem::path &dir, const rundir::RunDirectory &run,
+                              const Scene &scene, std::ostream &log)
+    {
+      if (std::filesystem::exists(dir / "dem/elastic_test.json"))
+        return;
+      const dem::Parameters parameters = scene.dem_parameters();
+      const dem::Sample     sample     = rundir::read_sample_directory(dir / "sample", parameters.sample);
+      const rundir::ElasticTest test =
+        measure_sample_moduli(sample, parameters.contact, scene.compare_parameters().independent_test_strain);
+      rundir::write_elastic_test(run, test);
+      log << "  elastic test: dem/elastic_test.json was missing; computed from sample/ and the scene's "
+             "contact law: E = "
+          << test.moduli.youngs << ", nu = " << test.moduli.poisson << '\n';
     }
 
     // Who wrote the DEM files (the report names it).
@@ -267,6 +286,7 @@ namespace swellcheck::pipeline
     // The DEM files against the contract, whoever wrote them, before any is read.
     rundir::check_dem_directory(dir / "dem");
     const dem::Parameters dem_parameters = scene.dem_parameters();
+    provide_elastic_test(dir, run, scene, log);
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
     require_sample_keys(sample, dir / "sample/sample.json");

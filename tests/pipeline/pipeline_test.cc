@@ -178,3 +178,28 @@ namespace swellcheck::pipeline
     EXPECT_NE(compare.err.find("sample.json: key 'R0' missing"), std::string::npos) << compare.err;
   }
 } // namespace swellcheck::pipeline
+
+namespace swellcheck::pipeline
+{
+  TEST(Pipeline, ARunWithoutAnElasticTestGetsSwellchecksFromItsSample)
+  {
+    // Another engine need not write dem/elastic_test.json (docs/dem-contract.md):
+    // compare computes it from sample/ and the scene's law, the same numbers
+    // swellcheck's DEM stage writes.
+    const ScratchDirectory dir;
+    const std::string      out = dir.path().string();
+    ASSERT_EQ(run_swellcheck({"dem", "small-swelling", "--out", out}).status, rundir::exit_status::success);
+    const auto run     = dir / "small-swelling";
+    const auto written = nlohmann::json::parse(read_file(run / "dem/elastic_test.json"));
+    std::filesystem::remove(run / "dem/elastic_test.json");
+    const auto compare = run_swellcheck({"compare", run.string()});
+    EXPECT_NE(compare.status, rundir::exit_status::bad_input) << compare.err;
+    EXPECT_NE((compare.out + compare.err).find("dem/elastic_test.json was missing"), std::string::npos)
+      << compare.out << compare.err;
+    const auto computed = nlohmann::json::parse(read_file(run / "dem/elastic_test.json"));
+    EXPECT_EQ(computed.at("youngs"), written.at("youngs"));
+    EXPECT_EQ(computed.at("poisson"), written.at("poisson"));
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    EXPECT_TRUE(summary.contains("fit")) << summary.dump();
+  }
+} // namespace swellcheck::pipeline
