@@ -59,6 +59,13 @@ namespace swellcheck::dem
       double nx, ny, tx, ty, contact_x, contact_y;
     };
 
+    // The degrees of freedom (u, v, theta of i, then of j) of bond k.
+    std::array<std::size_t, 6> bond_dofs(const Bonds &b, const std::size_t k)
+    {
+      const std::uint32_t i = b.i[k], j = b.j[k];
+      return {3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
+    }
+
     // The bonds' actions for the displacements u (every degree of freedom),
     // in the reference geometry, with the force on j.
     ElasticTestOutcome bond_actions(const Sample &sample, const ContactParameters &contact,
@@ -73,8 +80,7 @@ namespace swellcheck::dem
         {
           const BondRows &r = rows[k];
           const std::uint32_t i = b.i[k], j = b.j[k];
-          const std::array<std::size_t, 6> index = {3 * i, 3 * i + 1, 3 * i + 2,
-                                                    3 * j, 3 * j + 1, 3 * j + 2};
+          const auto index = bond_dofs(b, k);
           double d_n = 0.0, d_t = 0.0, gamma = 0.0;
           for (int a = 0; a < 6; ++a)
             {
@@ -120,10 +126,6 @@ namespace swellcheck::dem
     std::vector<std::size_t> bonds_of(n, 0);
     // K's diagonal, for the degrees of freedom without stiffness.
     Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(dofs);
-    const auto index_of = [&](const std::size_t k) {
-      const std::uint32_t i = b.i[k], j = b.j[k];
-      return std::array<std::size_t, 6>{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
-    };
     const auto stiffness = [&](const BondRows &r, const int a, const int c) {
       return contact.normal_stiffness * r.normal[a] * r.normal[c] +
              contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
@@ -158,7 +160,7 @@ namespace swellcheck::dem
         r.normal     = row(r.nx, r.ny);
         r.tangential = row(r.tx, r.ty);
         r.rotation   = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
-        const auto index = index_of(k);
+        const auto index = bond_dofs(b, k);
         for (int a = 0; a < 6; ++a)
           diagonal[Eigen::Index(index[a])] += stiffness(r, a, a);
       }
@@ -203,7 +205,7 @@ namespace swellcheck::dem
     Eigen::VectorXi per_column = Eigen::VectorXi::Zero(free_count);
     for (std::size_t k = 0; k < b.size(); ++k)
       {
-        const auto index = index_of(k);
+        const auto index = bond_dofs(b, k);
         for (int a = 0; a < 6; ++a)
           for (int c = 0; c < 6; ++c)
             {
@@ -218,7 +220,7 @@ namespace swellcheck::dem
     for (std::size_t k = 0; k < b.size(); ++k)
       {
         const BondRows &bond  = rows[k];
-        const auto      index = index_of(k);
+        const auto      index = bond_dofs(b, k);
         for (int a = 0; a < 6; ++a)
           {
             const auto r = free_index[index[a]];
@@ -258,15 +260,13 @@ namespace swellcheck::dem
             std::to_string(solver.error()) + " after " + std::to_string(solver.iterations()) +
             " iterations (needed " + std::to_string(linear_solve_tolerance) +
             "): the free particles' bond network has a mechanism");
-        outcomes[s].relaxation.steps = std::uint64_t(solver.iterations());
         for (std::size_t d = 0; d < dofs; ++d)
           if (free_index[d] >= 0)
             u[s][d] = u_free[free_index[d]];
-        const std::uint64_t iterations = outcomes[s].relaxation.steps;
-        outcomes[s]                    = bond_actions(sample, contact, rows, u[s]);
-        outcomes[s].relaxation.steps   = iterations;
-        outcomes[s].interior_radius = interior_radius;
-        outcomes[s].held_particles  = held_particles;
+        outcomes[s]                  = bond_actions(sample, contact, rows, u[s]);
+        outcomes[s].relaxation.steps = std::uint64_t(solver.iterations());
+        outcomes[s].interior_radius  = interior_radius;
+        outcomes[s].held_particles   = held_particles;
       }
     return outcomes;
   }

@@ -70,10 +70,9 @@ namespace swellcheck::pipeline
           << test.moduli.youngs << ", nu = " << test.moduli.poisson << '\n';
     }
 
-    // Who wrote the DEM files (the report names it).
-    nlohmann::json dem_engine_json(const std::filesystem::path &dem_directory)
+    // Who wrote the DEM files (summary.json's dem_engine; the report names it).
+    nlohmann::json dem_engine_json(const rundir::DemEngine &engine)
     {
-      const rundir::DemEngine engine = rundir::read_dem_engine(dem_directory);
       return {{"name", engine.name}, {"version", engine.version}, {"dem_contract", engine.contract}};
     }
 
@@ -211,6 +210,7 @@ namespace swellcheck::pipeline
     // The uniform and single-particle scenes, and any scene at alpha = 0:
     // their own checks, no fits.
     bool compare_field_scene(const std::filesystem::path &dir, const rundir::RunDirectory &run,
+                             const nlohmann::json &dem_engine,
                              const dem::Parameters &dem_parameters,
                              const nlohmann::json &sample,
                              const std::chrono::steady_clock::time_point start, std::ostream &log)
@@ -259,7 +259,7 @@ namespace swellcheck::pipeline
                                 {"verdict", pass ? "pass" : "fail"},
                                 {"field", dem::to_string(dem_parameters.loading.field)},
                                 {"sample", sample_summary(sample)},
-      {"dem_engine", dem_engine_json(dir / "dem")},
+                                {"dem_engine", dem_engine},
                                 {"checks", json_checks},
                                 {"reproduction", nlohmann::json::array()},
                                 {"timing", timing_with_compare(dir, start)}};
@@ -284,14 +284,14 @@ namespace swellcheck::pipeline
     const rundir::RunDirectory run(dir.parent_path(), dir.filename().string());
     run.invalidate_verdicts();
     // The DEM files against the contract, whoever wrote them, before any is read.
-    rundir::check_dem_directory(dir / "dem");
+    const nlohmann::json dem_engine = dem_engine_json(rundir::check_dem_directory(dir / "dem"));
     const dem::Parameters dem_parameters = scene.dem_parameters();
     provide_elastic_test(dir, run, scene, log);
     const nlohmann::json sample = rundir::read_sample_information(
       rundir::read_text_file(dir / "sample/sample.json"), (dir / "sample").string());
     require_sample_keys(sample, dir / "sample/sample.json");
     if (dem_parameters.loading.field != dem::SwellingField::gradient || dem_parameters.loading.swelling_rate == 0.0)
-      return compare_field_scene(dir, run, dem_parameters, sample, start, log);
+      return compare_field_scene(dir, run, dem_engine, dem_parameters, sample, start, log);
     compare::SceneInput in;
     in.swelling_rate      = dem_parameters.loading.swelling_rate;
     in.initial_radius     = sample.at("R0").get<double>();
@@ -374,7 +374,7 @@ namespace swellcheck::pipeline
                                       {"field", dem::to_string(dem_parameters.loading.field)},
                                       {"analysis", {{"completed", false}, {"reason", reason}}},
                                       {"sample", sample_summary(sample)},
-      {"dem_engine", dem_engine_json(dir / "dem")},
+                                      {"dem_engine", dem_engine},
                                       {"checks", json_checks},
                                       {"reproduction", rundir::claims_to_json(compare::reproduction_table(reproduction))},
                                       {"timing", timing_with_compare(dir, start)}};
@@ -470,7 +470,7 @@ namespace swellcheck::pipeline
       {"verdict", pass ? "pass" : "fail"},
       {"field", dem::to_string(dem_parameters.loading.field)},
       {"sample", sample_summary(sample)},
-      {"dem_engine", dem_engine_json(dir / "dem")},
+      {"dem_engine", dem_engine},
       {"fit",
        {{"E", a.fit_rate_exact.E},
         {"E_ci95", {a.fit_rate_exact.ci95_low, a.fit_rate_exact.ci95_high}},

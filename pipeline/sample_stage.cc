@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 namespace swellcheck::pipeline
@@ -45,21 +46,28 @@ namespace swellcheck::pipeline
     // hand or by another program) computed from the sample, and said so.
     void print_statistics(std::ostream &log, const nlohmann::json &info, const dem::Sample &sample)
     {
-      const dem::SampleStatistics s = dem::sample_statistics(sample);
-      bool                        computed = false;
-      const auto number = [&](const char *key, const double fallback) {
+      // Computed only if a key is missing (an O(N) pass over the sample).
+      std::optional<dem::SampleStatistics> computed;
+      const auto number = [&](const char *key, const auto &of) -> double {
         const auto found = info.find(key);
         if (found != info.end() && found->is_number())
           return found->get<double>();
-        computed = true;
-        return fallback;
+        if (!computed)
+          computed = dem::sample_statistics(sample);
+        return of(*computed);
       };
-      log << "  sample: " << s.n_particles << " disks, " << s.n_bonds
-          << " bonds, R0 = " << s.R0 << ", solid fraction " << number("solid_fraction", s.solid_fraction)
-          << " (whole circle " << number("solid_fraction_whole_circle", s.solid_fraction_whole) << ")"
-          << ", coordination " << number("coordination", s.coordination) << " ("
-          << number("coordination_without_rattlers", s.coordination_without_rattlers) << " without "
-          << number("rattlers", double(s.rattlers)) << " rattlers)";
+      using Statistics = dem::SampleStatistics;
+      log << "  sample: " << sample.particles.size() << " disks, " << sample.bonds.size()
+          << " bonds, R0 = " << sample.initial_radius << ", solid fraction "
+          << number("solid_fraction", [](const Statistics &s) { return s.solid_fraction; })
+          << " (whole circle "
+          << number("solid_fraction_whole_circle", [](const Statistics &s) { return s.solid_fraction_whole; })
+          << "), coordination " << number("coordination", [](const Statistics &s) { return s.coordination; })
+          << " ("
+          << number("coordination_without_rattlers",
+                    [](const Statistics &s) { return s.coordination_without_rattlers; })
+          << " without " << number("rattlers", [](const Statistics &s) { return double(s.rattlers); })
+          << " rattlers)";
       if (info.contains("residual_unbalanced_force_ratio") && info["residual_unbalanced_force_ratio"].is_number())
         log << ", residual unbalanced force " << info["residual_unbalanced_force_ratio"].get<double>()
             << " of the mean";

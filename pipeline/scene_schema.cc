@@ -74,8 +74,8 @@ namespace swellcheck::pipeline
     entry("Sample", "placement", dem::to_string(dem.sample.placement), Patterns::Selection("random|front"),
           "How the disks are placed before the compaction: random, at random without overlap in a "
           "loose disk that then falls together (the paper's procedure); front, a dense touching "
-          "packing grown by an advancing front, which the compaction then only settles (README, "
-          "\"Sample preparation\").");
+          "packing grown by an advancing front, from which the same compaction reaches the same "
+          "statistics, not faster (README, \"Speed\").");
     entry("Sample", "directory", "", Patterns::Anything(),
           "A prepared sample directory; empty: the embedded default sample if it "
           "matches the Sample section, else one prepared on the fly.");

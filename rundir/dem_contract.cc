@@ -14,16 +14,15 @@ namespace swellcheck::rundir
   const std::vector<ContractFile> &dem_contract_files()
   {
     static const std::vector<ContractFile> files = {
-      {"run.json", {"engine", "engine_version", "dem_contract"}, true},
-      {"series.csv", {"t", "max_tensile_force", "mean_tensile_force"}, true},
-      {"breaks.csv", {"t", "i", "j", "x", "y", "r_over_R"}, true},
-      {"snapshots.csv", {"t", "R", "particles", "contacts"}, true},
-      {"snapshot particles", {"id", "x", "y", "D"}, true},
+      {"run.json", {"engine", "engine_version", "dem_contract"}},
+      {"series.csv", {"t", "max_tensile_force", "mean_tensile_force"}},
+      {"breaks.csv", {"t", "i", "j", "x", "y", "r_over_R"}},
+      {"snapshots.csv", {"t", "R", "particles", "contacts"}},
+      {"snapshot particles", {"id", "x", "y", "D"}},
       {"snapshot contacts",
-       {"i", "j", "bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y", "branch_x", "branch_y"},
-       true},
-      {"elastic_test.json", {"strain", "boundary_width", "control_radius", "bulk", "shear", "youngs", "poisson"},
-       false},
+       {"i", "j", "bonded", "normal_force", "force_x", "force_y", "contact_x", "contact_y", "branch_x", "branch_y"}},
+      // Optional: compare computes it when missing (docs/dem-contract.md).
+      {"elastic_test.json", {"strain", "boundary_width", "control_radius", "bulk", "shear", "youngs", "poisson"}},
     };
     return files;
   }

@@ -18,7 +18,6 @@ namespace swellcheck::rundir
   {
     std::string              name;     ///< under dem/; "snapshot particles" and "snapshot contacts" are per snapshot
     std::vector<std::string> required; ///< columns or keys
-    bool                     always;   ///< false: optional (elastic_test.json: compare computes it when missing)
   };
 
   /// The files in the doc's order: run.json, series.csv, breaks.csv,

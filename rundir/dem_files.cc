@@ -130,13 +130,4 @@ namespace swellcheck::rundir
     streamed.add(result.final_state);
     streamed.commit();
   }
-
-  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
-                         const bool vtu)
-  {
-    SnapshotFiles files(directory, vtu);
-    for (const auto &snapshot : result.snapshots)
-      files.add(snapshot);
-    write_dem_results(directory, result, files);
-  }
 } // namespace swellcheck::rundir

@@ -27,13 +27,6 @@ namespace swellcheck::rundir
   void write_contacts_vtu(std::ostream &out, const dem::Snapshot &snapshot, unsigned cycle);
   void write_pvd(std::ostream &out, const std::vector<std::pair<double, std::string>> &records);
 
-  /// Everything above for one run: dem/series.csv, dem/breaks.csv,
-  /// dem/snapshots/snapshot-NNNN-{particles,contacts}.csv (the requested
-  /// snapshots, then the final state) listed with their times in
-  /// dem/snapshots.csv, and with `vtu` the .vtu files and dem/particles.pvd,
-  /// dem/contacts.pvd.
-  void write_dem_results(const RunDirectory &directory, const dem::RunResult &result, bool vtu);
-
   /// A run's snapshot files written as the snapshots come (their memory
   /// freed as the run goes on), each staged under its temporary name:
   /// commit() renames them all into place and writes dem/snapshots.csv and
@@ -66,8 +59,12 @@ namespace swellcheck::rundir
     std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_; ///< temporary, final
   };
 
-  /// write_dem_results for a run whose requested snapshots went to
-  /// `streamed` as they came: series, breaks, the final state, then commit.
+  /// Everything above for one run whose requested snapshots went to
+  /// `streamed` as they came: dem/series.csv, dem/breaks.csv, the final
+  /// state as the last snapshot, then the commit (dem/snapshots/snapshot-
+  /// NNNN-{particles,contacts}.csv listed with their times in
+  /// dem/snapshots.csv, and with VTU the .vtu files and dem/particles.pvd,
+  /// dem/contacts.pvd).
   void write_dem_results(const RunDirectory &directory, const dem::RunResult &result,
                          SnapshotFiles &streamed);
 

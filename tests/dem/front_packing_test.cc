@@ -103,17 +103,19 @@ namespace swellcheck::dem
 
   TEST(FrontPacking, ASampleFromItHasTheStatisticsOfTheRandomPlacement)
   {
-    // The compaction, not the placement, sets the jammed state: 4000 disks
-    // (SamplePreparation benchmark) 0.8378 / 3.761 from the front against
-    // 0.8372 / 3.770 from the random placement; this 600-disk sample is
-    // held to 0.01 on both.
+    // The compaction, not the placement, sets the jammed state. Measured on
+    // the paper's 1133 disks (SamplePreparation/1133/0 and /1133/1): solid
+    // fraction 0.8369 / 0.8391, coordination 3.740 / 3.762; at 4000 disks
+    // 0.8372 / 0.8378 and 3.770 / 3.761. Held to 0.01 and 0.05: a start
+    // that stayed as placed (0.824, coordination 4.00) fails both. (600
+    // disks were too few: 0.0097 and 0.08 apart, seed scatter.)
     SampleParameters random;
-    random.particles       = 600;
+    random.particles       = 1133;
     SampleParameters front = random;
     front.placement        = Placement::front;
     const SampleStatistics a = SamplePreparation(random, ContactParameters{}).run().statistics;
     const SampleStatistics b = SamplePreparation(front, ContactParameters{}).run().statistics;
     EXPECT_NEAR(a.solid_fraction, b.solid_fraction, 0.01);
-    EXPECT_NEAR(a.coordination_without_rattlers, b.coordination_without_rattlers, 0.1);
+    EXPECT_NEAR(a.coordination_without_rattlers, b.coordination_without_rattlers, 0.05);
   }
 } // namespace swellcheck::dem

@@ -38,7 +38,10 @@ namespace swellcheck::rundir
       result.snapshots   = {snapshot_at(0.0)};
       result.final_state = snapshot_at(1.0);
       const RunDirectory run(dir.path(), "s");
-      write_dem_results(run, result, false);
+      SnapshotFiles      snapshots(run, false);
+      for (const auto &snapshot : result.snapshots)
+        snapshots.add(snapshot);
+      write_dem_results(run, result, snapshots);
       run.write_text("dem/run.json", run_json);
       return dir.path() / "s" / "dem";
     }

@@ -113,6 +113,7 @@ namespace swellcheck::rundir
   }
 } // namespace swellcheck::rundir
 
+#include "rundir/csv_reader.h"
 #include "rundir/dem_files.h"
 
 namespace swellcheck::rundir
@@ -141,25 +142,36 @@ namespace swellcheck::rundir
     }
   } // namespace
 
-  TEST(SnapshotFiles, StreamedSnapshotsGiveTheFilesOfTheInMemoryWriter)
+  TEST(SnapshotFiles, StreamedSnapshotsAreListedInOrderWithTheirFilesAndNoTemporaryIsLeft)
   {
     dem::RunResult result;
-    result.snapshots   = {small_snapshot(0.0), small_snapshot(1.0)};
     result.final_state = small_snapshot(1.5);
-    const ScratchDirectory a, b;
-    write_dem_results(RunDirectory(a.path(), "s"), result, true);
+    const std::vector<dem::Snapshot> streamed_snapshots = {small_snapshot(0.0), small_snapshot(1.0)};
+    const ScratchDirectory dir;
     {
-      const RunDirectory run(b.path(), "s");
+      const RunDirectory run(dir.path(), "s");
       SnapshotFiles      streamed(run, true);
-      for (const auto &snapshot : result.snapshots)
+      for (const auto &snapshot : streamed_snapshots)
         streamed.add(snapshot);
       write_dem_results(run, result, streamed);
     }
-    const auto names = files_under(a.path());
-    ASSERT_EQ(names, files_under(b.path()));
-    EXPECT_EQ(names.size(), 2u + 1u + 3u * 4u + 2u); // series, breaks; index; 3 x 4 snapshot files; 2 pvd
-    for (const auto &name : names)
-      EXPECT_EQ(read_file(a.path() / name), read_file(b.path() / name)) << name;
+    const auto names = files_under(dir.path());
+    EXPECT_EQ(names.size(), 2u + 1u + 3u * 4u + 2u) << ::testing::PrintToString(names); // series, breaks;
+    // index; 3 x (2 CSV + 2 VTU); 2 PVD: every temporary renamed
+    const auto dem = dir.path() / "s" / "dem";
+    const CsvTable index = CsvTable::read(dem / "snapshots.csv");
+    ASSERT_EQ(index.rows(), 3u);
+    const std::vector<dem::Snapshot> expected = {streamed_snapshots[0], streamed_snapshots[1], result.final_state};
+    for (std::size_t k = 0; k < 3; ++k)
+      {
+        EXPECT_EQ(index.number(k, "t"), expected[k].time);
+        EXPECT_EQ(index.text(k, "particles"), "snapshots/" + snapshot_file(k, "particles", "csv"));
+        std::ostringstream particles, contacts;
+        write_snapshot_particles(particles, expected[k]);
+        write_snapshot_contacts(contacts, expected[k]);
+        EXPECT_EQ(read_file(dem / index.text(k, "particles")), particles.str()) << k;
+        EXPECT_EQ(read_file(dem / index.text(k, "contacts")), contacts.str()) << k;
+      }
   }
 
   TEST(SnapshotFiles, ARunThatEndsWithoutCommitLeavesNoSnapshotFile)
