@@ -55,17 +55,25 @@ namespace swellcheck::pipeline
     // The elastic test is the sample's and the law's, not the engine's: a
     // run whose engine wrote none (docs/dem-contract.md) gets swellcheck's,
     // from its sample/ and the scene's contact law, in dem/elastic_test.json.
+    // One that an earlier compare computed is computed again: the engine's
+    // files, the sample or the scene may have changed since (a stale E
+    // otherwise).
     void provide_elastic_test(const std::filesystem::path &dir, const rundir::RunDirectory &run,
                               const Scene &scene, std::ostream &log)
     {
-      if (std::filesystem::exists(dir / "dem/elastic_test.json"))
-        return;
+      const auto path = dir / "dem/elastic_test.json";
+      if (std::filesystem::exists(path))
+        {
+          const nlohmann::json written = rundir::read_json_file(path);
+          if (!(written.is_object() && written.value("written_by", "") == "compare"))
+            return;
+        }
       const dem::Parameters parameters = scene.dem_parameters();
       const dem::Sample     sample     = rundir::read_sample_directory(dir / "sample", parameters.sample);
       const rundir::ElasticTest test =
         measure_sample_moduli(sample, parameters.contact, scene.compare_parameters().independent_test_strain);
-      rundir::write_elastic_test(run, test);
-      log << "  elastic test: dem/elastic_test.json was missing; computed from sample/ and the scene's "
+      rundir::write_elastic_test(run, test, "compare");
+      log << "  elastic test: dem/elastic_test.json not written by the DEM engine; computed from sample/ and the scene's "
              "contact law: E = "
           << test.moduli.youngs << ", nu = " << test.moduli.poisson << '\n';
     }

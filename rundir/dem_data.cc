@@ -116,9 +116,10 @@ namespace swellcheck::rundir
     return forces;
   }
 
-  void write_elastic_test(const RunDirectory &directory, const ElasticTest &test)
+  void write_elastic_test(const RunDirectory &directory, const ElasticTest &test, const std::string &written_by)
   {
     const nlohmann::json json = {{"method", "linear network solve, boundary held (dem/elastic_test.h)"},
+                                 {"written_by", written_by},
                                  {"strain", test.strain},
                                  {"boundary_width", test.boundary_width},
                                  {"control_radius", test.control_radius},

@@ -44,7 +44,10 @@ namespace swellcheck::rundir
     double                 strain = 0.0, boundary_width = 0.0, control_radius = 0.0;
   };
 
-  void         write_elastic_test(const RunDirectory &directory, const ElasticTest &test);
+  /// dem/elastic_test.json; `written_by` names the stage that computed it
+  /// ("dem", or "compare" for a run whose engine wrote none).
+  void         write_elastic_test(const RunDirectory &directory, const ElasticTest &test,
+                                  const std::string &written_by = "dem");
   ElasticTest  read_elastic_test(const std::filesystem::path &dem_directory);
 
   /// The id of the particle a single-particle run swelled, as the DEM chose

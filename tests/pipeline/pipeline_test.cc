@@ -194,11 +194,21 @@ namespace swellcheck::pipeline
     std::filesystem::remove(run / "dem/elastic_test.json");
     const auto compare = run_swellcheck({"compare", run.string()});
     EXPECT_NE(compare.status, rundir::exit_status::bad_input) << compare.err;
-    EXPECT_NE((compare.out + compare.err).find("dem/elastic_test.json was missing"), std::string::npos)
+    EXPECT_NE((compare.out + compare.err).find("dem/elastic_test.json not written by the DEM engine"),
+              std::string::npos)
       << compare.out << compare.err;
-    const auto computed = nlohmann::json::parse(read_file(run / "dem/elastic_test.json"));
+    auto computed = nlohmann::json::parse(read_file(run / "dem/elastic_test.json"));
     EXPECT_EQ(computed.at("youngs"), written.at("youngs"));
     EXPECT_EQ(computed.at("poisson"), written.at("poisson"));
+    EXPECT_EQ(computed.at("written_by"), "compare");
+    EXPECT_EQ(written.at("written_by"), "dem");
+
+    // compare's own elastic test is not trusted on a rerun (the sample or
+    // the law may have changed since): a stale one is computed again.
+    computed["youngs"] = 99.0;
+    std::ofstream(run / "dem/elastic_test.json", std::ios::trunc) << computed.dump();
+    ASSERT_NE(run_swellcheck({"compare", run.string()}).status, rundir::exit_status::bad_input);
+    EXPECT_EQ(nlohmann::json::parse(read_file(run / "dem/elastic_test.json")).at("youngs"), written.at("youngs"));
     const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
     EXPECT_TRUE(summary.contains("fit")) << summary.dump();
   }
