@@ -1,6 +1,7 @@
 #include "app/command_line.h"
 
 #include "app/verify_side_by_side.h"
+#include "pipeline/yade_engine.h"
 
 #include "rundir/errors.h"
 #include "rundir/run_directory.h"
@@ -160,6 +161,14 @@ namespace swellcheck::app
       app.add_subcommand("continuum", "Solve the continuum models: closed forms and FE solve");
     add_scene_arguments(continuum, continuum_arguments);
 
+    SceneArguments export_arguments;
+    std::string    export_engine;
+    auto *export_command = app.add_subcommand(
+      "export", "Write a scene for another DEM engine: ENGINE's script that runs the scene on its sample and "
+                "writes the DEM contract's files (docs/dem-contract.md)");
+    export_command->add_option("ENGINE", export_engine, "The engine")->required()->check(CLI::IsMember({"yade"}));
+    add_scene_arguments(export_command, export_arguments);
+
     std::string compare_dir, report_dir;
     auto *compare = app.add_subcommand("compare", "Fits and checks on a finished run; writes summary.json");
     compare->add_option("DIR", compare_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
@@ -248,6 +257,9 @@ namespace swellcheck::app
         else if (continuum->parsed())
           pipeline::run_continuum_stage(
             pipeline::begin_scene_run(continuum_arguments.scene, continuum_arguments.out, err));
+        else if (export_command->parsed())
+          pipeline::run_export_yade_stage(
+            pipeline::begin_scene_run(export_arguments.scene, export_arguments.out, err));
         else if (compare->parsed())
           {
             bool pass = true;

@@ -14,6 +14,15 @@ endforeach()
 # A file added there re-runs the configuration, so it gets embedded.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/paper)
 string(REPLACE ";" "," embedded_names_argument "${embedded_names}")
+# The YADE script template (pipeline/yade_engine.h), embedded beside it.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_yade.cc
+  COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${CMAKE_CURRENT_SOURCE_DIR}/yade
+          -DPREFIX=yade -DNAMES=run_scene.py -DFUNCTION=embedded_yade_file
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_yade.cc
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/yade/run_scene.py ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the YADE script")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
   COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${CMAKE_CURRENT_SOURCE_DIR}/samples/paper
@@ -26,6 +35,7 @@ add_custom_command(
 swellcheck_add_library(swellcheck_pipeline
   SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_yade.cc
   builtin_scenes.cc
   compare_stage.cc
   continuum_stage.cc
@@ -39,4 +49,5 @@ swellcheck_add_library(swellcheck_pipeline
   scene_parsing.cc
   scene_text.cc
   scene_schema.cc
+  yade_engine.cc
   PUBLIC swellcheck_dem swellcheck_continuum swellcheck_compare swellcheck_rundir swellcheck_reports)
