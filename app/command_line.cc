@@ -195,6 +195,12 @@ namespace swellcheck::app
     std::string verify_part;
     verify->add_option("--part", verify_part, "")->group("");
     pipeline::VerifyOptions verify_options;
+    verify
+      ->add_option("--engine", verify_options.engine,
+                   "DEM engine: swellcheck, or yade, which runs each scene by YADE too (DIR/SCENE-yade, on "
+                   "swellcheck's sample) and sets the two side by side")
+      ->check(CLI::IsMember({"swellcheck", "yade"}))
+      ->capture_default_str();
     verify->add_flag("--require-reproduction", verify_options.require_reproduction,
                      "Count the reproduction table in the exit status: exit 1 if a claim of the "
                      "paper is not reproduced (by default only the verification checks decide)");

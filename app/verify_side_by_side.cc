@@ -127,6 +127,7 @@ namespace swellcheck::app
               "--part", std::to_string(next + 1) + "/" + std::to_string(all.size())};
             if (options.require_reproduction)
               arguments.push_back("--require-reproduction");
+            arguments.insert(arguments.end(), {"--engine", options.engine});
             arguments.insert(arguments.end(), {"--", job.scene}); // a scene may begin with '-'
             start(job, self, arguments);
             ++next;

@@ -7,6 +7,7 @@ swellcheck_add_library(swellcheck_compare
   coarse_grained_stress.cc
   crack_clusters.cc
   elastic_moduli.cc
+  engine_agreement.cc
   failure_analysis.cc
   field_checks.cc
   modulus_fit.cc

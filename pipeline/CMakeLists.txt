@@ -38,6 +38,7 @@ swellcheck_add_library(swellcheck_pipeline
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_yade.cc
   builtin_scenes.cc
   compare_stage.cc
+  engine_side_by_side.cc
   continuum_stage.cc
   dem_stage.cc
   pipeline.cc

@@ -187,25 +187,6 @@ namespace swellcheck::pipeline
                 {"coordination", compare::paper::coordination}}}};
     }
 
-    void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
-    {
-      for (const auto &c : checks)
-        {
-          if (!c.applicable)
-            {
-              log << "    n/a   " << c.name << ": " << c.reason << '\n';
-              continue;
-            }
-          log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
-              << c.name << " = " << c.value
-              << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
-              << compare::to_string(c.kind) << ")";
-          if (!c.reason.empty())
-            log << ": " << c.reason;
-          log << '\n';
-        }
-    }
-
     void log_claims(std::ostream &log, const std::vector<compare::Claim> &claims)
     {
       log << "  reproduction of the paper's numbers (not in the verdict):\n";
@@ -543,5 +524,24 @@ namespace swellcheck::pipeline
     log_checks(log, a.checks);
     log_claims(log, claims);
     return pass;
+  }
+
+  void log_checks(std::ostream &log, const std::vector<compare::Check> &checks)
+  {
+    for (const auto &c : checks)
+      {
+        if (!c.applicable)
+          {
+            log << "    n/a   " << c.name << ": " << c.reason << '\n';
+            continue;
+          }
+        log << "    " << (c.pass ? "pass" : "FAIL") << (c.advisory ? " (advisory)" : "") << "  "
+            << c.name << " = " << c.value
+            << " (reference " << c.reference << ", tolerance " << c.tolerance << ", "
+            << compare::to_string(c.kind) << ")";
+        if (!c.reason.empty())
+          log << ": " << c.reason;
+        log << '\n';
+      }
   }
 } // namespace swellcheck::pipeline

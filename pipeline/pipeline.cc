@@ -4,6 +4,8 @@
 #include "rundir/errors.h"
 #include "rundir/json_file.h"
 #include "reports/run_index.h"
+#include "pipeline/engine_side_by_side.h"
+#include "pipeline/yade_engine.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,9 +24,20 @@ namespace swellcheck::pipeline
   SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out,
                            std::ostream &log)
   {
+    return begin_scene_run(scene_name, out, log, "");
+  }
+
+  std::string engine_run_name(const std::string &scene_name, const std::string &engine)
+  {
+    return engine == "swellcheck" ? scene_name : scene_name + "-" + engine;
+  }
+
+  SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out,
+                           std::ostream &log, const std::string &run_suffix)
+  {
     Scene        scene = Scene::load(scene_name);
     rundir::require_writable_directory(out, "--out");
-    rundir::RunDirectory directory(out, scene.name());
+    rundir::RunDirectory directory(out, scene.name() + run_suffix);
     directory.invalidate_verdicts();
     directory.write_text("used.prm", scene.used_prm());
     // A progress bar only where a person watches: standard error on a terminal.
@@ -122,6 +135,36 @@ namespace swellcheck::pipeline
       {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
     };
 
+    // Another engine's run of the scene, beside swellcheck's, on its sample.
+    const std::filesystem::path *reference_run = nullptr;
+    const std::vector<Stage> engine_stages = {
+      {"sample", {},
+       [&](const SceneRun &run) {
+         namespace fs = std::filesystem;
+         const fs::path own = *reference_run / "sample";
+         if (!fs::is_regular_file(own / "sample.json"))
+           return run_sample_stage(run);
+         fs::remove_all(run.directory.path("sample"));
+         fs::copy(own, run.directory.path("sample"), fs::copy_options::recursive);
+         *run.log << "  sample: swellcheck's, copied from " << own.string() << '\n';
+       }},
+      {"dem", {"sample"}, run_yade_dem_stage},
+      {"continuum", {}, run_continuum_stage},
+      {"compare", {"dem", "continuum"},
+       [&](const SceneRun &run) {
+         if (!run_compare_stage(run.directory.root(), *run.log))
+           all_checks_pass = false;
+       }},
+      {"side by side", {"compare"},
+       [&](const SceneRun &run) {
+         if (!std::filesystem::is_regular_file(*reference_run / "summary.json"))
+           throw rundir::NotBuiltYet("swellcheck's own run " + reference_run->string() + " has no summary.json");
+         if (!run_side_by_side_stage(*reference_run, run.directory.root(), *run.log))
+           all_checks_pass = false;
+       }},
+      {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
+    };
+
     std::map<std::string, std::string> not_built; // stage -> why
     std::size_t                        index = 0;
     for (const auto &name : scene_names)
@@ -129,40 +172,51 @@ namespace swellcheck::pipeline
         ++index;
         const std::size_t label = options.first_label - 1 + index;
         const std::size_t total = options.label_total ? options.label_total : scene_names.size();
-        const SceneRun        run = begin_scene_run(name, out, log);
-        std::set<std::string> unavailable;
-        nlohmann::json timing = nlohmann::json::object();
-        for (const auto &stage : stages)
+        const auto run_stages = [&](const SceneRun &run, const std::vector<Stage> &which, const std::string &tag) {
+          std::set<std::string> unavailable;
+          nlohmann::json timing = nlohmann::json::object();
+          for (const auto &stage : which)
+            {
+              const std::string prefix = "[" + std::to_string(label) + "/" + std::to_string(total) + " " +
+                                         run.scene.name() + tag + "] " + stage.name;
+              std::string missing;
+              for (const auto &need : stage.needs)
+                if (unavailable.count(need))
+                  missing += (missing.empty() ? "" : ", ") + need;
+              if (!missing.empty())
+                {
+                  unavailable.insert(stage.name);
+                  log << prefix << ": skipped (needs " << missing << ")\n";
+                  continue;
+                }
+              log << prefix << " ...\n" << std::flush;
+              const auto start = std::chrono::steady_clock::now();
+              try
+                {
+                  stage.run(run);
+                  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+                  log << prefix << ": done in " << wall.count() << " s\n";
+                  timing[stage.name + "_s"] = wall.count();
+                  if (stage.name != "compare" && stage.name != "report" && stage.name != "side by side")
+                    run.directory.write_text("timing.json", timing.dump(2) + "\n");
+                }
+              catch (const rundir::NotBuiltYet &error)
+                {
+                  unavailable.insert(stage.name);
+                  not_built[stage.name + tag] = error.what();
+                  log << prefix << ": not built yet\n";
+                }
+            }
+        };
+        const SceneRun run = begin_scene_run(name, out, log);
+        run_stages(run, stages, "");
+        if (options.engine != "swellcheck")
           {
-            const std::string prefix = "[" + std::to_string(label) + "/" + std::to_string(total) + " " +
-                                       run.scene.name() + "] " + stage.name;
-            std::string missing;
-            for (const auto &need : stage.needs)
-              if (unavailable.count(need))
-                missing += (missing.empty() ? "" : ", ") + need;
-            if (!missing.empty())
-              {
-                unavailable.insert(stage.name);
-                log << prefix << ": skipped (needs " << missing << ")\n";
-                continue;
-              }
-            log << prefix << " ...\n" << std::flush;
-            const auto start = std::chrono::steady_clock::now();
-            try
-              {
-                stage.run(run);
-                const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-                log << prefix << ": done in " << wall.count() << " s\n";
-                timing[stage.name + "_s"] = wall.count();
-                if (stage.name != "compare" && stage.name != "report")
-                  run.directory.write_text("timing.json", timing.dump(2) + "\n");
-              }
-            catch (const rundir::NotBuiltYet &error)
-              {
-                unavailable.insert(stage.name);
-                not_built[stage.name] = error.what();
-                log << prefix << ": not built yet\n";
-              }
+            const std::filesystem::path own = run.directory.root();
+            reference_run = &own;
+            const std::string suffix = engine_run_name("", options.engine);
+            run_stages(begin_scene_run(name, out, log, suffix), engine_stages, " " + options.engine);
+            reference_run = nullptr;
           }
       }
 

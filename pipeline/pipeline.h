@@ -6,6 +6,7 @@
 #include "rundir/run_directory.h"
 #include "pipeline/scene.h"
 
+#include "compare/check.h"
 #include "continuum/parameters.h"
 #include "dem/sample.h"
 
@@ -37,6 +38,10 @@ namespace swellcheck::pipeline
   /// results: removes a stale summary.json and writes used.prm.
   SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out,
                            std::ostream &log);
+  /// The same for the run DIR/SCENE<suffix> of another engine (e.g.
+  /// "-yade": verify --engine yade keeps swellcheck's DIR/SCENE beside it).
+  SceneRun begin_scene_run(const std::string &scene, const std::filesystem::path &out, std::ostream &log,
+                           const std::string &run_suffix);
 
   // One function per stage. Each throws NotBuiltYet while its machinery
   // does not exist, InputError on bad input.
@@ -69,6 +74,8 @@ namespace swellcheck::pipeline
   /// Returns true if every check passed.
   bool run_compare_stage(const std::filesystem::path &scene_directory, std::ostream &log,
                          const Mutation *mutation = nullptr);
+  /// The checks as compare prints them: one line each, pass or FAIL.
+  void log_checks(std::ostream &log, const std::vector<compare::Check> &checks);
   /// DIR/SCENE/report/index.html from a compared run (report_stage.cc).
   void run_report_stage(const std::filesystem::path &scene_directory);
   /// `swellcheck report DIR`: the report of each scene of DIR, and, when DIR
@@ -98,7 +105,16 @@ namespace swellcheck::pipeline
     /// The scenes' place in the progress lines "[i/n SCENE]": the first is
     /// number first_label of label_total (0: of this run's own scenes).
     std::size_t first_label = 1, label_total = 0;
+    /// The DEM engine: "swellcheck", or "yade", which runs each scene by
+    /// YADE too (DIR/SCENE-yade, pipeline/yade_engine.h) on swellcheck's
+    /// sample and sets the two side by side (engine_side_by_side.h); the
+    /// exit status then counts the YADE run's verdict and the agreement.
+    std::string engine = "swellcheck";
   };
+
+  /// The run directory name of an engine's run of a scene: SCENE for
+  /// swellcheck's, SCENE-ENGINE for another's.
+  std::string engine_run_name(const std::string &scene_name, const std::string &engine);
 
   /// What run_verify checks before anything runs: every scene loads, no two
   /// write one run directory, and DIR is writable; throws InputError.

@@ -161,6 +161,38 @@ namespace swellcheck::pipeline
       figures.growth_svg        = reports::render_chart_svg(growth.chart);
     }
 
+    // Another engine's run beside swellcheck's (engines.json): both
+    // engines' R(t) and sigma_max(t).
+    if (std::filesystem::is_regular_file(scene_directory / "engines.json"))
+      {
+        report.engines = rundir::read_json_file(scene_directory / "engines.json");
+        const auto reference = scene_directory / report.engines.value("reference_run", "");
+        const auto series = [&](const std::string &file, const std::string &column) {
+          std::vector<reports::EngineSeries> both;
+          for (const auto &[dir, k] : {std::pair{reference, 0}, std::pair{scene_directory, 1}})
+            {
+              const rundir::CsvTable table = rundir::CsvTable::read(dir / file);
+              table.require_columns({"t", column});
+              reports::EngineSeries one;
+              one.engine = report.engines["engines"][k].value("engine", "");
+              for (std::size_t row = 0; row < table.rows(); ++row)
+                {
+                  one.t.push_back(table.number(row, "t"));
+                  one.values.push_back(table.number(row, column));
+                }
+              both.push_back(std::move(one));
+            }
+          return both;
+        };
+        if (report.engines.contains("engines") && report.engines["engines"].size() == 2)
+          {
+            figures.engines_radius_svg = reports::render_chart_svg(
+              reports::engines_chart(series("compare/radius.csv", "R_over_R0_dem"), "R(t) / R_0"));
+            figures.engines_sigma_svg = reports::render_chart_svg(
+              reports::engines_chart(series("compare/stress_growth.csv", "sigma_max_dem"), "σ_{max}(t) (E_n = 1)"));
+          }
+      }
+
     const std::string html = reports::scene_report_html(report);
     const rundir::RunDirectory run(scene_directory.parent_path(), report.scene);
     run.write_text("report/index.html", html);

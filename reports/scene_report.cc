@@ -6,6 +6,7 @@
 #include "compare/paper_numbers.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -69,11 +70,12 @@ namespace swellcheck::reports
              "</section>\n";
     }
 
-    std::string checks_section(const json &summary)
+    // One row per check of a checks array (summary.json's, engines.json's).
+    std::vector<std::vector<std::string>> check_rows(const json &checks)
     {
       std::vector<std::vector<std::string>> rows;
-      if (summary.contains("checks") && summary.at("checks").is_array())
-        for (const auto &check : summary.at("checks"))
+      if (checks.is_array())
+        for (const auto &check : checks)
           {
             const bool pass       = check.value("pass", false);
             const bool advisory   = check.value("advisory", false);
@@ -92,6 +94,14 @@ namespace swellcheck::reports
                                        : "<td>n/a</td>",
                             note});
           }
+      return rows;
+    }
+
+    const std::vector<std::string> check_header = {"check", "value", "reference", "tolerance", "kind", "pass", "note"};
+
+    std::string checks_section(const json &summary)
+    {
+      const auto rows = check_rows(summary.contains("checks") ? summary.at("checks") : json());
       const std::string verdict = text_at(summary, "verdict", "unknown");
       return section(
         "checks", "Verdict and checks",
@@ -100,8 +110,87 @@ namespace swellcheck::reports
           " checks; the verdict is pass only if every check passes, advisory checks aside: "
           "they show a claim of the paper the model cannot meet, and the note says why; a check "
           "marked n/a does not apply to this scene, and the reason says why).</p>\n" +
-          html_table({"check", "value", "reference", "tolerance", "kind", "pass", "note"}, rows,
-                     "checks"));
+          html_table(check_header, rows, "checks"));
+    }
+
+    // Another engine's run beside swellcheck's on the same sample
+    // (engines.json, pipeline/engine_side_by_side.h).
+    std::string engines_section(const SceneReport &report)
+    {
+      const json &e = report.engines;
+      if (!e.is_object() || !e.contains("engines") || !e.at("engines").is_array() || e.at("engines").size() != 2)
+        return "";
+      const json &s = e.at("engines")[0], &o = e.at("engines")[1];
+      const auto both = [&](const std::string &label, const std::function<std::string(const json &)> &cell) {
+        return std::vector<std::string>{label, cell(s), cell(o)};
+      };
+      const auto number_of = [](const std::string &key, const int digits = 6) {
+        return [key, digits](const json &n) { return number_cell(number_at(n, key), digits); };
+      };
+      const auto text_of = [](const std::string &key) {
+        return [key](const json &n) { return "<td>" + html_escape(text_at(n, key)) + "</td>"; };
+      };
+      const auto first_break = [](const std::string &key) {
+        return [key](const json &n) {
+          return n.contains("first_break") && n.at("first_break").is_object()
+                   ? number_cell(number_at(n.at("first_break"), key), 6)
+                   : std::string("<td>no break</td>");
+        };
+      };
+      const auto bond = [](const json &n) {
+        if (!n.contains("first_break") || !n.at("first_break").is_object())
+          return std::string("<td>—</td>");
+        const json &b = n.at("first_break");
+        return "<td>" + format_number(number_at(b, "i"), 8) + "–" + format_number(number_at(b, "j"), 8) + "</td>";
+      };
+      const std::vector<std::vector<std::string>> rows = {
+        both("engine", text_of("engine")),
+        both("verdict", [](const json &n) {
+          const std::string v = text_at(n, "verdict", "unknown");
+          return verdict_badge(v == "pass", v);
+        }),
+        both("E against rate-exact", number_of("E")),
+        both("E<sub>independent</sub> (the sample's, the same for both)", number_of("E_independent")),
+        both("first break: t", first_break("t")),
+        both("first break: bond (particle ids)", bond),
+        both("first break: x", first_break("x")),
+        both("first break: y", first_break("y")),
+        both("first break: r / R", first_break("r_over_R")),
+        both("crack starts at", text_of("crack_initiation")),
+        both("main crack's extent (r/R)", number_of("crack_advance", 4)),
+        both("bonds broken by the end", number_of("breaks")),
+        both("ratio σ<sub>th</sub><sup>y</sup> / σ<sup>y</sup>", number_of("strength_ratio")),
+        both("force ratio, failure zone", number_of("force_ratio")),
+        both("yield rule", text_of("yield_rule")),
+        both("DEM wall time (s)", number_of("dem_wall_s", 4)),
+        both("DEM steps", number_of("steps", 8)),
+        both("particle-steps per second", number_of("particle_steps_per_second", 4)),
+      };
+      const std::string reference = text_at(e, "reference_run", "");
+      const std::string agreement = text_at(e, "agreement", "unknown");
+      std::string figures;
+      if (!report.figures.engines_radius_svg.empty())
+        figures += figure("fig-engines-radius", report.figures.engines_radius_svg,
+                          "R(t)/R<sub>0</sub> of both engines (the edge ring), up to the end of the shorter run.");
+      if (!report.figures.engines_sigma_svg.empty())
+        figures += figure("fig-engines-sigma", report.figures.engines_sigma_svg,
+                          "σ<sub>max</sub>(t), the largest tensile coarse-grained stress, of both engines.");
+      return section(
+        "engines", "Side by side: " + text_at(o, "engine") + " and " + text_at(s, "engine"),
+        "<p>The same scene on the same sample (the same hash), run by each engine; swellcheck's run is <a href=\"../" +
+          html_escape(reference) + "/report/index.html\">" + html_escape(reference) +
+          "</a>. Agreement: " + verdict_badge(agreement == "pass", agreement) +
+          ". The quasi-static quantities are held to ten times the laws' second-order difference; the "
+          "cascade after the first break is dynamic and only reported (advisory). Where the models "
+          "differ: YADE's shear and rolling springs are incremental (swellcheck's follow body-fixed "
+          "edge points and carry the geometric term of a turning normal); its disks are spheres held in "
+          "the plane with the disks' mass and inertia; its damping is swellcheck's viscous contact "
+          "damping added by a hook, on velocities half a step behind; the yield rule is swellcheck's "
+          "&zeta; applied by the hook unless the run says <code>native</code> (YADE's tension and "
+          "Mohr-Coulomb limits, no combined or moment term).</p>\n" +
+          html_table({"quantity", text_at(s, "engine"), text_at(o, "engine")}, rows) +
+          html_table(check_header, check_rows(e.contains("checks") ? e.at("checks") : json()), "engine-checks") +
+          figures);
     }
 
     // The paper's reported numbers, apart from the verdict.
@@ -454,7 +543,8 @@ namespace swellcheck::reports
       "<li><a href=\"#run\">Timings, parameters, versions</a></li>\n"
       "</ul></nav>\n");
     return html_page("swellcheck report: " + report.scene,
-                     header + checks_section(summary) + reproduction_section(summary) + sample_section(report) +
+                     header + checks_section(summary) + engines_section(report) + reproduction_section(summary) +
+                       sample_section(report) +
                        forces_section(report) + profiles_section(report) + growth_section(report) +
                        crack_section(report) + strength_section(summary) + moduli_section(summary) +
                        continuum_section(summary) + run_section(report));

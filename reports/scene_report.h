@@ -24,6 +24,7 @@ namespace swellcheck::reports
     std::string radius_svg;
     std::string growth_svg;
     double      growth_slope = 0.0, growth_intercept = 0.0, growth_r_squared = 0.0;
+    std::string engines_radius_svg, engines_sigma_svg; ///< both engines (engines.json); empty if none
   };
 
   struct SceneReport
@@ -33,6 +34,9 @@ namespace swellcheck::reports
     std::string    used_prm; ///< used.prm
     std::string    version;  ///< rundir::version_text()
     SceneFigures   figures;
+    /// engines.json when another engine's run is set beside swellcheck's
+    /// (pipeline/engine_side_by_side.h); null otherwise.
+    nlohmann::json engines;
   };
 
   /// The whole page, self-contained (figures as inline SVG).

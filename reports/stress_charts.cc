@@ -220,4 +220,25 @@ namespace swellcheck::reports
     chart.script += plot + "\n";
     return result;
   }
+
+  GnuplotChart engines_chart(const std::vector<EngineSeries> &series, const std::string &ylabel)
+  {
+    static const char *const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+    GnuplotChart chart;
+    std::string  plot;
+    for (std::size_t k = 0; k < series.size(); ++k)
+      {
+        std::string rows;
+        for (std::size_t row = 0; row < series[k].t.size() && row < series[k].values.size(); ++row)
+          rows += number(series[k].t[row]) + ' ' + number(series[k].values[row]) + '\n';
+        const std::string file = "engine" + std::to_string(k) + ".dat";
+        chart.data[file] = rows;
+        plot += std::string(plot.empty() ? "plot " : ", ") + "'" + file + "' using 1:2 with linespoints lw " +
+                (k == 0 ? "3" : "1") + " pt " + (k == 0 ? "6" : "7") + " lc rgb '" + colours[k % 4] + "' title " +
+                gnuplot_quote(series[k].engine);
+      }
+    chart.script = "set encoding utf8\nset grid\nset key top left Left reverse\n" + time_axis +
+                   "set ylabel " + gnuplot_quote(ylabel) + "\n" + plot + "\n";
+    return chart;
+  }
 } // namespace swellcheck::reports

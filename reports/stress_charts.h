@@ -6,6 +6,7 @@
 #include "reports/gnuplot_chart.h"
 
 #include <string>
+#include <vector>
 
 namespace swellcheck::reports
 {
@@ -41,6 +42,16 @@ namespace swellcheck::reports
     double       slope = 0.0, intercept = 0.0, r_squared = 0.0;
   };
   GrowthChart stress_growth_chart(const rundir::CsvTable &stress_growth, double independent_E);
+
+  /// One engine's series for engines_chart: its name and (t, value) pairs.
+  struct EngineSeries
+  {
+    std::string         engine;
+    std::vector<double> t, values;
+  };
+  /// The same quantity of several engines' runs against t, one line each
+  /// (the side-by-side section: R(t)/R0, sigma_max(t)).
+  GnuplotChart engines_chart(const std::vector<EngineSeries> &series, const std::string &ylabel);
 
   /// The largest tension max(-sigma_rr, -sigma_tt, 0) of the continuum
   /// model `model` at time `t` in a table of model profiles

@@ -1,0 +1,148 @@
+#include "pipeline/engine_side_by_side.h"
+
+#include "pipeline/pipeline.h"
+#include "rundir/check_json.h"
+#include "rundir/csv_reader.h"
+#include "rundir/errors.h"
+#include "rundir/json_file.h"
+#include "rundir/run_directory.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+namespace swellcheck::pipeline
+{
+  namespace
+  {
+    using json = nlohmann::json;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+    double number_in(const json &object, const std::string &section, const std::string &key)
+    {
+      const auto outer = object.find(section);
+      if (outer == object.end() || !outer->is_object())
+        return nan;
+      const auto found = outer->find(key);
+      return found != outer->end() && found->is_number() ? found->get<double>() : nan;
+    }
+
+    void read_columns(const std::filesystem::path &file, const std::string &t_column, const std::string &column,
+                      std::vector<double> &t, std::vector<double> &values)
+    {
+      const rundir::CsvTable table = rundir::CsvTable::read(file);
+      table.require_columns({t_column, column});
+      for (std::size_t row = 0; row < table.rows(); ++row)
+        {
+          t.push_back(table.number(row, t_column));
+          values.push_back(table.number(row, column));
+        }
+    }
+
+    json numbers_json(const compare::EngineRunNumbers &n)
+    {
+      return {{"engine", n.engine},
+              {"verdict", n.verdict},
+              {"yield_rule", n.yield_rule},
+              {"E", n.E},
+              {"E_independent", n.E_independent},
+              {"strength_ratio", n.strength_ratio},
+              {"force_ratio", n.force_ratio},
+              {"first_break", n.broke ? json{{"t", n.first_break_time},
+                                             {"i", n.first_break_i},
+                                             {"j", n.first_break_j},
+                                             {"x", n.first_break_x},
+                                             {"y", n.first_break_y},
+                                             {"r_over_R", n.first_break_r_over_R}}
+                                      : json(nullptr)},
+              {"crack_initiation", n.crack_initiation},
+              {"crack_advance", n.crack_advance},
+              {"breaks", n.breaks},
+              {"dem_wall_s", n.wall_s},
+              {"steps", n.steps},
+              {"particle_steps_per_second", n.wall_s > 0 ? n.steps * n.particles / n.wall_s : nan}};
+    }
+  } // namespace
+
+  compare::EngineRunNumbers read_engine_run(const std::filesystem::path &dir)
+  {
+    compare::EngineRunNumbers n;
+    const json summary = rundir::read_json_file(dir / "summary.json");
+    const json run     = rundir::read_json_file(dir / "dem/run.json");
+    const auto engine  = summary.find("dem_engine");
+    n.engine  = engine != summary.end() && engine->is_object()
+                  ? engine->value("name", "swellcheck") + " " + engine->value("version", "")
+                  : "swellcheck";
+    n.verdict    = summary.value("verdict", "unknown");
+    n.yield_rule = run.value("yield_rule", "zeta");
+    n.E              = number_in(summary, "fit", "E");
+    n.E_independent  = number_in(summary, "fit", "E_independent");
+    n.strength_ratio = number_in(summary, "strength", "ratio");
+    n.force_ratio    = number_in(summary, "strength", "force_ratio");
+    n.particles      = number_in(summary, "sample", "n_particles");
+    if (const auto crack = summary.find("crack"); crack != summary.end() && crack->is_object())
+      {
+        n.crack_initiation = crack->value("initiation", "none");
+        n.breaks           = crack->value("breaks", std::size_t(0));
+        n.crack_advance    = number_in(*crack, "main_crack", "advance");
+      }
+    const rundir::CsvTable breaks = rundir::CsvTable::read(dir / "dem/breaks.csv");
+    breaks.require_columns({"t", "i", "j", "x", "y", "r_over_R"});
+    n.broke = breaks.rows() > 0;
+    if (n.broke)
+      {
+        n.first_break_time     = breaks.number(0, "t");
+        n.first_break_i        = breaks.unsigned_integer(0, "i");
+        n.first_break_j        = breaks.unsigned_integer(0, "j");
+        n.first_break_x        = breaks.number(0, "x");
+        n.first_break_y        = breaks.number(0, "y");
+        n.first_break_r_over_R = breaks.number(0, "r_over_R");
+      }
+    read_columns(dir / "compare/radius.csv", "t", "R_over_R0_dem", n.radius_t, n.radius);
+    read_columns(dir / "compare/stress_growth.csv", "t", "sigma_max_dem", n.sigma_t, n.sigma_max);
+    n.wall_s = run.value("wall_s", nan);
+    n.steps  = run.value("steps", nan);
+    return n;
+  }
+
+  bool run_side_by_side_stage(const std::filesystem::path &reference, const std::filesystem::path &other,
+                              std::ostream &log)
+  {
+    const auto hash_of = [](const std::filesystem::path &dir) {
+      return rundir::read_json_file(dir / "sample/sample.json").value("hash", "");
+    };
+    if (hash_of(reference) != hash_of(other))
+      throw rundir::InputError((other / "sample/sample.json").string() + ": another sample than " +
+                               (reference / "sample/sample.json").string() +
+                               "'s (hash): the engines are compared on the same sample only");
+    const compare::EngineRunNumbers s = read_engine_run(reference);
+    const compare::EngineRunNumbers o = read_engine_run(other);
+    const double d_min = [&] {
+      const rundir::CsvTable particles = rundir::CsvTable::read(reference / "sample/particles.csv");
+      particles.require_columns({"D"});
+      double smallest = std::numeric_limits<double>::infinity();
+      for (std::size_t row = 0; row < particles.rows(); ++row)
+        smallest = std::min(smallest, particles.number(row, "D"));
+      return smallest;
+    }();
+    const std::vector<compare::Check> checks = compare::engine_agreement(s, o, d_min);
+    const bool pass = compare::all_pass(checks);
+    json checks_json = json::array();
+    for (const auto &check : checks)
+      checks_json.push_back(rundir::check_to_json(check));
+    const json document = {
+      {"reference_run", std::filesystem::relative(reference, other).generic_string()},
+      {"engines", {numbers_json(s), numbers_json(o)}},
+      {"checks", checks_json},
+      {"agreement", pass ? "pass" : "fail"},
+    };
+    rundir::write_file_atomically(other / "engines.json",
+                                  [&](std::ostream &out) { out << document.dump(2) << '\n'; });
+    log << "  side by side: " << o.engine << " against " << s.engine << " on the same sample ("
+        << (pass ? "agree" : "DISAGREE") << ")\n";
+    log_checks(log, checks);
+    return pass;
+  }
+} // namespace swellcheck::pipeline
