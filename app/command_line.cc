@@ -1,6 +1,7 @@
 #include "app/command_line.h"
 
 #include "app/verify_side_by_side.h"
+#include "pipeline/engine_side_by_side.h"
 #include "pipeline/yade_engine.h"
 
 #include "rundir/errors.h"
@@ -173,6 +174,10 @@ namespace swellcheck::app
     auto *compare = app.add_subcommand("compare", "Fits and checks on a finished run; writes summary.json");
     compare->add_option("DIR", compare_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
       ->required();
+    std::string compare_against;
+    compare->add_option("--against", compare_against,
+                        "swellcheck's own compared run of the same scene and sample (DIR/SCENE): DIR/SCENE, run "
+                        "by another engine, is set beside it (engines.json, the report's side-by-side section)");
     auto *report = app.add_subcommand("report", "Write the HTML report of a finished run");
     report->add_option("DIR", report_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
       ->required();
@@ -269,8 +274,20 @@ namespace swellcheck::app
         else if (compare->parsed())
           {
             bool pass = true;
-            for (const auto &dir : pipeline::scene_directories(compare_dir))
+            const auto directories = pipeline::scene_directories(compare_dir);
+            if (!compare_against.empty() && directories.size() != 1)
+              throw rundir::InputError("--against " + rundir::printable(compare_against) + ": compare one run "
+                                       "directory DIR/SCENE with it, not " + std::to_string(directories.size()));
+            for (const auto &dir : directories)
               pass = pipeline::run_compare_stage(dir, err) && pass;
+            if (!compare_against.empty())
+              {
+                if (!std::filesystem::is_regular_file(std::filesystem::path(compare_against) / "summary.json"))
+                  throw rundir::InputError("--against " + rundir::printable(compare_against) +
+                                           ": not a compared run directory (no summary.json; run `swellcheck "
+                                           "verify SCENE` or `swellcheck compare` on it first)");
+                pass = pipeline::run_side_by_side_stage(compare_against, directories.front(), err) && pass;
+              }
             return pass ? rundir::exit_status::success : rundir::exit_status::failure;
           }
         else if (report->parsed())

@@ -1,0 +1,141 @@
+// The agreement checks between two engines' runs (compare/engine_agreement.h):
+// each passes on equal runs and fails on the difference it measures, with
+// the explanation attached.
+#include "compare/engine_agreement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swellcheck::compare
+{
+  namespace
+  {
+    EngineRunNumbers a_run()
+    {
+      EngineRunNumbers n;
+      n.engine = "swellcheck";
+      n.verdict = "pass";
+      n.yield_rule = "zeta";
+      n.E = 0.71;
+      n.E_independent = 0.73;
+      n.strength_ratio = 2.45;
+      n.force_ratio = 1.72;
+      n.broke = true;
+      n.first_break_time = 336.8;
+      n.first_break_x = 0.6;
+      n.first_break_y = -0.04;
+      n.first_break_r_over_R = 0.06;
+      n.crack_initiation = "center";
+      n.crack_advance = 0.85;
+      n.breaks = 34;
+      for (int k = 0; k <= 20; ++k)
+        {
+          const double t = 20.0 * k;
+          n.radius_t.push_back(t);
+          n.radius.push_back(1.0 + 7e-6 * t);
+          n.sigma_t.push_back(t);
+          n.sigma_max.push_back(3e-6 * t);
+        }
+      return n;
+    }
+
+    const Check &named(const std::vector<Check> &checks, const std::string &name)
+    {
+      const auto found = std::find_if(checks.begin(), checks.end(), [&](const Check &c) { return c.name == name; });
+      EXPECT_NE(found, checks.end()) << name;
+      return *found;
+    }
+  } // namespace
+
+  TEST(EngineAgreement, EqualRunsAgreeOnEveryCheck)
+  {
+    const auto checks = engine_agreement(a_run(), a_run(), 1.0);
+    EXPECT_EQ(checks.size(), 10u);
+    for (const auto &c : checks)
+      EXPECT_TRUE(c.pass) << c.name << ": " << c.reason;
+    EXPECT_TRUE(all_pass(checks));
+  }
+
+  TEST(EngineAgreement, EachQuasiStaticDifferenceBeyondItsToleranceFailsWithItsExplanation)
+  {
+    const EngineRunNumbers s = a_run();
+    {
+      EngineRunNumbers o = s;
+      o.E *= 1.02; // a 2% stiffer law: twice the 1% band
+      const auto checks = engine_agreement(s, o, 1.0);
+      EXPECT_FALSE(named(checks, "engines.E").pass);
+      EXPECT_NE(named(checks, "engines.E").reason.find("why: the laws differ at second order"), std::string::npos);
+      EXPECT_FALSE(all_pass(checks));
+    }
+    {
+      EngineRunNumbers o = s;
+      for (double &r : o.radius)
+        r = 1.0 + 1.02 * (r - 1.0); // 2% of the growth
+      EXPECT_NEAR(named(engine_agreement(s, o, 1.0), "engines.radius_difference_over_growth").value, 0.02, 1e-9);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0), "engines.radius_difference_over_growth").pass);
+    }
+    {
+      EngineRunNumbers o = s;
+      o.first_break_x += 1.1; // the neighbouring bond
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0), "engines.first_break_distance").pass);
+      EXPECT_TRUE(named(engine_agreement(s, o, 2.5), "engines.first_break_distance").pass); // 0.44 D_min
+    }
+    {
+      EngineRunNumbers o = s;
+      o.first_break_time *= 1.015;
+      o.yield_rule = "native";
+      const Check c = named(engine_agreement(s, o, 1.0), "engines.first_break_time");
+      EXPECT_FALSE(c.pass);
+      EXPECT_NE(c.reason.find("different rules"), std::string::npos) << c.reason;
+    }
+    {
+      EngineRunNumbers o = s;
+      o.crack_initiation = "edge";
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0), "engines.crack_initiation_side").pass);
+    }
+  }
+
+  TEST(EngineAgreement, TheCascadeAfterTheFirstBreakIsAdvisory)
+  {
+    const EngineRunNumbers s = a_run();
+    EngineRunNumbers       o = s;
+    o.breaks = 80;
+    o.crack_advance = 0.3;
+    const auto checks = engine_agreement(s, o, 1.0);
+    EXPECT_FALSE(named(checks, "engines.breaks").pass);
+    EXPECT_TRUE(named(checks, "engines.breaks").advisory);
+    EXPECT_FALSE(named(checks, "engines.crack_advance").pass);
+    EXPECT_TRUE(all_pass(checks));
+  }
+
+  TEST(EngineAgreement, ARunWithoutABreakAgainstOneWithFails)
+  {
+    const EngineRunNumbers s = a_run();
+    EngineRunNumbers       o = s;
+    o.broke = false;
+    const auto checks = engine_agreement(s, o, 1.0);
+    const Check &c = named(checks, "engines.first_break_time");
+    EXPECT_FALSE(c.pass);
+    EXPECT_TRUE(c.applicable);
+    EXPECT_FALSE(all_pass(checks));
+    // Neither broke: the check does not apply, the others still count.
+    EngineRunNumbers s2 = s;
+    s2.broke = false;
+    const auto neither = engine_agreement(s2, o, 1.0);
+    EXPECT_FALSE(named(neither, "engines.first_break_time").applicable);
+    EXPECT_TRUE(all_pass(neither));
+  }
+
+  TEST(EngineAgreement, LargestRelativeDifferenceInterpolatesAndStopsAtTheGivenTime)
+  {
+    // b = 1.01 a on other times: 0.01 of a's largest value.
+    const std::vector<double> a_t = {0, 1, 2, 3, 4}, a = {0, 1, 2, 3, 4};
+    const std::vector<double> b_t = {0, 0.5, 1.5, 2.5, 3.5, 4}, b = {0, 0.505, 1.515, 2.525, 3.535, 4.04};
+    EXPECT_NEAR(largest_relative_difference(a_t, a, b_t, b, 10.0, 0.0), 0.01, 1e-12);
+    // Up to t = 2 only, and against an offset: |2.02 - 2| / |2 - 0|.
+    EXPECT_NEAR(largest_relative_difference(a_t, a, b_t, b, 2.0, 0.0), 0.01, 1e-12);
+    EXPECT_TRUE(std::isnan(largest_relative_difference(a_t, a, {10, 11}, {1, 1}, 10.0, 0.0)));
+  }
+} // namespace swellcheck::compare
