@@ -2,6 +2,7 @@
 
 #include "app/verify_side_by_side.h"
 #include "pipeline/engine_side_by_side.h"
+#include "pipeline/lammps_import.h"
 #include "pipeline/yade_engine.h"
 
 #include "rundir/errors.h"
@@ -170,6 +171,26 @@ namespace swellcheck::app
     export_command->add_option("ENGINE", export_engine, "The engine")->required()->check(CLI::IsMember({"yade"}));
     add_scene_arguments(export_command, export_arguments);
 
+    SceneArguments           import_arguments;
+    std::string              import_engine;
+    pipeline::LammpsImport   lammps_import;
+    auto *import_command = app.add_subcommand(
+      "import", "Read another engine's run into the DEM contract (DIR/SCENE-ENGINE/): LAMMPS dumps (dump custom "
+                "of the particles, dump local of the bonds); the first frame is the sample");
+    import_command->add_option("ENGINE", import_engine, "The engine")->required()->check(CLI::IsMember({"lammps"}));
+    add_scene_arguments(import_command, import_arguments);
+    import_command->add_option("--atoms", lammps_import.atoms, "dump custom file: id x y diameter (or radius)")
+      ->required();
+    import_command->add_option("--bonds", lammps_import.bonds, "dump local file of the bonds, same timesteps")
+      ->required();
+    import_command->add_option("--time-step", lammps_import.time_step, "the deck's timestep")->required();
+    import_command->add_option("--log", lammps_import.log, "log.lammps (names the LAMMPS version)");
+    import_command
+      ->add_option("--bond-columns", lammps_import.bond_columns,
+                   "what each bond column holds: i, j, dist, force, fx, fy or skip")
+      ->delimiter(',')
+      ->capture_default_str();
+
     std::string compare_dir, report_dir;
     auto *compare = app.add_subcommand("compare", "Fits and checks on a finished run; writes summary.json");
     compare->add_option("DIR", compare_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
@@ -271,6 +292,10 @@ namespace swellcheck::app
         else if (export_command->parsed())
           pipeline::run_export_yade_stage(
             pipeline::begin_scene_run(export_arguments.scene, export_arguments.out, err));
+        else if (import_command->parsed())
+          pipeline::run_lammps_import(pipeline::begin_scene_run(import_arguments.scene, import_arguments.out, err,
+                                                                pipeline::engine_run_name("", "lammps")),
+                                      lammps_import);
         else if (compare->parsed())
           {
             bool pass = true;

@@ -39,6 +39,7 @@ swellcheck_add_library(swellcheck_pipeline
   builtin_scenes.cc
   compare_stage.cc
   engine_side_by_side.cc
+  lammps_import.cc
   continuum_stage.cc
   dem_stage.cc
   pipeline.cc

@@ -3,7 +3,7 @@ swellcheck_add_gtest(NAME pipeline_unit_tests LABELS unit
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
 # A whole small run (small-swelling, a few seconds each).
 swellcheck_add_gtest(NAME pipeline_regression_tests LABELS regression
-  SOURCES pipeline_test.cc verdict_test.cc reliability_test.cc yade_export_test.cc
+  SOURCES pipeline_test.cc verdict_test.cc reliability_test.cc yade_export_test.cc lammps_import_test.cc
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
 # The hostile-input corpus (tests/data/hostile/cases.json): every bad input
 # gets its exit status and one clear message, and leaves no verdict.
