@@ -301,18 +301,17 @@ namespace swellcheck::app
             bool pass = true;
             const auto directories = pipeline::scene_directories(compare_dir);
             if (!compare_against.empty() && directories.size() != 1)
-              throw rundir::InputError("--against " + rundir::printable(compare_against) + ": compare one run "
+              throw rundir::InputError("--against " + rundir::printable(compare_against, 400) + ": compare one run "
                                        "directory DIR/SCENE with it, not " + std::to_string(directories.size()));
+            if (!compare_against.empty() &&
+                !std::filesystem::is_regular_file(std::filesystem::path(compare_against) / "summary.json"))
+              throw rundir::InputError("--against " + rundir::printable(compare_against, 400) +
+                                       ": not a compared run directory (no summary.json; run `swellcheck "
+                                       "verify SCENE` or `swellcheck compare` on it first)");
             for (const auto &dir : directories)
               pass = pipeline::run_compare_stage(dir, err) && pass;
             if (!compare_against.empty())
-              {
-                if (!std::filesystem::is_regular_file(std::filesystem::path(compare_against) / "summary.json"))
-                  throw rundir::InputError("--against " + rundir::printable(compare_against) +
-                                           ": not a compared run directory (no summary.json; run `swellcheck "
-                                           "verify SCENE` or `swellcheck compare` on it first)");
-                pass = pipeline::run_side_by_side_stage(compare_against, directories.front(), err) && pass;
-              }
+              pass = pipeline::run_side_by_side_stage(compare_against, directories.front(), err) && pass;
             return pass ? rundir::exit_status::success : rundir::exit_status::failure;
           }
         else if (report->parsed())
