@@ -127,9 +127,11 @@ O.engines = [
         [Ig2_Sphere_Sphere_ScGeom6D()],
         [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=False, setCohesionOnNewContacts=False)],
         [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=False)]),
-    PyRunner(command='contact_hook()', iterPeriod=1, label='contacts'),
+    # initRun: from the first step on (a PyRunner skips step 0 by default,
+    # which had left the radii one step of swelling behind).
+    PyRunner(command='contact_hook()', iterPeriod=1, initRun=True, label='contacts'),
     newton,
-    PyRunner(command='after_step()', iterPeriod=1, label='after'),
+    PyRunner(command='after_step()', iterPeriod=1, initRun=True, label='after'),
 ]
 O.dt = DT
 
@@ -236,7 +238,7 @@ def yield_terms(f_n, f_t, moment):
 # What the hook measured in the last force evaluation.
 last = {'max_tensile': 0.0, 'sum_tensile': 0.0, 'tensile': 0, 'max_zeta': -1.0, 'frictional': 0}
 breaks = []            # rows of breaks.csv
-pending_breaks = []    # (i, j, x, y, f_n, f_t, M, zeta, dominant), booked after the step
+pending_breaks = []    # (t, step, i, j, x, y, f_n, f_t, M, zeta, dominant), booked after the step
 last_actions = {}      # native yield: each bond's actions at the last evaluation
 snapshot_contacts = None   # the contacts of the evaluation a due snapshot uses
 next_snapshot = 0
@@ -300,7 +302,7 @@ def contact_hook():
         if YIELD_RULE == 'zeta' and zeta >= 0.0:
             cp = geom.contactPoint
             dominant = ('normal', 'tangential', 'rotational')[terms.index(max(terms))]
-            pending_breaks.append((i, j, cp[0], cp[1], f_n, f_t, moment, zeta, dominant))
+            pending_breaks.append((O.time, O.iter, i, j, cp[0], cp[1], f_n, f_t, moment, zeta, dominant))
             phys.cohesionBroken = True
             phys.normalAdhesion, phys.shearAdhesion = 0.0, 0.0
             del bonds[(i, j)]
@@ -333,7 +335,7 @@ def contact_hook():
                     if not bond[0].isReal or bond[0].phys.cohesionBroken]:
             x, y, f_n, f_t, moment, zeta, terms = last_actions.get(key, (float('nan'),) * 6 + ((0, 0, 0),))
             dominant = ('normal', 'tangential', 'rotational')[terms.index(max(terms))]
-            pending_breaks.append((key[0], key[1], x, y, f_n, f_t, moment, zeta, dominant))
+            pending_breaks.append((O.time, O.iter, key[0], key[1], x, y, f_n, f_t, moment, zeta, dominant))
             del bonds[key]
     last.update(max_tensile=max_tensile, sum_tensile=sum_tensile, tensile=tensile,
                 max_zeta=max_zeta, frictional=frictional)
@@ -370,14 +372,14 @@ def write_csv(path, header, rows):
             out.write(','.join(fmt(v) for v in row) + '\n')
 
 
-def record_series(radius):
+def record_series(radius, now, step):
     tensile = last['tensile']
-    series.append((O.time, O.iter, radius, len(bonds), INITIAL_BONDS - len(bonds), last['frictional'],
+    series.append((now, step, radius, len(bonds), INITIAL_BONDS - len(bonds), last['frictional'],
                    last['max_zeta'], last['max_tensile'],
                    last['sum_tensile'] / tensile if tensile else 0.0))
 
 
-def write_snapshot(radius):
+def write_snapshot(radius, now, step):
     index = len(snapshot_rows)
     particles_file = 'snapshots/snapshot-%04d-particles.csv' % index
     contacts_file = 'snapshots/snapshot-%04d-contacts.csv' % index
@@ -392,12 +394,17 @@ def write_snapshot(radius):
     write_csv(contacts_file, ('i', 'j', 'bonded', 'normal_force', 'tangential_force', 'moment', 'zeta',
                               'force_x', 'force_y', 'contact_x', 'contact_y', 'branch_x', 'branch_y'),
               contacts)
-    snapshot_rows.append((index, O.time, O.iter, radius, particles_file, contacts_file))
+    snapshot_rows.append((index, now, step, radius, particles_file, contacts_file))
 
 
 def after_step():
-    """After the positions moved: swelling, breaks, series, snapshots, end."""
+    """After the positions moved: swelling, breaks, series, snapshots, end.
+
+    YADE advances O.time and O.iter after the last engine of a step: here
+    the positions are already those of the step's end, t = O.time + O.dt.
+    """
     global next_snapshot, stop_reason
+    now, step = O.time + O.dt, O.iter + 1
     if ALPHA != 0.0:
         update_rates()
         for k in range(N):
@@ -406,19 +413,20 @@ def after_step():
     radius = None
     if pending_breaks:
         radius = current_radius()
-        for i, j, x, y, f_n, f_t, moment, zeta, dominant in pending_breaks:
+        # A break's time is that of the force evaluation that found it.
+        for t, at_step, i, j, x, y, f_n, f_t, moment, zeta, dominant in pending_breaks:
             r_over_r = math.hypot(x - CX, y - CY) / radius
-            breaks.append((O.time, O.iter, ids[i], ids[j], x, y, r_over_r, f_n, f_t, moment, zeta, dominant))
+            breaks.append((t, at_step, ids[i], ids[j], x, y, r_over_r, f_n, f_t, moment, zeta, dominant))
             book_crack(i, j, r_over_r)
         del pending_breaks[:]
-    if O.iter % SERIES_INTERVAL == 0:
+    if step % SERIES_INTERVAL == 0:
         radius = radius if radius is not None else current_radius()
-        record_series(radius)
-    while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= O.time + 1e-9 * DT:
+        record_series(radius, now, step)
+    while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= now + 1e-9 * DT:
         radius = radius if radius is not None else current_radius()
-        write_snapshot(radius)
+        write_snapshot(radius, now, step)
         next_snapshot += 1
-    if O.time >= END_TIME - 1e-9 * DT:
+    if now >= END_TIME - 1e-9 * DT:
         stop_reason = 'end time'
     elif END_CONDITION == 'first break' and breaks:
         stop_reason = 'first break'
@@ -432,7 +440,7 @@ update_rates()
 # t = 0: the series' first row and the snapshots due at 0, before any step
 # (the hook has not run: the state is the force-free reference).
 radius0 = current_radius()
-record_series(radius0)
+record_series(radius0, 0.0, 0)
 while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= 0.0:
     snapshot_contacts = []
     for (i, j), bond in bonds.items():
@@ -440,7 +448,7 @@ while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= 0
         cp = interaction.geom.contactPoint
         snapshot_contacts.append((ids[i], ids[j], 1, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, cp[0], cp[1],
                                   states[j].pos[0] - states[i].pos[0], states[j].pos[1] - states[i].pos[1]))
-    write_snapshot(radius0)
+    write_snapshot(radius0, 0.0, 0)
     next_snapshot += 1
 
 max_steps = int(math.ceil(END_TIME / DT)) + 2
@@ -449,10 +457,10 @@ if stop_reason is None:
     stop_reason = 'end time'
 final_radius = current_radius()
 if not series or series[-1][1] != O.iter:
-    record_series(final_radius)
+    record_series(final_radius, O.time, O.iter)
 if not snapshot_rows or snapshot_rows[-1][2] != O.iter:
     # The final state: contacts from the last force evaluation.
-    write_snapshot(final_radius)
+    write_snapshot(final_radius, O.time, O.iter)
 wall = time.time() - wall_start
 
 write_csv('series.csv', ('t', 'step', 'R', 'intact_bonds', 'broken_bonds', 'frictional_contacts', 'max_zeta',
