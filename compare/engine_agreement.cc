@@ -51,6 +51,15 @@ namespace swellcheck::compare
     return common && scale > 0.0 ? largest_difference / scale : nan;
   }
 
+  std::size_t breaks_in_the_same_order(const std::vector<std::pair<std::uint64_t, std::uint64_t>> &a,
+                                       const std::vector<std::pair<std::uint64_t, std::uint64_t>> &b)
+  {
+    std::size_t same = 0;
+    while (same < a.size() && same < b.size() && a[same] == b[same])
+      ++same;
+    return same;
+  }
+
   std::vector<Check> engine_agreement(const EngineRunNumbers &s, const EngineRunNumbers &o,
                                       const double minimum_diameter)
   {
@@ -154,6 +163,17 @@ namespace swellcheck::compare
                               "bonds broken by the end: the same within a quarter");
     breaks.advisory = true;
     checks.push_back(with_explanation(breaks, cascade));
+    if (!s.broken_bonds.empty())
+      {
+        Check order = make_check("engines.breaks_in_the_same_order",
+                                 double(breaks_in_the_same_order(s.broken_bonds, o.broken_bonds)) /
+                                   double(s.broken_bonds.size()),
+                                 1.0, 0.5, ToleranceKind::at_least,
+                                 "the fraction of swellcheck's breaks, from the first on, that the other engine "
+                                 "broke bond for bond in the same order: at least half");
+        order.advisory = true;
+        checks.push_back(with_explanation(order, cascade));
+      }
     return checks;
   }
 } // namespace swellcheck::compare

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swellcheck::compare
@@ -29,6 +30,8 @@ namespace swellcheck::compare
     std::string crack_initiation;  ///< "center" or "edge"
     double      crack_advance = 0.0; ///< of the main crack, in R
     std::size_t breaks = 0;
+    /// Every broken bond (smaller id, larger id), in order of time (dem/breaks.csv).
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> broken_bonds;
     std::vector<double> radius_t, radius;       ///< R(t)/R0 (compare/radius.csv)
     std::vector<double> sigma_t, sigma_max;     ///< sigma_max(t) (compare/stress_growth.csv)
     double      wall_s = 0.0;      ///< the DEM stage's
@@ -44,6 +47,10 @@ namespace swellcheck::compare
   /// after the first break (its extent, the number of breaks) are advisory.
   std::vector<Check> engine_agreement(const EngineRunNumbers &reference, const EngineRunNumbers &other,
                                       double minimum_diameter);
+
+  /// How many of `a`'s breaks, from the first on, `b` broke in the same order.
+  std::size_t breaks_in_the_same_order(const std::vector<std::pair<std::uint64_t, std::uint64_t>> &a,
+                                       const std::vector<std::pair<std::uint64_t, std::uint64_t>> &b);
 
   /// The largest |b(t) - a(t)| over a's times up to `until` (b interpolated
   /// linearly, a's times outside b's range skipped), over the largest |a(t) -

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -91,6 +92,11 @@ namespace swellcheck::pipeline
     const rundir::CsvTable breaks = rundir::CsvTable::read(dir / "dem/breaks.csv");
     breaks.require_columns({"t", "i", "j", "x", "y", "r_over_R"});
     n.broke = breaks.rows() > 0;
+    for (std::size_t row = 0; row < breaks.rows(); ++row)
+      {
+        const std::uint64_t i = breaks.unsigned_integer(row, "i"), j = breaks.unsigned_integer(row, "j");
+        n.broken_bonds.emplace_back(std::min(i, j), std::max(i, j));
+      }
     if (n.broke)
       {
         n.first_break_time     = breaks.number(0, "t");

@@ -306,6 +306,16 @@ def contact_hook():
             phys.cohesionBroken = True
             phys.normalAdhesion, phys.shearAdhesion = 0.0, 0.0
             del bonds[(i, j)]
+            # A bond breaks before it acts in the step that breaks it, as in
+            # swellcheck: undo what the law applied (the force at the
+            # contact point on j, its opposite on i, and the moment).
+            fx, fy = fn_vec[0] + fs_vec[0], fn_vec[1] + fs_vec[1]
+            ax_i, ay_i = cp[0] - si.pos[0], cp[1] - si.pos[1]
+            ax_j, ay_j = cp[0] - sj.pos[0], cp[1] - sj.pos[1]
+            forces.addF(i, (fx, fy, 0.0))
+            forces.addF(j, (-fx, -fy, 0.0))
+            forces.addT(i, (0.0, 0.0, ax_i * fy - ay_i * fx + moment))
+            forces.addT(j, (0.0, 0.0, -(ax_j * fy - ay_j * fx) - moment))
             continue
         if YIELD_RULE == 'native':
             cp = geom.contactPoint

@@ -30,6 +30,8 @@ namespace swellcheck::compare
       n.crack_initiation = "center";
       n.crack_advance = 0.85;
       n.breaks = 34;
+      for (std::uint64_t b = 0; b < 34; ++b)
+        n.broken_bonds.emplace_back(b, b + 1);
       for (int k = 0; k <= 20; ++k)
         {
           const double t = 20.0 * k;
@@ -52,7 +54,7 @@ namespace swellcheck::compare
   TEST(EngineAgreement, EqualRunsAgreeOnEveryCheck)
   {
     const auto checks = engine_agreement(a_run(), a_run(), 1.0);
-    EXPECT_EQ(checks.size(), 10u);
+    EXPECT_EQ(checks.size(), 11u);
     for (const auto &c : checks)
       EXPECT_TRUE(c.pass) << c.name << ": " << c.reason;
     EXPECT_TRUE(all_pass(checks));
@@ -108,6 +110,11 @@ namespace swellcheck::compare
     EXPECT_TRUE(named(checks, "engines.breaks").advisory);
     EXPECT_FALSE(named(checks, "engines.crack_advance").pass);
     EXPECT_TRUE(all_pass(checks));
+    // The same bonds, the third and fourth swapped: two of 34 in order.
+    std::swap(o.broken_bonds[2], o.broken_bonds[3]);
+    EXPECT_EQ(breaks_in_the_same_order(s.broken_bonds, o.broken_bonds), 2u);
+    EXPECT_NEAR(named(engine_agreement(s, o, 1.0), "engines.breaks_in_the_same_order").value, 2.0 / 34.0, 1e-15);
+    EXPECT_FALSE(named(engine_agreement(s, o, 1.0), "engines.breaks_in_the_same_order").pass);
   }
 
   TEST(EngineAgreement, ARunWithoutABreakAgainstOneWithFails)

@@ -57,6 +57,9 @@ namespace swellcheck::pipeline
         const auto &c = check_named(engines.at("checks"), name);
         EXPECT_TRUE(c.value("pass", false)) << name << " = " << c.value("value", 0.0);
       }
+    // After it, the cascade (advisory): at least half of swellcheck's breaks
+    // broken bond for bond in the same order (all 34 when this was written).
+    EXPECT_TRUE(check_named(engines.at("checks"), "engines.breaks_in_the_same_order").value("pass", false));
     EXPECT_EQ(engines.at("engines")[0].at("first_break").at("i"), engines.at("engines")[1].at("first_break").at("i"));
     EXPECT_EQ(engines.at("engines")[0].at("first_break").at("j"), engines.at("engines")[1].at("first_break").at("j"));
     const std::string report = read_file(yade / "report/index.html");
