@@ -290,8 +290,14 @@ namespace swellcheck::app
           pipeline::run_continuum_stage(
             pipeline::begin_scene_run(continuum_arguments.scene, continuum_arguments.out, err));
         else if (export_command->parsed())
-          pipeline::run_export_yade_stage(
-            pipeline::begin_scene_run(export_arguments.scene, export_arguments.out, err));
+          {
+            // The script and, beside it, the continuum solution that compare
+            // needs once YADE has run it.
+            const pipeline::SceneRun run = pipeline::begin_scene_run(
+              export_arguments.scene, export_arguments.out, err, pipeline::engine_run_name("", "yade"));
+            pipeline::run_export_yade_stage(run);
+            pipeline::run_continuum_stage(run);
+          }
         else if (import_command->parsed())
           pipeline::run_lammps_import(pipeline::begin_scene_run(import_arguments.scene, import_arguments.out, err,
                                                                 pipeline::engine_run_name("", "lammps")),

@@ -61,18 +61,18 @@ namespace swellcheck::compare
   }
 
   std::vector<Check> engine_agreement(const EngineRunNumbers &s, const EngineRunNumbers &o,
-                                      const double minimum_diameter)
+                                      const double minimum_diameter, const double law_order)
   {
     // The two laws are the same linear bond law at first order in the
     // displacements; they differ at second order (exact edge-point springs
     // and the geometric term of a turning normal against YADE's incremental
     // springs), by at most the largest elastic strain of a bond,
-    // f_n^y / (E_n D_min) = 1e-3 for the paper's law. The quasi-static
-    // quantities are held to ten times that.
-    const double law_order   = 1e-3;
+    // law_order = f_n^y / (E_n D_min) (1e-3 for the paper's law). The
+    // quasi-static quantities are held to ten times that.
     const double quasistatic = 10.0 * law_order;
     const std::string laws =
-      "the laws differ at second order in the bond displacements (about 1e-3 of the force at yield: "
+      "the laws differ at second order in the bond displacements (about " + reason_number(law_order) +
+      " of the force at yield: "
       "YADE's incremental shear and rolling springs against swellcheck's body-fixed edge points and "
       "the geometric term), and in the damping (YADE's velocities half a step behind); a larger "
       "difference means the run is not quasi-static (alpha R0/c too large: see `swellcheck study "
@@ -84,36 +84,53 @@ namespace swellcheck::compare
                     ": " + o.yield_rule + "; YADE's native rule breaks in tension at -f_n = f_n^y and in "
                                           "shear by Mohr-Coulomb, with no combined or moment term, so later)";
     std::vector<Check> checks;
-    checks.push_back(with_explanation(
+    // A quantity neither run has (a scene without a fit, a profile or a
+    // crack: the uniform and single-particle fields) is listed as not
+    // applicable; one that only one run has fails (its value is NaN).
+    const auto unless_neither = [&](Check check, const bool neither, const std::string &why) {
+      return neither ? not_applicable_check(check.name, check.note, why) : with_explanation(check, laws);
+    };
+    const std::string no_fit = "neither run has it (the scene's comparison makes no fit, profile or crack)";
+    checks.push_back(unless_neither(
       make_check("engines.E", o.E, s.E, quasistatic, ToleranceKind::relative,
                  "E fitted to the other engine's profiles against swellcheck's on the same sample and "
                  "snapshot times; ten times the laws' second-order difference"),
-      laws));
+      !std::isfinite(s.E) && !std::isfinite(o.E), no_fit));
     const double until = std::min(s.broke ? s.first_break_time : std::numeric_limits<double>::infinity(),
                                   o.broke ? o.first_break_time : std::numeric_limits<double>::infinity());
-    checks.push_back(with_explanation(
+    double growth = 0.0;
+    for (std::size_t k = 0; k < s.radius_t.size() && k < s.radius.size() && s.radius_t[k] <= until; ++k)
+      growth = std::max(growth, std::abs(s.radius[k] - 1.0));
+    checks.push_back(unless_neither(
       make_check("engines.radius_difference_over_growth",
                  largest_relative_difference(s.radius_t, s.radius, o.radius_t, o.radius, until, 1.0), 0.0,
                  quasistatic, ToleranceKind::at_most,
                  "largest |R_other(t) - R(t)| before the first break, over the largest growth R(t) - R0 "
                  "there; ten times the laws' second-order difference"),
-      laws));
-    checks.push_back(with_explanation(
+      growth < 1e-6, "R(t) grows by less than 1e-6 R0 in swellcheck's run: no growth to compare"));
+    checks.push_back(unless_neither(
       make_check("engines.sigma_max_difference",
                  largest_relative_difference(s.sigma_t, s.sigma_max, o.sigma_t, o.sigma_max, until, 0.0), 0.0,
                  quasistatic, ToleranceKind::at_most,
                  "largest |sigma_max,other(t) - sigma_max(t)| of the coarse-grained stress before the "
                  "first break, over the largest sigma_max there; ten times the laws' difference"),
-      laws));
+      s.sigma_max.empty() && o.sigma_max.empty(), no_fit));
     if (!s.broke || !o.broke)
       {
+        // Listed, never left out: failed when one engine broke a bond and
+        // the other did not, not applicable when neither did.
         const std::string which = !s.broke && !o.broke ? "neither engine broke a bond"
                                   : !s.broke           ? s.engine + " broke no bond"
                                                        : o.engine + " broke no bond";
-        if (s.broke != o.broke)
-          checks.push_back(failed_check("engines.first_break_time", "the first break's time", which));
-        else
-          checks.push_back(not_applicable_check("engines.first_break_time", "the first break's time", which));
+        for (const auto &[name, note] :
+             std::vector<std::pair<std::string, std::string>>{
+               {"engines.first_break_time", "the first break's time"},
+               {"engines.first_break_bond", "the first break's bond"},
+               {"engines.strength_ratio", "sigma_th / sigma_y at crack initiation"},
+               {"engines.force_ratio", "strongest over mean tensile force at initiation"},
+               {"engines.crack_initiation_side", "the crack's starting side"}})
+          checks.push_back(s.broke != o.broke ? failed_check(name, note, which)
+                                              : not_applicable_check(name, note, which));
         return checks;
       }
     // The load grows linearly in time, so a relative force difference is
@@ -125,40 +142,49 @@ namespace swellcheck::compare
                  "the first bond breaks at the same time: the load grows linearly, so ten times the laws' "
                  "relative force difference"),
       yield));
+    const bool same_bond = std::minmax(o.first_break_i, o.first_break_j) == std::minmax(s.first_break_i, s.first_break_j);
     checks.push_back(with_explanation(
-      make_check("engines.first_break_distance",
-                 std::hypot(o.first_break_x - s.first_break_x, o.first_break_y - s.first_break_y) /
-                   minimum_diameter,
-                 0.0, 0.5, ToleranceKind::at_most,
-                 "distance between the two first breaks' contact points, in D_min: under half a diameter "
-                 "is the same bond (neighbouring contacts are about D_min apart)"),
+      make_check("engines.first_break_bond", same_bond ? 1.0 : 0.0, 1.0, 0.0, ToleranceKind::absolute,
+                 "the first bond to break is the same (particle ids " + std::to_string(s.first_break_i) + "-" +
+                   std::to_string(s.first_break_j) + " and " + std::to_string(o.first_break_i) + "-" +
+                   std::to_string(o.first_break_j) + "; its contact points " +
+                   reason_number(std::hypot(o.first_break_x - s.first_break_x, o.first_break_y - s.first_break_y) /
+                                 minimum_diameter) +
+                   " D_min apart)"),
       yield));
-    checks.push_back(with_explanation(
+    const auto yield_unless_neither = [&](Check check, const bool neither) {
+      return neither ? not_applicable_check(check.name, check.note, no_fit) : with_explanation(check, yield);
+    };
+    checks.push_back(yield_unless_neither(
       make_check("engines.strength_ratio", o.strength_ratio, s.strength_ratio, quasistatic,
                  ToleranceKind::relative,
                  "sigma_th / sigma_y at crack initiation; ten times the laws' difference"),
-      yield));
-    checks.push_back(with_explanation(
+      !std::isfinite(s.strength_ratio) && !std::isfinite(o.strength_ratio)));
+    checks.push_back(yield_unless_neither(
       make_check("engines.force_ratio", o.force_ratio, s.force_ratio, quasistatic, ToleranceKind::relative,
                  "strongest over mean tensile force of the failure zone at initiation; ten times the "
                  "laws' difference"),
-      yield));
-    checks.push_back(with_explanation(
+      !std::isfinite(s.force_ratio) && !std::isfinite(o.force_ratio)));
+    checks.push_back(yield_unless_neither(
       make_check("engines.crack_initiation_side", o.crack_initiation == s.crack_initiation ? 1.0 : 0.0, 1.0,
                  0.0, ToleranceKind::absolute,
                  "the crack starts on the same side (centre or edge): " + s.crack_initiation + " and " +
                    o.crack_initiation),
-      yield));
+      (s.crack_initiation.empty() || s.crack_initiation == "none") &&
+        (o.crack_initiation.empty() || o.crack_initiation == "none")));
     // After the first break the cascade is dynamic: each break sends a wave
     // whose damping and second-order terms differ, and the order of near-
     // simultaneous breaks can swap. Reported, not in the verdict.
     const std::string cascade = "after the first break the cascade is dynamic: the waves of each break "
                                 "are damped differently, and breaks that are nearly simultaneous can swap";
-    Check advance = make_check("engines.crack_advance", o.crack_advance, s.crack_advance, 0.2,
-                               ToleranceKind::absolute,
-                               "the main crack's extent (r/R) at the end: the same within 0.2 R");
-    advance.advisory = true;
-    checks.push_back(with_explanation(advance, cascade));
+    if (std::isfinite(s.crack_advance) || std::isfinite(o.crack_advance))
+      {
+        Check advance = make_check("engines.crack_advance", o.crack_advance, s.crack_advance, 0.2,
+                                   ToleranceKind::absolute,
+                                   "the main crack's extent (r/R) at the end: the same within 0.2 R");
+        advance.advisory = true;
+        checks.push_back(with_explanation(advance, cascade));
+      }
     Check breaks = make_check("engines.breaks", double(o.breaks), double(s.breaks), 0.25, ToleranceKind::relative,
                               "bonds broken by the end: the same within a quarter");
     breaks.advisory = true;

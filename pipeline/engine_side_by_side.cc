@@ -1,6 +1,7 @@
 #include "pipeline/engine_side_by_side.h"
 
 #include "pipeline/pipeline.h"
+#include "pipeline/scene.h"
 #include "rundir/check_json.h"
 #include "rundir/csv_reader.h"
 #include "rundir/errors.h"
@@ -21,8 +22,14 @@ namespace swellcheck::pipeline
     using json = nlohmann::json;
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+    /// object[section][key] (object[key] for an empty section), NaN if absent.
     double number_in(const json &object, const std::string &section, const std::string &key)
     {
+      if (section.empty())
+        {
+          const auto found = object.find(key);
+          return found != object.end() && found->is_number() ? found->get<double>() : nan;
+        }
       const auto outer = object.find(section);
       if (outer == object.end() || !outer->is_object())
         return nan;
@@ -85,10 +92,12 @@ namespace swellcheck::pipeline
     n.particles      = number_in(summary, "sample", "n_particles");
     if (const auto crack = summary.find("crack"); crack != summary.end() && crack->is_object())
       {
-        n.crack_initiation = crack->value("initiation", "none");
+        n.crack_initiation = crack->value("initiation", "");
         n.breaks           = crack->value("breaks", std::size_t(0));
         n.crack_advance    = number_in(*crack, "main_crack", "advance");
       }
+    else
+      n.crack_advance = nan;
     const rundir::CsvTable breaks = rundir::CsvTable::read(dir / "dem/breaks.csv");
     breaks.require_columns({"t", "i", "j", "x", "y", "r_over_R"});
     n.broke = breaks.rows() > 0;
@@ -106,8 +115,16 @@ namespace swellcheck::pipeline
         n.first_break_y        = breaks.number(0, "y");
         n.first_break_r_over_R = breaks.number(0, "r_over_R");
       }
-    read_columns(dir / "compare/radius.csv", "t", "R_over_R0_dem", n.radius_t, n.radius);
-    read_columns(dir / "compare/stress_growth.csv", "t", "sigma_max_dem", n.sigma_t, n.sigma_max);
+    // R(t) from the snapshots, which every run has (R0 from the sample);
+    // sigma_max(t) where compare made it (the gradient scenes).
+    {
+      const double R0 = number_in(rundir::read_json_file(dir / "sample/sample.json"), "", "R0");
+      read_columns(dir / "dem/snapshots.csv", "t", "R", n.radius_t, n.radius);
+      for (double &R : n.radius)
+        R /= R0;
+    }
+    if (std::filesystem::is_regular_file(dir / "compare/stress_growth.csv"))
+      read_columns(dir / "compare/stress_growth.csv", "t", "sigma_max_dem", n.sigma_t, n.sigma_max);
     n.wall_s = run.value("wall_s", nan);
     n.steps  = run.value("steps", nan);
     return n;
@@ -117,12 +134,24 @@ namespace swellcheck::pipeline
                               std::ostream &log)
   {
     const auto hash_of = [](const std::filesystem::path &dir) {
-      return rundir::read_json_file(dir / "sample/sample.json").value("hash", "");
+      const std::string hash = rundir::read_json_file(dir / "sample/sample.json").value("hash", "");
+      if (hash.empty())
+        throw rundir::InputError((dir / "sample/sample.json").string() +
+                                 ": no 'hash' (expected the sample's content hash, as swellcheck writes it)");
+      return hash;
     };
     if (hash_of(reference) != hash_of(other))
-      throw rundir::InputError((other / "sample/sample.json").string() + ": another sample than " +
-                               (reference / "sample/sample.json").string() +
-                               "'s (hash): the engines are compared on the same sample only");
+      throw rundir::InputError((other / "sample/sample.json").string() + ": another sample (hash " + hash_of(other) +
+                               ") than " + (reference / "sample/sample.json").string() + " (hash " +
+                               hash_of(reference) + "): the engines are compared on the same sample only");
+    // The same scene: one used.prm (paper-swelling and paper-shrinkage
+    // share a sample, not a scene).
+    if (rundir::read_text_file(reference / "used.prm") != rundir::read_text_file(other / "used.prm"))
+      throw rundir::InputError((other / "used.prm").string() + ": another scene than " +
+                               (reference / "used.prm").string() + " (the two differ): the engines are compared "
+                               "on the same scene only");
+    const Scene                 scene = Scene::load((reference / "used.prm").string());
+    const dem::ContactParameters law  = scene.dem_parameters().contact;
     const compare::EngineRunNumbers s = read_engine_run(reference);
     const compare::EngineRunNumbers o = read_engine_run(other);
     const double d_min = [&] {
@@ -133,7 +162,8 @@ namespace swellcheck::pipeline
         smallest = std::min(smallest, particles.number(row, "D"));
       return smallest;
     }();
-    const std::vector<compare::Check> checks = compare::engine_agreement(s, o, d_min);
+    const std::vector<compare::Check> checks =
+      compare::engine_agreement(s, o, d_min, law.normal_yield_force / (law.normal_stiffness * d_min));
     const bool pass = compare::all_pass(checks);
     json checks_json = json::array();
     for (const auto &check : checks)

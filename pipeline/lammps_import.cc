@@ -142,9 +142,12 @@ namespace swellcheck::pipeline
         {
           const auto  &row = frame.rows[r];
           const double D   = has_diameter ? row[size] : 2.0 * row[size];
-          if (!(row[id] >= 0) || row[id] != std::floor(row[id]) || !(D > 0) || !std::isfinite(row[x]) ||
-              !std::isfinite(row[y]))
-            refuse(file, frame.lines[r], "expected an id >= 0, finite x and y and a diameter > 0");
+          if (!(row[id] >= 0) || row[id] != std::floor(row[id]))
+            refuse(file, frame.lines[r], "id " + rundir::printable(std::to_string(row[id])) + ": expected an integer >= 0");
+          if (!std::isfinite(row[x]) || !std::isfinite(row[y]))
+            refuse(file, frame.lines[r], "x and y: expected finite numbers");
+          if (!(D > 0) || !std::isfinite(D))
+            refuse(file, frame.lines[r], std::string(has_diameter ? "diameter" : "radius") + ": expected a number > 0");
           if (!out.by_id.emplace(std::uint64_t(row[id]), std::array<double, 3>{{row[x], row[y], D}}).second)
             refuse(file, frame.lines[r], "atom " + std::to_string(std::uint64_t(row[id])) + " appears twice");
         }
@@ -179,7 +182,10 @@ namespace swellcheck::pipeline
                                            ": expected two different atoms of the atoms dump's frame");
           // (fx, fy) is the force on the first atom; stored as the force on the smaller id.
           const double sign = a < b ? 1.0 : -1.0;
-          out[{std::min(a, b), std::max(a, b)}] = {row[force], sign * row[fx], sign * row[fy]};
+          if (!out.emplace(std::pair{std::min(a, b), std::max(a, b)}, BondAction{row[force], sign * row[fx], sign * row[fy]})
+                 .second)
+            refuse(file, frame.lines[r], "bond " + std::to_string(a) + "-" + std::to_string(b) +
+                                           " appears twice in this frame");
         }
       return out;
     }
@@ -236,7 +242,14 @@ namespace swellcheck::pipeline
       if (name != "i" && name != "j" && name != "dist" && name != "force" && name != "fx" && name != "fy" &&
           name != "skip")
         throw rundir::InputError("--bond-columns: '" + rundir::printable(name) +
-                                 "' is none of i, j, dist, force, fx, fy, skip");
+                                 "' is none of i, j, dist, force, fx, fy, skip (given: " +
+                                 rundir::printable([&] {
+                                   std::string all;
+                                   for (const auto &n : import.bond_columns)
+                                     all += (all.empty() ? "" : ",") + n;
+                                   return all;
+                                 }()) +
+                                 ")");
     const std::string version = lammps_version(import.log);
     const auto atom_frames = read_dump(import.atoms, "ATOMS");
     const auto bond_frames = read_dump(import.bonds, "ENTRIES");
@@ -280,8 +293,8 @@ namespace swellcheck::pipeline
     const auto first_bonds = bonds_of(bond_frames.front(), import.bonds, import.bond_columns, first);
     for (const auto &[pair, action] : first_bonds)
       sample.bonds.add(sample.particles, local.at(pair.first), local.at(pair.second));
-    rundir::write_sample_directory(run.directory, sample, parameters,
-                                   {{"imported_from", import.atoms.string()}, {"engine", "lammps"}});
+    // The first frame is t = 0, whatever its timestep.
+    const std::uint64_t origin = atom_frames.front().timestep;
 
     // The outer ring (R), as swellcheck's DEM marks it: disks whose edge is
     // within D_max of R0 in the reference state.
@@ -298,6 +311,8 @@ namespace swellcheck::pipeline
           }
       }
 
+    // An earlier import's files go first: a refused frame leaves none.
+    std::filesystem::remove_all(run.directory.path("dem"));
     rundir::SnapshotFiles            snapshots(run.directory, false);
     std::vector<dem::SeriesRow>      series;
     std::vector<dem::BreakRecord>    breaks;
@@ -315,7 +330,7 @@ namespace swellcheck::pipeline
                                      std::to_string(atom_frames[k].timestep) + ": atom " + std::to_string(id) +
                                      " is not in the first frame");
         const auto   bonds = bonds_of(bond_frames[k], import.bonds, import.bond_columns, particles);
-        const double t     = double(atom_frames[k].timestep) * import.time_step;
+        const double t     = double(atom_frames[k].timestep - origin) * import.time_step;
         double       sum = 0.0;
         for (const std::uint64_t id : ring)
           {
@@ -335,7 +350,7 @@ namespace swellcheck::pipeline
               const dem::ContactRecord c = contact_record(pair.first, pair.second, action, particles);
               dem::BreakRecord b{};
               b.time = t;
-              b.step = atom_frames[k].timestep;
+              b.step = atom_frames[k].timestep - origin;
               b.particle_i = pair.first;
               b.particle_j = pair.second;
               b.x = c.contact_x;
@@ -348,7 +363,7 @@ namespace swellcheck::pipeline
             }
         dem::Snapshot snapshot;
         snapshot.time   = t;
-        snapshot.step   = atom_frames[k].timestep;
+        snapshot.step   = atom_frames[k].timestep - origin;
         snapshot.radius = R;
         for (const auto &[id, xyD] : particles.by_id)
           {
@@ -363,7 +378,7 @@ namespace swellcheck::pipeline
         dem::SeriesRow row{};
         const double   nan = std::numeric_limits<double>::quiet_NaN();
         row.time = t;
-        row.step = atom_frames[k].timestep;
+        row.step = atom_frames[k].timestep - origin;
         row.radius = R;
         row.radius_max = 0.0;
         for (const auto &[id, xyD] : particles.by_id)
@@ -394,6 +409,9 @@ namespace swellcheck::pipeline
         snapshots.add(snapshot);
         previous = bonds;
       }
+    // Every frame read and checked: the sample of these dumps.
+    rundir::write_sample_directory(run.directory, sample, parameters,
+                                   {{"imported_from", import.atoms.string()}, {"engine", "lammps"}});
     run.directory.write("dem/series.csv", [&](std::ostream &out) { rundir::write_series(out, series); });
     run.directory.write("dem/breaks.csv", [&](std::ostream &out) { rundir::write_breaks(out, breaks); });
     snapshots.commit();
@@ -407,7 +425,7 @@ namespace swellcheck::pipeline
       {"stop_reason", "end time"},
       {"end_time", series.back().time},
       {"time_step", import.time_step},
-      {"steps", atom_frames.back().timestep},
+      {"steps", atom_frames.back().timestep - origin},
       {"breaks", breaks.size()},
       {"snapshots", atom_frames.size()},
     };

@@ -162,11 +162,16 @@ namespace swellcheck::pipeline
     }
 
     // Another engine's run beside swellcheck's (engines.json): both
-    // engines' R(t) and sigma_max(t).
+    // engines' R(t) and sigma_max(t), and swellcheck's crack pattern. A
+    // figure whose tables the reference run lacks is left out, not the page.
     if (std::filesystem::is_regular_file(scene_directory / "engines.json"))
       {
         report.engines = rundir::read_json_file(scene_directory / "engines.json");
         const auto reference = scene_directory / report.engines.value("reference_run", "");
+        const auto has = [&](const std::string &file) {
+          return std::filesystem::is_regular_file(reference / file) &&
+                 std::filesystem::is_regular_file(scene_directory / file);
+        };
         const auto series = [&](const std::string &file, const std::string &column) {
           std::vector<reports::EngineSeries> both;
           for (const auto &[dir, k] : {std::pair{reference, 0}, std::pair{scene_directory, 1}})
@@ -184,12 +189,22 @@ namespace swellcheck::pipeline
             }
           return both;
         };
-        if (report.engines.contains("engines") && report.engines["engines"].size() == 2)
+        if (report.engines.contains("engines") && report.engines["engines"].is_array() &&
+            report.engines["engines"].size() == 2)
           {
-            figures.engines_radius_svg = reports::render_chart_svg(
-              reports::engines_chart(series("compare/radius.csv", "R_over_R0_dem"), "R(t) / R_0"));
-            figures.engines_sigma_svg = reports::render_chart_svg(
-              reports::engines_chart(series("compare/stress_growth.csv", "sigma_max_dem"), "σ_{max}(t) (E_n = 1)"));
+            if (has("compare/radius.csv"))
+              figures.engines_radius_svg = reports::render_chart_svg(
+                reports::engines_chart(series("compare/radius.csv", "R_over_R0_dem"), "R(t) / R_0"));
+            if (has("compare/stress_growth.csv"))
+              figures.engines_sigma_svg = reports::render_chart_svg(reports::engines_chart(
+                series("compare/stress_growth.csv", "sigma_max_dem"), "σ_{max}(t) (E_n = 1)"));
+            if (has("dem/snapshots.csv") && has("dem/breaks.csv"))
+              {
+                const auto reference_index = reports::read_snapshot_index(reference);
+                if (!reference_index.empty())
+                  figures.engines_reference_crack_svg = reports::crack_picture_svg(
+                    reports::read_snapshot_picture(reference_index.back()), reports::read_broken_bonds(reference));
+              }
           }
       }
 

@@ -83,9 +83,12 @@ namespace swellcheck::pipeline
       {"snapshot_times", parameters.integration.snapshot_times},
       {"crack_through_centre_radius", parameters.integration.crack_through_centre_radius},
     };
-    if (parameters.loading.diameter_exponent != 0.0 || parameters.loading.mass_follows_diameter)
-      throw rundir::InputError(run.scene.source() + ": the YADE export runs the scene's swelling with the "
-                                                    "mass kept and no size exponent");
+    if (parameters.loading.diameter_exponent != 0.0)
+      throw rundir::InputError(run.scene.source() + ": a swelling that depends on the diameter (a mutant of "
+                                                    "`swellcheck study mutants`) has no YADE export");
+    if (parameters.loading.mass_follows_diameter)
+      throw rundir::InputError(run.scene.source() + ": Loading/mass follows diameter = true: the YADE export "
+                                                    "keeps the mass (expected false)");
     nlohmann::json particles = nlohmann::json::array(), bonds = nlohmann::json::array();
     for (std::size_t k = 0; k < p.size(); ++k)
       particles.push_back({p.id[k], p.x[k], p.y[k], p.diameter[k]});
@@ -149,9 +152,11 @@ namespace swellcheck::pipeline
     const std::string yade = yade_command();
     if (yade.empty())
       throw rundir::NotBuiltYet("yade is not installed (Debian: apt-get install yade; or set SWELLCHECK_YADE)");
+    const auto dem = run.directory.path("dem");
+    // An earlier run's files go first: a run that fails leaves none.
+    std::filesystem::remove_all(dem);
     const auto script = run_export_yade_stage(run);
     const auto log    = run.directory.path("yade/yade.log");
-    const auto dem    = run.directory.path("dem");
     // YADE writes its files staged beside dem/ and renames them at the end.
     const std::string command = shell_quoted(yade) + " -n -x -j1 " + shell_quoted(script.string()) + " --out " +
                                 shell_quoted(dem.string()) + " > " + shell_quoted(log.string()) + " 2>&1";
@@ -163,7 +168,8 @@ namespace swellcheck::pipeline
                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ") on " +
                                script.string() + "; the end of " + log.string() + ":" + tail_of(log, 12));
     const rundir::DemEngine engine = rundir::check_dem_directory(dem);
-    *run.log << "  " << engine.name << " " << engine.version << ": " << tail_of(log, 1).substr(5) << " ("
-             << wall.count() << " s with start-up)\n";
+    const std::string last_line = tail_of(log, 1);
+    *run.log << "  " << engine.name << " " << engine.version << ":" << last_line << " (" << wall.count()
+             << " s with start-up)\n";
   }
 } // namespace swellcheck::pipeline

@@ -16,9 +16,10 @@ namespace swellcheck::pipeline
   /// cannot run on the sample (admissible_simulation).
   std::string yade_script(const SceneRun &run, const dem::Sample &sample);
 
-  /// `swellcheck export yade SCENE --out DIR`: the run's sample (the sample
-  /// stage, if it has none) and DIR/SCENE/yade/run_scene.py. Returns the
-  /// script's path.
+  /// `swellcheck export yade SCENE --out DIR` (run: DIR/SCENE-yade, beside
+  /// swellcheck's own DIR/SCENE): the run's sample (the sample stage, if it
+  /// has none) and DIR/SCENE-yade/yade/run_scene.py, which writes
+  /// DIR/SCENE-yade/dem/. Returns the script's path.
   std::filesystem::path run_export_yade_stage(const SceneRun &run);
 
   /// The yade command: $SWELLCHECK_YADE if set, else `yade` on the PATH;

@@ -28,6 +28,8 @@ td.number { text-align: right; font-variant-numeric: tabular-nums; white-space: 
 figure { margin: 1em 0; }
 figure svg { max-width: 100%; height: auto; display: block; border: 1px solid #eee; }
 figcaption { font-size: 0.92em; color: #333; margin-top: 0.4em; }
+.side-by-side { display: flex; gap: 1em; }
+.side-by-side figure { flex: 1; min-width: 0; }
 pre { background: #f7f7f7; border: 1px solid #ddd; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
 nav ul { columns: 2; }
 .note { color: #555; font-size: 0.92em; }

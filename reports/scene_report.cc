@@ -171,23 +171,32 @@ namespace swellcheck::reports
       std::string figures;
       if (!report.figures.engines_radius_svg.empty())
         figures += figure("fig-engines-radius", report.figures.engines_radius_svg,
-                          "R(t)/R<sub>0</sub> of both engines (the edge ring), up to the end of the shorter run.");
+                          "R(t)/R<sub>0</sub> of both engines (the edge ring), each over its whole run.");
       if (!report.figures.engines_sigma_svg.empty())
         figures += figure("fig-engines-sigma", report.figures.engines_sigma_svg,
                           "σ<sub>max</sub>(t), the largest tensile coarse-grained stress, of both engines.");
+      if (!report.figures.engines_reference_crack_svg.empty() && !report.figures.crack_svg.empty())
+        figures += "<div class=\"side-by-side\">" +
+                   figure("fig-engines-crack-reference", report.figures.engines_reference_crack_svg,
+                          "The crack pattern of " + html_escape(text_at(s, "engine")) + " at its end.") +
+                   figure("fig-engines-crack", report.figures.crack_svg,
+                          "The crack pattern of " + html_escape(text_at(o, "engine")) + " (this run) at its end.") +
+                   "</div>\n";
       return section(
         "engines", "Side by side: " + text_at(o, "engine") + " and " + text_at(s, "engine"),
         "<p>The same scene on the same sample (the same hash), run by each engine; swellcheck's run is <a href=\"../" +
           html_escape(reference) + "/report/index.html\">" + html_escape(reference) +
           "</a>. Agreement: " + verdict_badge(agreement == "pass", agreement) +
           ". The quasi-static quantities are held to ten times the laws' second-order difference; the "
-          "cascade after the first break is dynamic and only reported (advisory). Where the models "
+          "cascade after the first break is dynamic and only reported (advisory)." +
+          std::string(text_at(o, "engine").rfind("yade", 0) != 0 ? "</p>\n" : "") +
+          std::string(text_at(o, "engine").rfind("yade", 0) != 0 ? "" : " Where the models "
           "differ: YADE's shear and rolling springs are incremental (swellcheck's follow body-fixed "
           "edge points and carry the geometric term of a turning normal); its disks are spheres held in "
           "the plane with the disks' mass and inertia; its damping is swellcheck's viscous contact "
           "damping added by a hook, on velocities half a step behind; the yield rule is swellcheck's "
           "&zeta; applied by the hook unless the run says <code>native</code> (YADE's tension and "
-          "Mohr-Coulomb limits, no combined or moment term).</p>\n" +
+          "Mohr-Coulomb limits, no combined or moment term).</p>\n") +
           html_table({"quantity", text_at(s, "engine"), text_at(o, "engine")}, rows) +
           html_table(check_header, check_rows(e.contains("checks") ? e.at("checks") : json()), "engine-checks") +
           figures);
@@ -530,8 +539,10 @@ namespace swellcheck::reports
       "A bonded-disk DEM sample swelling or shrinking with a radial gradient, against an "
       "elastic continuum",
       "<nav><ul>\n"
-      "<li><a href=\"#checks\">Verdict and checks</a></li>\n"
-      "<li><a href=\"#reproduction\">The paper's numbers</a></li>\n"
+      "<li><a href=\"#checks\">Verdict and checks</a></li>\n" +
+        std::string(report.engines.is_object() ? "<li><a href=\"#engines\">Side by side: the two engines</a></li>\n"
+                                               : "") +
+        "<li><a href=\"#reproduction\">The paper's numbers</a></li>\n"
       "<li><a href=\"#sample\">The sample</a></li>\n"
       "<li><a href=\"#forces\">Normal forces before failure</a></li>\n"
       "<li><a href=\"#profiles\">Stress profiles</a></li>\n"

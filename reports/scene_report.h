@@ -25,6 +25,7 @@ namespace swellcheck::reports
     std::string growth_svg;
     double      growth_slope = 0.0, growth_intercept = 0.0, growth_r_squared = 0.0;
     std::string engines_radius_svg, engines_sigma_svg; ///< both engines (engines.json); empty if none
+    std::string engines_reference_crack_svg;           ///< swellcheck's crack pattern beside this run's
   };
 
   struct SceneReport

@@ -208,6 +208,7 @@ namespace swellcheck::rundir
     std::error_code ignored;
     fs::remove(path("summary.json"));
     fs::remove(path("report/index.html"));
+    fs::remove(path("engines.json")); // the side by side of another engine's run
     const fs::path dir = root_.parent_path().empty() ? fs::path(".") : root_.parent_path();
     if (fs::is_regular_file(dir / "index.html", ignored) && holds(dir / "index.html", html_generator_tag))
       fs::remove(dir / "index.html");

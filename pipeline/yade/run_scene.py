@@ -76,6 +76,15 @@ def parse_arguments(argv):
 
 
 OUT, YIELD_RULE = parse_arguments(sys.argv)
+# OUT is replaced at the end: only an empty folder or a YADE run's dem/.
+if os.path.exists(OUT):
+    previous = os.path.join(OUT, 'run.json')
+    replaceable = os.path.isdir(OUT) and (not os.listdir(OUT) or (
+        os.path.isfile(previous) and json.load(open(previous)).get('engine') == 'yade'))
+    if not replaceable:
+        sys.stderr.write('run_scene.py: --out %s: exists and is not a YADE run\'s dem/ folder (its run.json '
+                         'says engine yade): refusing to replace it\n' % OUT)
+        sys.exit(2)
 P = DATA['parameters']
 E_N, E_T, E_G = P['normal_stiffness'], P['tangential_stiffness'], P['rotational_stiffness']
 F_NY, F_TY, M_Y = P['normal_yield_force'], P['tangential_yield_force'], P['yield_moment']
@@ -150,7 +159,8 @@ for a, b in DATA['bonds']:
     phys.cohesionBroken = False
     phys.momentRotationLaw = True
     phys.fragile = True
-    phys.cohesionDisablesFriction = True
+    # Native yield: YADE's shear limit f_t^y + f_n tan(phi) (Mohr-Coulomb).
+    phys.cohesionDisablesFriction = False
     if YIELD_RULE == 'native':
         phys.normalAdhesion, phys.shearAdhesion = F_NY, F_TY
     else:
@@ -235,25 +245,27 @@ def yield_terms(f_n, f_t, moment):
     return (-f_n / F_NY, (f_t / F_TY) ** 2, (moment / M_Y) ** 2)
 
 
-# What the hook measured in the last force evaluation.
+# What the hook measured in this step's force evaluation.
 last = {'max_tensile': 0.0, 'sum_tensile': 0.0, 'tensile': 0, 'max_zeta': -1.0, 'frictional': 0}
 breaks = []            # rows of breaks.csv
-pending_breaks = []    # (t, step, i, j, x, y, f_n, f_t, M, zeta, dominant), booked after the step
 last_actions = {}      # native yield: each bond's actions at the last evaluation
-snapshot_contacts = None   # the contacts of the evaluation a due snapshot uses
 next_snapshot = 0
+series = []
+snapshot_rows = []
+stop_reason = None
+final_state = None     # (t, step) of the state the run stopped at
 wall_start = time.time()
+DOMINANT = ('normal', 'tangential', 'rotational')
 
 
-def snapshot_due_after_this_step():
-    return next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= O.time + O.dt * (1 + 1e-9)
-
-
-def contact_hook():
-    """After the force evaluation: damping, yield, breaks, measures."""
-    global snapshot_contacts
-    record = snapshot_due_after_this_step() or ending_after_this_step()
+def contact_pass(apply, record, skip=()):
+    """One pass over the interactions at this step's state (positions x_n,
+    radii D_n, YADE's forces at x_n). With apply: the damping forces, the
+    yield (bonds the hook breaks are undone and returned), the stiffness of
+    new contacts and the measures. With record: the contact rows of a
+    snapshot (intact bonds and touching contacts, as swellcheck's)."""
     contacts = [] if record else None
+    broken = []   # (i, j, x, y, f_n, f_t, M, zeta, dominant)
     max_tensile, sum_tensile, tensile, max_zeta, frictional = 0.0, 0.0, 0, -1.0, 0
     seen = 0
     forces = O.forces
@@ -261,6 +273,8 @@ def contact_hook():
         if not interaction.isReal:
             continue
         i, j = interaction.id1, interaction.id2
+        if (i, j) in skip:
+            continue
         bond = bonds.get((i, j))
         phys, geom = interaction.phys, interaction.geom
         if bond is not None and phys.cohesionBroken:
@@ -281,13 +295,22 @@ def contact_hook():
         dvy = vj[1] - vi[1] + wj * (-rj * nx) - wi * (ri * nx)
         normal_rate = dvx * nx + dvy * ny - (rates[i] * ri + rates[j] * rj)
         if bond is None:
-            if bonds.get((i, j)) is None and phys.kn != E_N:
-                phys.kn, phys.ks = E_N, E_T
-            frictional += 1
             c_n = critical_coefficient(E_N, masses[i] * masses[j] / (masses[i] + masses[j]))
             damp_x, damp_y = -c_n * normal_rate * nx, -c_n * normal_rate * ny
-            forces.addF(j, (damp_x, damp_y, 0.0))
-            forces.addF(i, (-damp_x, -damp_y, 0.0))
+            if apply:
+                frictional += 1
+                if phys.kn != E_N:
+                    # A new contact: YADE's functor gave it its own stiffness
+                    # for this step's force; brought to E_n (a normal force:
+                    # no torque about the centres), E_n and E_t from now on.
+                    extra = E_N / phys.kn - 1.0
+                    forces.addF(j, (extra * fn_vec[0], extra * fn_vec[1], 0.0))
+                    forces.addF(i, (-extra * fn_vec[0], -extra * fn_vec[1], 0.0))
+                    fn_vec = (fn_vec[0] * (1.0 + extra), fn_vec[1] * (1.0 + extra), 0.0)
+                    f_n *= 1.0 + extra
+                    phys.kn, phys.ks = E_N, E_T
+                forces.addF(j, (damp_x, damp_y, 0.0))
+                forces.addF(i, (-damp_x, -damp_y, 0.0))
             if record:
                 cp = geom.contactPoint
                 contacts.append((ids[i], ids[j], 0, f_n - c_n * normal_rate, f_t, 0.0, float('nan'),
@@ -296,15 +319,20 @@ def contact_hook():
             continue
         seen += 1
         _, c_n, c_t, c_r = bond
-        moment = phys.moment_bending[2]
+        # YADE's bending moment is the torque on j, -kr (theta_j - theta_i):
+        # swellcheck's M = E_gamma gamma is its opposite.
+        moment = -phys.moment_bending[2]
         terms = yield_terms(f_n, f_t, moment)
         zeta = terms[0] + terms[1] + terms[2] - 1.0
-        if YIELD_RULE == 'zeta' and zeta >= 0.0:
+        if apply and YIELD_RULE == 'zeta' and zeta >= 0.0:
             cp = geom.contactPoint
-            dominant = ('normal', 'tangential', 'rotational')[terms.index(max(terms))]
-            pending_breaks.append((O.time, O.iter, i, j, cp[0], cp[1], f_n, f_t, moment, zeta, dominant))
+            broken.append((i, j, cp[0], cp[1], f_n, f_t, moment, zeta, DOMINANT[terms.index(max(terms))]))
             phys.cohesionBroken = True
             phys.normalAdhesion, phys.shearAdhesion = 0.0, 0.0
+            # A frictional contact from now on: repulsion by the overlap
+            # alone, as swellcheck's, and no moment.
+            phys.unp = 0.0
+            phys.moment_bending = Vector3(0, 0, 0)
             del bonds[(i, j)]
             # A bond breaks before it acts in the step that breaks it, as in
             # swellcheck: undo what the law applied (the force at the
@@ -314,55 +342,49 @@ def contact_hook():
             ax_j, ay_j = cp[0] - sj.pos[0], cp[1] - sj.pos[1]
             forces.addF(i, (fx, fy, 0.0))
             forces.addF(j, (-fx, -fy, 0.0))
-            forces.addT(i, (0.0, 0.0, ax_i * fy - ay_i * fx + moment))
-            forces.addT(j, (0.0, 0.0, -(ax_j * fy - ay_j * fx) - moment))
+            forces.addT(i, (0.0, 0.0, ax_i * fy - ay_i * fx - moment))
+            forces.addT(j, (0.0, 0.0, -(ax_j * fy - ay_j * fx) + moment))
             continue
-        if YIELD_RULE == 'native':
-            cp = geom.contactPoint
-            last_actions[(i, j)] = (cp[0], cp[1], f_n, f_t, moment, zeta, terms)
-        max_zeta = max(max_zeta, zeta)
-        if f_n < 0.0:
-            tensile += 1
-            sum_tensile -= f_n
-            max_tensile = max(max_tensile, -f_n)
         tangential_rate = dvx * tx + dvy * ty
         damp_x = -c_n * normal_rate * nx - c_t * tangential_rate * tx
         damp_y = -c_n * normal_rate * ny - c_t * tangential_rate * ty
-        # Applied at the contact point: torques r_j (-n) x F on j, r_i n x (-F) on i.
-        spin_torque = -c_r * (wj - wi)
-        forces.addF(j, (damp_x, damp_y, 0.0))
-        forces.addF(i, (-damp_x, -damp_y, 0.0))
-        forces.addT(j, (0.0, 0.0, -rj * (nx * damp_y - ny * damp_x) + spin_torque))
-        forces.addT(i, (0.0, 0.0, -ri * (nx * damp_y - ny * damp_x) - spin_torque))
+        if apply:
+            if YIELD_RULE == 'native':
+                cp = geom.contactPoint
+                last_actions[(i, j)] = (cp[0], cp[1], f_n, f_t, moment, zeta, terms)
+            max_zeta = max(max_zeta, zeta)
+            if f_n < 0.0:
+                tensile += 1
+                sum_tensile -= f_n
+                max_tensile = max(max_tensile, -f_n)
+            # Applied at the contact point: torques r_j (-n) x F on j, r_i n x (-F) on i.
+            spin_torque = -c_r * (wj - wi)
+            forces.addF(j, (damp_x, damp_y, 0.0))
+            forces.addF(i, (-damp_x, -damp_y, 0.0))
+            forces.addT(j, (0.0, 0.0, -rj * (nx * damp_y - ny * damp_x) + spin_torque))
+            forces.addT(i, (0.0, 0.0, -ri * (nx * damp_y - ny * damp_x) - spin_torque))
         if record:
             cp = geom.contactPoint
             contacts.append((ids[i], ids[j], 1, f_n - c_n * normal_rate, f_t, moment, zeta,
                              fn_vec[0] + fs_vec[0] + damp_x, fn_vec[1] + fs_vec[1] + damp_y,
                              cp[0], cp[1], sj.pos[0] - si.pos[0], sj.pos[1] - si.pos[1]))
-    if seen < len(bonds):
+    if apply and seen < len(bonds):
         # Bonds YADE broke (native yield) or deleted: their last actions.
         for key in [k for k, bond in bonds.items()
                     if not bond[0].isReal or bond[0].phys.cohesionBroken]:
             x, y, f_n, f_t, moment, zeta, terms = last_actions.get(key, (float('nan'),) * 6 + ((0, 0, 0),))
-            dominant = ('normal', 'tangential', 'rotational')[terms.index(max(terms))]
-            pending_breaks.append((O.time, O.iter, key[0], key[1], x, y, f_n, f_t, moment, zeta, dominant))
+            broken.append((key[0], key[1], x, y, f_n, f_t, moment, zeta, DOMINANT[terms.index(max(terms))]))
             del bonds[key]
-    last.update(max_tensile=max_tensile, sum_tensile=sum_tensile, tensile=tensile,
-                max_zeta=max_zeta, frictional=frictional)
-    snapshot_contacts = contacts
+    if apply:
+        last.update(max_tensile=max_tensile, sum_tensile=sum_tensile, tensile=tensile,
+                    max_zeta=max_zeta, frictional=frictional)
+    return contacts, broken
 
 
-series = []
-snapshot_rows = []
-stop_reason = None
 staging = OUT + '.yade-%d.tmp' % os.getpid()
 if os.path.exists(staging):
     shutil.rmtree(staging)
 os.makedirs(os.path.join(staging, 'snapshots'))
-
-
-def ending_after_this_step():
-    return O.time + O.dt >= END_TIME - 1e-9 * O.dt
 
 
 def fmt(value):
@@ -389,7 +411,7 @@ def record_series(radius, now, step):
                    last['sum_tensile'] / tensile if tensile else 0.0))
 
 
-def write_snapshot(radius, now, step):
+def write_snapshot(radius, now, step, contacts):
     index = len(snapshot_rows)
     particles_file = 'snapshots/snapshot-%04d-particles.csv' % index
     contacts_file = 'snapshots/snapshot-%04d-contacts.csv' % index
@@ -400,111 +422,100 @@ def write_snapshot(radius, now, step):
                      s.rot()[2]))
     write_csv(particles_file, ('id', 'x', 'y', 'D', 'vx', 'vy', 'omega', 'rotation'), rows)
     # Intact bonds first, then frictional contacts (as swellcheck's).
-    contacts = sorted(snapshot_contacts or [], key=lambda c: -c[2])
     write_csv(contacts_file, ('i', 'j', 'bonded', 'normal_force', 'tangential_force', 'moment', 'zeta',
                               'force_x', 'force_y', 'contact_x', 'contact_y', 'branch_x', 'branch_y'),
-              contacts)
+              sorted(contacts, key=lambda c: -c[2]))
     snapshot_rows.append((index, now, step, radius, particles_file, contacts_file))
 
 
-def after_step():
-    """After the positions moved: swelling, breaks, series, snapshots, end.
-
-    YADE advances O.time and O.iter after the last engine of a step: here
-    the positions are already those of the step's end, t = O.time + O.dt.
-    """
-    global next_snapshot, stop_reason
-    now, step = O.time + O.dt, O.iter + 1
-    if ALPHA != 0.0:
-        update_rates()
-        for k in range(N):
-            if rates[k] != 0.0:
-                shapes[k].radius *= math.exp(rates[k] * DT)
-    radius = None
-    if pending_breaks:
-        radius = current_radius()
-        # A break's time is that of the force evaluation that found it.
-        for t, at_step, i, j, x, y, f_n, f_t, moment, zeta, dominant in pending_breaks:
-            r_over_r = math.hypot(x - CX, y - CY) / radius
-            breaks.append((t, at_step, ids[i], ids[j], x, y, r_over_r, f_n, f_t, moment, zeta, dominant))
-            book_crack(i, j, r_over_r)
-        del pending_breaks[:]
-    if step % SERIES_INTERVAL == 0:
-        radius = radius if radius is not None else current_radius()
-        record_series(radius, now, step)
-    while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= now + 1e-9 * DT:
-        radius = radius if radius is not None else current_radius()
-        write_snapshot(radius, now, step)
-        next_snapshot += 1
-    if now >= END_TIME - 1e-9 * DT:
+def contact_hook():
+    """After YADE's force evaluation, at the state of step n (t = O.time):
+    damping, yield, breaks, the series, the snapshots and the end, all of
+    that one state, as swellcheck records the end of each step."""
+    global next_snapshot, stop_reason, final_state
+    now, step = O.time, O.iter
+    due = next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= now + 1e-9 * DT
+    out_of_time = now >= END_TIME - 1e-9 * DT
+    contacts, broken = contact_pass(apply=True, record=due or out_of_time)
+    radius = current_radius() if (broken or due or out_of_time or step % SERIES_INTERVAL == 0) else None
+    for i, j, x, y, f_n, f_t, moment, zeta, dominant in broken:
+        r_over_r = math.hypot(x - CX, y - CY) / radius
+        breaks.append((now, step, ids[i], ids[j], x, y, r_over_r, f_n, f_t, moment, zeta, dominant))
+        book_crack(i, j, r_over_r)
+    if out_of_time:
         stop_reason = 'end time'
     elif END_CONDITION == 'first break' and breaks:
         stop_reason = 'first break'
     elif END_CONDITION == 'crack through' and crack_through:
         stop_reason = 'crack through'
+    if stop_reason is not None and contacts is None:
+        # The final state's contacts, without the bonds that broke in it.
+        contacts, _ = contact_pass(apply=False, record=True,
+                                   skip=set((i, j) for i, j, *rest in broken))
+        radius = radius if radius is not None else current_radius()
+    if step % SERIES_INTERVAL == 0 or stop_reason is not None:
+        record_series(radius, now, step)
+    while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= now + 1e-9 * DT:
+        write_snapshot(radius, now, step, contacts)
+        next_snapshot += 1
     if stop_reason is not None:
-        O.pause()
+        if not snapshot_rows or snapshot_rows[-1][2] != step:
+            write_snapshot(radius, now, step, contacts)
+        final_state = (now, step)
+        O.pause()   # this step's integration still runs; its state is not recorded
 
 
-update_rates()
-# t = 0: the series' first row and the snapshots due at 0, before any step
-# (the hook has not run: the state is the force-free reference).
-radius0 = current_radius()
-record_series(radius0, 0.0, 0)
-while next_snapshot < len(SNAPSHOT_TIMES) and SNAPSHOT_TIMES[next_snapshot] <= 0.0:
-    snapshot_contacts = []
-    for (i, j), bond in bonds.items():
-        interaction = bond[0]
-        cp = interaction.geom.contactPoint
-        snapshot_contacts.append((ids[i], ids[j], 1, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, cp[0], cp[1],
-                                  states[j].pos[0] - states[i].pos[0], states[j].pos[1] - states[i].pos[1]))
-    write_snapshot(radius0, 0.0, 0)
-    next_snapshot += 1
+def after_step():
+    """After the positions moved: the radii swell over the step."""
+    if ALPHA != 0.0 and final_state is None:
+        update_rates()
+        for k in range(N):
+            if rates[k] != 0.0:
+                shapes[k].radius *= math.exp(rates[k] * DT)
 
-max_steps = int(math.ceil(END_TIME / DT)) + 2
-O.run(max_steps, True)
-if stop_reason is None:
-    stop_reason = 'end time'
-final_radius = current_radius()
-if not series or series[-1][1] != O.iter:
-    record_series(final_radius, O.time, O.iter)
-if not snapshot_rows or snapshot_rows[-1][2] != O.iter:
-    # The final state: contacts from the last force evaluation.
-    write_snapshot(final_radius, O.time, O.iter)
-wall = time.time() - wall_start
 
-write_csv('series.csv', ('t', 'step', 'R', 'intact_bonds', 'broken_bonds', 'frictional_contacts', 'max_zeta',
-                         'max_tensile_force', 'mean_tensile_force'), series)
-write_csv('breaks.csv', ('t', 'step', 'i', 'j', 'x', 'y', 'r_over_R', 'normal_force', 'tangential_force',
-                         'moment', 'zeta', 'dominant'), breaks)
-write_csv('snapshots.csv', ('index', 't', 'step', 'R', 'particles', 'contacts'), snapshot_rows)
-import yade.config
-run = {
-    'engine': 'yade',
-    'engine_version': 'Yade ' + str(getattr(yade.config, 'version', 'unknown')),
-    'dem_contract': 1,
-    'stop_reason': stop_reason,
-    'end_time': O.time,
-    'time_step': O.dt,
-    'steps': O.iter,
-    'breaks': len(breaks),
-    'snapshots': len(snapshot_rows),
-    'wall_s': wall,
-    'threads': 1,
-    'particle_steps_per_second': O.iter * N / wall if wall > 0 else 0.0,
-    'yield_rule': YIELD_RULE,
-    'scene': DATA['scene'],
-    'sample_hash': DATA['sample_hash'],
-    'exported_by': DATA['exported_by'],
-}
-if SWELLING_ID >= 0:
-    run['swelling_particle'] = SWELLING_ID
-with open(os.path.join(staging, 'run.json'), 'w') as out:
-    json.dump(run, out, indent=2)
-    out.write('\n')
-if os.path.exists(OUT):
-    shutil.rmtree(OUT)
-os.rename(staging, OUT)
+try:
+    update_rates()
+    O.run(int(math.ceil(END_TIME / DT)) + 2, True)
+    if final_state is None:
+        raise RuntimeError('the run ended at step %d without reaching its end condition' % O.iter)
+    wall = time.time() - wall_start
+
+    write_csv('series.csv', ('t', 'step', 'R', 'intact_bonds', 'broken_bonds', 'frictional_contacts', 'max_zeta',
+                             'max_tensile_force', 'mean_tensile_force'), series)
+    write_csv('breaks.csv', ('t', 'step', 'i', 'j', 'x', 'y', 'r_over_R', 'normal_force', 'tangential_force',
+                             'moment', 'zeta', 'dominant'), breaks)
+    write_csv('snapshots.csv', ('index', 't', 'step', 'R', 'particles', 'contacts'), snapshot_rows)
+    import yade.config
+    run = {
+        'engine': 'yade',
+        'engine_version': 'Yade ' + str(getattr(yade.config, 'version', 'unknown')),
+        'dem_contract': 1,
+        'stop_reason': stop_reason,
+        'end_time': final_state[0],
+        'time_step': O.dt,
+        'steps': final_state[1],
+        'breaks': len(breaks),
+        'snapshots': len(snapshot_rows),
+        'wall_s': wall,
+        'threads': 1,
+        'particle_steps_per_second': final_state[1] * N / wall if wall > 0 else 0.0,
+        'yield_rule': YIELD_RULE,
+        'scene': DATA['scene'],
+        'sample_hash': DATA['sample_hash'],
+        'exported_by': DATA['exported_by'],
+    }
+    if SWELLING_ID >= 0:
+        run['swelling_particle'] = SWELLING_ID
+    with open(os.path.join(staging, 'run.json'), 'w') as out:
+        json.dump(run, out, indent=2)
+        out.write('\n')
+    if os.path.exists(OUT):
+        shutil.rmtree(OUT)
+    os.rename(staging, OUT)
+except BaseException:
+    shutil.rmtree(staging, ignore_errors=True)
+    raise
 print('run_scene.py: %s: %d steps to t = %g (%s), %d breaks, %.1f s; written to %s'
-      % (DATA['scene'], O.iter, O.time, stop_reason, len(breaks), wall, OUT))
+      % (DATA['scene'], final_state[1], final_state[0], stop_reason, len(breaks), wall, OUT))
 sys.exit(0)

@@ -52,7 +52,7 @@ namespace swellcheck::pipeline
     const nlohmann::json engines = rundir::read_json_file(yade / "engines.json");
     EXPECT_EQ(engines.at("agreement"), "pass");
     for (const char *name : {"engines.E", "engines.radius_difference_over_growth", "engines.first_break_time",
-                             "engines.first_break_distance", "engines.strength_ratio"})
+                             "engines.first_break_bond", "engines.strength_ratio"})
       {
         const auto &c = check_named(engines.at("checks"), name);
         EXPECT_TRUE(c.value("pass", false)) << name << " = " << c.value("value", 0.0);

@@ -39,7 +39,9 @@ namespace swellcheck::pipeline
     const ScratchDirectory dir;
     const auto exported = run_swellcheck({"export", "yade", "small-swelling", "--out", dir.path().string()});
     ASSERT_EQ(exported.status, rundir::exit_status::success) << exported.err;
-    const auto run = dir / "small-swelling";
+    // Beside swellcheck's own run of the scene (DIR/small-swelling), never in it.
+    const auto run = dir / "small-swelling-yade";
+    EXPECT_FALSE(std::filesystem::exists(dir / "small-swelling"));
     const std::string script = read_file(run / "yade/run_scene.py");
     const nlohmann::json data = script_data(script);
     // The sample as the run directory holds it.
@@ -67,7 +69,7 @@ namespace swellcheck::pipeline
     const auto dem = run_swellcheck({"dem", "small-swelling", "--out", dir.path().string()});
     ASSERT_EQ(dem.status, rundir::exit_status::success) << dem.err;
     EXPECT_EQ(p.at("time_step").get<double>(),
-              rundir::read_json_file(run / "dem/run.json").at("time_step").get<double>());
+              rundir::read_json_file(dir / "small-swelling/dem/run.json").at("time_step").get<double>());
     // The script is Python that parses (where a python3 is at hand).
     if (std::system("python3 -c pass > /dev/null 2>&1") == 0)
       {
