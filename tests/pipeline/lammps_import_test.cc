@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace swellcheck::pipeline
 {
@@ -108,6 +109,45 @@ namespace swellcheck::pipeline
     EXPECT_EQ(summary.at("dem_engine").at("name"), "lammps");
     EXPECT_EQ(summary.at("verdict"), "fail");
     EXPECT_NE(compare.err.find("FAIL  unloaded.broken_bonds = 184"), std::string::npos) << compare.err;
+  }
+
+  TEST(LammpsImport, ABondListedTheOtherWayRoundGivesTheSameContacts)
+  {
+    // LAMMPS may list a bond as (j, i), its (fx, fy) then the force on j:
+    // every row of the dump turned round (ids swapped, fx and fy negated)
+    // must import to the same contact files.
+    const ScratchDirectory dir;
+    std::istringstream     in(read_file(data / "bonds.dump"));
+    std::string            turned, line;
+    bool                   entries = false;
+    while (std::getline(in, line))
+      {
+        if (line.rfind("ITEM:", 0) == 0)
+          entries = line.rfind("ITEM: ENTRIES", 0) == 0;
+        else if (entries)
+          {
+            std::istringstream fields(line);
+            std::string        i, j, dist, force, fx, fy;
+            fields >> i >> j >> dist >> force >> fx >> fy;
+            const auto negated = [](const std::string &v) { return v[0] == '-' ? v.substr(1) : "-" + v; };
+            line = j + " " + i + " " + dist + " " + force + " " + negated(fx) + " " + negated(fy);
+          }
+        turned += line + "\n";
+      }
+    const auto turned_dump = dir.write("turned.dump", turned);
+    auto       arguments   = import_arguments(dir);
+    const auto straight    = run_swellcheck(arguments);
+    ASSERT_EQ(straight.status, rundir::exit_status::success) << straight.err;
+    std::filesystem::rename(dir / "stretched-network-lammps", dir / "straight");
+    arguments[6] = turned_dump.string();
+    const auto other_way = run_swellcheck(arguments);
+    ASSERT_EQ(other_way.status, rundir::exit_status::success) << other_way.err;
+    for (int k = 0; k < 5; ++k)
+      {
+        const std::string file = "dem/snapshots/snapshot-000" + std::to_string(k) + "-contacts.csv";
+        EXPECT_EQ(read_file(dir / "straight" / file), read_file(dir / "stretched-network-lammps" / file)) << file;
+      }
+    EXPECT_EQ(read_file(dir / "straight/dem/breaks.csv"), read_file(dir / "stretched-network-lammps/dem/breaks.csv"));
   }
 
   TEST(LammpsImport, BadDumpsAndArgumentsAreRefusedByFileLineAndWhatWasExpected)
