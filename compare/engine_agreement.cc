@@ -115,6 +115,31 @@ namespace swellcheck::compare
                  "largest |sigma_max,other(t) - sigma_max(t)| of the coarse-grained stress before the "
                  "first break, over the largest sigma_max there; ten times the laws' difference"),
       s.sigma_max.empty() && o.sigma_max.empty(), no_fit));
+    // Bond for bond: every scene has bonds, so this check applies to the
+    // fields without a fit too (single-particle, uniform).
+    {
+      double largest_force = 0.0, largest_difference = 0.0;
+      std::size_t common = 0;
+      for (const auto &[bond, force] : s.bond_forces)
+        {
+          const auto other = o.bond_forces.find(bond);
+          if (other == o.bond_forces.end())
+            continue;
+          ++common;
+          largest_force = std::max(largest_force, std::abs(force));
+          largest_difference = std::max(largest_difference, std::abs(other->second - force));
+        }
+      Check forces = make_check(
+        "engines.bond_forces", largest_force > 0.0 ? largest_difference / largest_force : nan, 0.0, quasistatic,
+        ToleranceKind::at_most,
+        "largest |f_n,other - f_n| over the bonds of one snapshot (t = " + reason_number(s.bond_forces_time) +
+          ", the last before the first break), over the largest |f_n| there; " + std::to_string(common) + " of " +
+          std::to_string(s.bond_forces.size()) + " bonds in both; ten times the laws' second-order difference");
+      if (s.bond_forces.empty() && o.bond_forces.empty())
+        checks.push_back(not_applicable_check(forces.name, forces.note, "no snapshot at one time in both runs"));
+      else
+        checks.push_back(with_explanation(forces, laws));
+    }
     if (!s.broke || !o.broke)
       {
         // Listed, never left out: failed when one engine broke a bond and

@@ -7,6 +7,7 @@
 #include "compare/check.h"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,11 @@ namespace swellcheck::compare
     std::vector<std::pair<std::uint64_t, std::uint64_t>> broken_bonds;
     std::vector<double> radius_t, radius;       ///< R(t)/R0 (compare/radius.csv)
     std::vector<double> sigma_t, sigma_max;     ///< sigma_max(t) (compare/stress_growth.csv)
+    /// The bonds' normal forces f_n in one snapshot that both runs have
+    /// (the last before the first break, or the last of a run without
+    /// one), by bond (smaller id, larger id); empty if there is none.
+    std::map<std::pair<std::uint64_t, std::uint64_t>, double> bond_forces;
+    double      bond_forces_time = 0.0;
     double      wall_s = 0.0;      ///< the DEM stage's
     double      steps = 0.0;
     double      particles = 0.0;

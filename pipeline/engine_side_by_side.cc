@@ -74,6 +74,45 @@ namespace swellcheck::pipeline
     }
   } // namespace
 
+  void read_bond_forces(const std::filesystem::path &reference, const std::filesystem::path &other,
+                        compare::EngineRunNumbers &s, compare::EngineRunNumbers &o)
+  {
+    const rundir::CsvTable a = rundir::CsvTable::read(reference / "dem/snapshots.csv");
+    const rundir::CsvTable b = rundir::CsvTable::read(other / "dem/snapshots.csv");
+    a.require_columns({"t", "contacts"});
+    b.require_columns({"t", "contacts"});
+    const double until = std::min(s.broke ? s.first_break_time : std::numeric_limits<double>::infinity(),
+                                  o.broke ? o.first_break_time : std::numeric_limits<double>::infinity());
+    // The last of the reference's snapshots before `until` (a run without
+    // a break: its last) that the other run has at the same time.
+    for (std::size_t r = a.rows(); r-- > 0;)
+      {
+        const double t = a.number(r, "t");
+        if (!(t < until) && std::isfinite(until))
+          continue;
+        for (std::size_t q = 0; q < b.rows(); ++q)
+          if (std::abs(b.number(q, "t") - t) <= 1e-9 * std::max(1.0, std::abs(t)))
+            {
+              const auto forces = [](const std::filesystem::path &file) {
+                const rundir::CsvTable c = rundir::CsvTable::read(file);
+                c.require_columns({"i", "j", "bonded", "normal_force"});
+                std::map<std::pair<std::uint64_t, std::uint64_t>, double> by_bond;
+                for (std::size_t row = 0; row < c.rows(); ++row)
+                  if (c.number(row, "bonded") == 1.0)
+                    {
+                      const std::uint64_t i = c.unsigned_integer(row, "i"), j = c.unsigned_integer(row, "j");
+                      by_bond[{std::min(i, j), std::max(i, j)}] = c.number(row, "normal_force");
+                    }
+                return by_bond;
+              };
+              s.bond_forces      = forces(reference / "dem" / a.text(r, "contacts"));
+              o.bond_forces      = forces(other / "dem" / b.text(q, "contacts"));
+              s.bond_forces_time = o.bond_forces_time = t;
+              return;
+            }
+      }
+  }
+
   compare::EngineRunNumbers read_engine_run(const std::filesystem::path &dir)
   {
     compare::EngineRunNumbers n;
@@ -152,8 +191,9 @@ namespace swellcheck::pipeline
                                "on the same scene only");
     const Scene                 scene = Scene::load((reference / "used.prm").string());
     const dem::ContactParameters law  = scene.dem_parameters().contact;
-    const compare::EngineRunNumbers s = read_engine_run(reference);
-    const compare::EngineRunNumbers o = read_engine_run(other);
+    compare::EngineRunNumbers s = read_engine_run(reference);
+    compare::EngineRunNumbers o = read_engine_run(other);
+    read_bond_forces(reference, other, s, o);
     const double d_min = [&] {
       const rundir::CsvTable particles = rundir::CsvTable::read(reference / "sample/particles.csv");
       particles.require_columns({"D"});

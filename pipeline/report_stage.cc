@@ -76,6 +76,56 @@ namespace swellcheck::pipeline
       return out;
     }
 
+    // Another engine's run beside swellcheck's (engines.json), for any
+    // scene: its table and checks, and where both runs have them both
+    // engines' R(t) and sigma_max(t) and swellcheck's crack pattern. A
+    // figure whose tables a run lacks is left out, not the page.
+    void add_engines(reports::SceneReport &report, const std::filesystem::path &scene_directory)
+    {
+      if (!std::filesystem::is_regular_file(scene_directory / "engines.json"))
+        return;
+      report.engines = rundir::read_json_file(scene_directory / "engines.json");
+      const auto reference = scene_directory / report.engines.value("reference_run", "");
+      const auto has = [&](const std::string &file) {
+        return std::filesystem::is_regular_file(reference / file) &&
+               std::filesystem::is_regular_file(scene_directory / file);
+      };
+      const auto series = [&](const std::string &file, const std::string &column) {
+        std::vector<reports::EngineSeries> both;
+        for (const auto &[dir, k] : {std::pair{reference, 0}, std::pair{scene_directory, 1}})
+          {
+            const rundir::CsvTable table = rundir::CsvTable::read(dir / file);
+            table.require_columns({"t", column});
+            reports::EngineSeries one;
+            one.engine = report.engines["engines"][k].value("engine", "");
+            for (std::size_t row = 0; row < table.rows(); ++row)
+              {
+                one.t.push_back(table.number(row, "t"));
+                one.values.push_back(table.number(row, column));
+              }
+            both.push_back(std::move(one));
+          }
+        return both;
+      };
+      if (report.engines.contains("engines") && report.engines["engines"].is_array() &&
+          report.engines["engines"].size() == 2)
+        {
+          if (has("compare/radius.csv"))
+            report.figures.engines_radius_svg = reports::render_chart_svg(
+              reports::engines_chart(series("compare/radius.csv", "R_over_R0_dem"), "R(t) / R_0"));
+          if (has("compare/stress_growth.csv"))
+            report.figures.engines_sigma_svg = reports::render_chart_svg(reports::engines_chart(
+              series("compare/stress_growth.csv", "sigma_max_dem"), "σ_{max}(t) (E_n = 1)"));
+          if (has("dem/snapshots.csv") && has("dem/breaks.csv"))
+            {
+              const auto reference_index = reports::read_snapshot_index(reference);
+              if (!reference_index.empty())
+                report.figures.engines_reference_crack_svg = reports::crack_picture_svg(
+                  reports::read_snapshot_picture(reference_index.back()), reports::read_broken_bonds(reference));
+            }
+        }
+    }
+
     // The uniform and single-particle scenes, and a gradient scene whose
     // comparison could not be completed: the sample, the final forces.
     void write_field_report(reports::SceneReport &report, const std::filesystem::path &scene_directory)
@@ -116,6 +166,7 @@ namespace swellcheck::pipeline
     report.summary  = read_summary(scene_directory);
     report.used_prm = rundir::read_text_file(scene_directory / "used.prm");
     report.version  = rundir::version_text();
+    add_engines(report, scene_directory);
     if (report.summary.value("field", "gradient") != "gradient" ||
         !reports::comparison_completed(report.summary))
       return write_field_report(report, scene_directory);
@@ -160,53 +211,6 @@ namespace swellcheck::pipeline
       figures.growth_r_squared  = growth.r_squared;
       figures.growth_svg        = reports::render_chart_svg(growth.chart);
     }
-
-    // Another engine's run beside swellcheck's (engines.json): both
-    // engines' R(t) and sigma_max(t), and swellcheck's crack pattern. A
-    // figure whose tables the reference run lacks is left out, not the page.
-    if (std::filesystem::is_regular_file(scene_directory / "engines.json"))
-      {
-        report.engines = rundir::read_json_file(scene_directory / "engines.json");
-        const auto reference = scene_directory / report.engines.value("reference_run", "");
-        const auto has = [&](const std::string &file) {
-          return std::filesystem::is_regular_file(reference / file) &&
-                 std::filesystem::is_regular_file(scene_directory / file);
-        };
-        const auto series = [&](const std::string &file, const std::string &column) {
-          std::vector<reports::EngineSeries> both;
-          for (const auto &[dir, k] : {std::pair{reference, 0}, std::pair{scene_directory, 1}})
-            {
-              const rundir::CsvTable table = rundir::CsvTable::read(dir / file);
-              table.require_columns({"t", column});
-              reports::EngineSeries one;
-              one.engine = report.engines["engines"][k].value("engine", "");
-              for (std::size_t row = 0; row < table.rows(); ++row)
-                {
-                  one.t.push_back(table.number(row, "t"));
-                  one.values.push_back(table.number(row, column));
-                }
-              both.push_back(std::move(one));
-            }
-          return both;
-        };
-        if (report.engines.contains("engines") && report.engines["engines"].is_array() &&
-            report.engines["engines"].size() == 2)
-          {
-            if (has("compare/radius.csv"))
-              figures.engines_radius_svg = reports::render_chart_svg(
-                reports::engines_chart(series("compare/radius.csv", "R_over_R0_dem"), "R(t) / R_0"));
-            if (has("compare/stress_growth.csv"))
-              figures.engines_sigma_svg = reports::render_chart_svg(reports::engines_chart(
-                series("compare/stress_growth.csv", "sigma_max_dem"), "σ_{max}(t) (E_n = 1)"));
-            if (has("dem/snapshots.csv") && has("dem/breaks.csv"))
-              {
-                const auto reference_index = reports::read_snapshot_index(reference);
-                if (!reference_index.empty())
-                  figures.engines_reference_crack_svg = reports::crack_picture_svg(
-                    reports::read_snapshot_picture(reference_index.back()), reports::read_broken_bonds(reference));
-              }
-          }
-      }
 
     const std::string html = reports::scene_report_html(report);
     const rundir::RunDirectory run(scene_directory.parent_path(), report.scene);

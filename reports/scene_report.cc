@@ -490,7 +490,7 @@ namespace swellcheck::reports
       const std::string header =
         page_header(report, "The bonded-disk sample under the " + html_escape(field) + " swelling field", "");
       return html_page("swellcheck report: " + report.scene,
-                       header + checks_section(summary) + sample_section(report) +
+                       header + checks_section(summary) + engines_section(report) + sample_section(report) +
                          section("forces", stopped  ? "The final state (the comparison stopped)"
                                            : single ? "Single-particle swelling (paper Fig. 2)"
                                                     : "Uniform swelling: a homothety",

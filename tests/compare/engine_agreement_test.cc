@@ -33,7 +33,11 @@ namespace swellcheck::compare
       n.crack_advance = 0.85;
       n.breaks = 34;
       for (std::uint64_t b = 0; b < 34; ++b)
-        n.broken_bonds.emplace_back(b, b + 1);
+        {
+          n.broken_bonds.emplace_back(b, b + 1);
+          n.bond_forces[{b, b + 1}] = -1e-5 * double(b);
+        }
+      n.bond_forces_time = 320.0;
       for (int k = 0; k <= 20; ++k)
         {
           const double t = 20.0 * k;
@@ -60,7 +64,7 @@ namespace swellcheck::compare
   TEST(EngineAgreement, EqualRunsAgreeOnEveryCheck)
   {
     const auto checks = engine_agreement(a_run(), a_run(), 1.0, 1e-3);
-    EXPECT_EQ(checks.size(), 11u);
+    EXPECT_EQ(checks.size(), 12u);
     for (const auto &c : checks)
       EXPECT_TRUE(c.pass) << c.name << ": " << c.reason;
     EXPECT_TRUE(all_pass(checks));
@@ -93,6 +97,13 @@ namespace swellcheck::compare
       o.first_break_i = 3; // the same bond, i and j the other way round
       o.first_break_j = 1;
       EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.first_break_bond").pass);
+    }
+    {
+      // One bond 2% of the largest force off.
+      EngineRunNumbers o = s;
+      o.bond_forces[{5, 6}] += 0.02 * 33e-5;
+      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3), "engines.bond_forces").value, 0.02, 1e-12);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.bond_forces").pass);
     }
     for (const auto &[name, scale] : std::vector<std::pair<std::string, double>>{
            {"engines.sigma_max_difference", 1.02}, {"engines.strength_ratio", 1.02}, {"engines.force_ratio", 1.02}})

@@ -51,7 +51,8 @@ namespace swellcheck::pipeline
     // difference (compare/engine_agreement.cc), which is 1%.
     const nlohmann::json engines = rundir::read_json_file(yade / "engines.json");
     EXPECT_EQ(engines.at("agreement"), "pass");
-    for (const char *name : {"engines.E", "engines.radius_difference_over_growth", "engines.first_break_time",
+    for (const char *name : {"engines.E", "engines.radius_difference_over_growth", "engines.bond_forces",
+                             "engines.first_break_time",
                              "engines.first_break_bond", "engines.strength_ratio"})
       {
         const auto &c = check_named(engines.at("checks"), name);
