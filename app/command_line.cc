@@ -3,6 +3,7 @@
 #include "app/verify_side_by_side.h"
 #include "pipeline/engine_side_by_side.h"
 #include "pipeline/lammps_import.h"
+#include "pipeline/lesson.h"
 #include "pipeline/yade_engine.h"
 
 #include "rundir/errors.h"
@@ -191,6 +192,11 @@ namespace swellcheck::app
       ->delimiter(',')
       ->capture_default_str();
 
+    std::string lesson_out = "runs";
+    auto *lesson = app.add_subcommand(
+      "lesson", "Run the lesson's small scenes and write the teaching page DIR/lesson/index.html");
+    lesson->add_option("--out", lesson_out, "Run directory; the lesson goes to DIR/lesson/")->capture_default_str();
+
     std::string compare_dir, report_dir;
     auto *compare = app.add_subcommand("compare", "Fits and checks on a finished run; writes summary.json");
     compare->add_option("DIR", compare_dir, "Run directory (DIR/SCENE, or DIR holding scenes)")
@@ -302,6 +308,8 @@ namespace swellcheck::app
           pipeline::run_lammps_import(pipeline::begin_scene_run(import_arguments.scene, import_arguments.out, err,
                                                                 pipeline::engine_run_name("", "lammps")),
                                       lammps_import);
+        else if (lesson->parsed())
+          return pipeline::run_lesson(lesson_out, err);
         else if (compare->parsed())
           {
             bool pass = true;

@@ -40,6 +40,7 @@ swellcheck_add_library(swellcheck_pipeline
   compare_stage.cc
   engine_side_by_side.cc
   lammps_import.cc
+  lesson.cc
   continuum_stage.cc
   dem_stage.cc
   pipeline.cc

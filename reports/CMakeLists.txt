@@ -4,6 +4,7 @@ swellcheck_add_library(swellcheck_reports
   SOURCES
   gnuplot_chart.cc
   html_page.cc
+  lesson_page.cc
   junit_report.cc
   particle_pictures.cc
   report_inputs.cc

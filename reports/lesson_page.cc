@@ -1,0 +1,230 @@
+#include "reports/lesson_page.h"
+
+#include "reports/html_page.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace swellcheck::reports
+{
+  namespace
+  {
+    /// A number rounded to `decimals` places, as JSON keeps it short.
+    double rounded(const double value, const int decimals)
+    {
+      const double scale = std::pow(10.0, decimals);
+      return std::round(value * scale) / scale;
+    }
+
+    // The page's script: every run's canvas, slider, play button and R(t)
+    // chart, drawn from the embedded JSON.
+    const char *const lesson_script = R"js(
+(function () {
+  'use strict';
+  var data = JSON.parse(document.getElementById('lesson-data').textContent);
+  var wanted = {};
+  location.hash.replace(/^#/, '').split('&').forEach(function (pair) {
+    var kv = pair.split('=');
+    if (kv.length === 2) wanted[kv[0]] = parseInt(kv[1], 10);
+  });
+  Object.keys(data.runs).forEach(function (id) {
+    var run = data.runs[id];
+    var canvas = document.getElementById(id + '-network');
+    var chart = document.getElementById(id + '-radius');
+    var slider = document.getElementById(id + '-slider');
+    var label = document.getElementById(id + '-label');
+    var play = document.getElementById(id + '-play');
+    var ctx = canvas.getContext('2d');
+    var first = run.snapshots[0];
+    var xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+    for (var k = 0; k < first.x.length; ++k) {
+      var r = run.d[k] / 2;
+      xmin = Math.min(xmin, first.x[k] - r); xmax = Math.max(xmax, first.x[k] + r);
+      ymin = Math.min(ymin, first.y[k] - r); ymax = Math.max(ymax, first.y[k] + r);
+    }
+    var scale = 0.96 * Math.min(canvas.width / (xmax - xmin), canvas.height / (ymax - ymin));
+    var X = function (x) { return canvas.width / 2 + (x - (xmin + xmax) / 2) * scale; };
+    var Y = function (y) { return canvas.height / 2 - (y - (ymin + ymax) / 2) * scale; };
+    function drawNetwork(s) {
+      var snap = run.snapshots[s];
+      ctx.clearRect(0, 0, canvas.width, canvas.height);
+      ctx.strokeStyle = '#c8c8c8';
+      ctx.lineWidth = 0.6;
+      for (var k = 0; k < snap.x.length; ++k) {
+        ctx.beginPath();
+        ctx.arc(X(snap.x[k]), Y(snap.y[k]), run.d[k] / 2 * scale, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      var c = snap.c;
+      for (var m = 0; m + 4 < c.length; m += 5) {
+        var f = c[m + 4];
+        if (f === 0) continue;
+        ctx.strokeStyle = f > 0 ? '#1f5fb4' : '#d62728';
+        ctx.lineWidth = 0.4 + 4.0 * Math.abs(f);
+        ctx.beginPath();
+        ctx.moveTo(X(c[m]), Y(c[m + 1]));
+        ctx.lineTo(X(c[m + 2]), Y(c[m + 3]));
+        ctx.stroke();
+      }
+    }
+    function drawChart(s) {
+      var g = chart.getContext('2d');
+      var w = chart.width, h = chart.height, pad = 30;
+      g.clearRect(0, 0, w, h);
+      var t = run.rt, v = run.rv;
+      if (t.length < 2) return;
+      var vmin = Math.min.apply(null, v), vmax = Math.max.apply(null, v);
+      if (vmax === vmin) vmax = vmin + 1e-12;
+      var tx = function (x) { return pad + (x - t[0]) / (t[t.length - 1] - t[0]) * (w - 2 * pad); };
+      var ty = function (y) { return h - pad / 2 - (y - vmin) / (vmax - vmin) * (h - pad); };
+      g.strokeStyle = '#999'; g.lineWidth = 1;
+      g.strokeRect(pad, pad / 2, w - 2 * pad, h - pad);
+      g.strokeStyle = '#1f5fb4'; g.lineWidth = 2;
+      g.beginPath();
+      for (var k = 0; k < t.length; ++k) (k ? g.lineTo : g.moveTo).call(g, tx(t[k]), ty(v[k]));
+      g.stroke();
+      var now = run.snapshots[s].t;
+      g.strokeStyle = '#d62728'; g.lineWidth = 1.5;
+      g.beginPath(); g.moveTo(tx(now), pad / 2); g.lineTo(tx(now), h - pad / 2); g.stroke();
+      g.fillStyle = '#333'; g.font = '11px sans-serif';
+      g.fillText('R(t)/R0: ' + vmin.toFixed(5) + ' to ' + vmax.toFixed(5), pad + 4, pad / 2 + 12);
+    }
+    function show(s) {
+      s = Math.max(0, Math.min(run.snapshots.length - 1, s));
+      slider.value = s;
+      drawNetwork(s);
+      drawChart(s);
+      var snap = run.snapshots[s];
+      label.textContent = 't = ' + snap.t.toPrecision(4) + ', R/R0 = ' + snap.R.toFixed(6) +
+        ', largest |f_n| = ' + (run.fmax * snap.fmax).toPrecision(3) + ' (snapshot ' + (s + 1) + ' of ' +
+        run.snapshots.length + ')';
+    }
+    var timer = null;
+    play.addEventListener('click', function () {
+      if (timer) { clearInterval(timer); timer = null; play.textContent = 'play'; return; }
+      play.textContent = 'pause';
+      if (+slider.value >= run.snapshots.length - 1) show(0);
+      timer = setInterval(function () {
+        if (+slider.value >= run.snapshots.length - 1) { clearInterval(timer); timer = null; play.textContent = 'play'; return; }
+        show(+slider.value + 1);
+      }, 350);
+    });
+    slider.addEventListener('input', function () { show(+slider.value); });
+    show(id in wanted ? wanted[id] : 0);
+  });
+  document.body.setAttribute('data-lesson-ready', 'yes');
+})();
+)js";
+
+    const char *const lesson_style = R"css(
+.lesson-run { display: inline-block; vertical-align: top; margin: 0.5em 1.5em 1em 0; }
+.lesson-run canvas { border: 1px solid #ddd; display: block; }
+.lesson-controls { margin: 0.3em 0; font-size: 0.9em; }
+.lesson-controls input[type=range] { width: 360px; vertical-align: middle; }
+.lesson-label { font-size: 0.85em; color: #333; font-variant-numeric: tabular-nums; }
+details.question { margin: 0.6em 0; padding: 0.4em 0.6em; background: #f6f8fb; border-left: 3px solid #1f5fb4; }
+details.question summary { cursor: pointer; font-weight: bold; }
+.legend-compression { color: #1f5fb4; font-weight: bold; }
+.legend-tension { color: #d62728; font-weight: bold; }
+)css";
+  } // namespace
+
+  std::string lesson_run_json(const LessonRun &run)
+  {
+    nlohmann::json snapshots = nlohmann::json::array();
+    double         fmax      = 0.0;
+    for (const auto &s : run.snapshots)
+      for (const auto &c : s.contacts)
+        fmax = std::max(fmax, std::abs(c.normal_force));
+    if (!(fmax > 0.0))
+      fmax = 1.0;
+    for (std::size_t k = 0; k < run.snapshots.size(); ++k)
+      {
+        const SnapshotPicture &s = run.snapshots[k];
+        std::vector<double>    x, y, c;
+        double                 largest = 0.0;
+        for (const auto &d : s.disks)
+          {
+            x.push_back(rounded(d.x, 4));
+            y.push_back(rounded(d.y, 4));
+          }
+        for (const auto &segment : s.contacts)
+          {
+            const double f = segment.normal_force / fmax;
+            largest = std::max(largest, std::abs(f));
+            for (const double v : {segment.x0, segment.y0, segment.x1, segment.y1})
+              c.push_back(rounded(v, 3));
+            c.push_back(rounded(f, 3));
+          }
+        double radius = 1.0;
+        for (std::size_t r = 0; r < run.radius_t.size(); ++r)
+          if (std::abs(run.radius_t[r] - s.time) <= 1e-9 * std::max(1.0, s.time))
+            radius = run.radius_over_R0[r];
+        snapshots.push_back({{"t", s.time}, {"R", radius}, {"fmax", largest}, {"x", x}, {"y", y}, {"c", c}});
+      }
+    std::vector<double> diameters;
+    if (!run.snapshots.empty())
+      for (const auto &d : run.snapshots.front().disks)
+        diameters.push_back(rounded(d.diameter, 4));
+    return nlohmann::json{{"fmax", fmax},
+                          {"d", diameters},
+                          {"rt", run.radius_t},
+                          {"rv", run.radius_over_R0},
+                          {"snapshots", snapshots}}
+      .dump();
+  }
+
+  std::string lesson_page_html(const std::vector<LessonStep> &steps, const std::string &version)
+  {
+    std::string body = "<h1>Self-stresses and cracks from particle swelling: a lesson</h1>\n"
+                       "<p class=\"note\">Each step runs a small scene (swellcheck, " +
+                       html_escape(version) +
+                       "). Move the slider or press play to go through its snapshots: "
+                       "<span class=\"legend-compression\">blue</span> bonds are in compression, "
+                       "<span class=\"legend-tension\">red</span> in tension, the width grows with the force. "
+                       "Predict each answer before you open it.</p>\n<nav><ol>\n";
+    for (const auto &step : steps)
+      body += "<li><a href=\"#" + step.id + "\">" + html_escape(step.title) + "</a></li>\n";
+    body += "</ol></nav>\n";
+    std::string data = "{\"runs\":{";
+    bool        first_run = true;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      {
+        const LessonStep &step = steps[k];
+        body += "<section id=\"" + step.id + "\" class=\"lesson-step\">\n<h2>" + std::to_string(k + 1) + ". " +
+                html_escape(step.title) + "</h2>\n" + step.text + "\n";
+        for (const auto &run : step.runs)
+          {
+            body += "<div class=\"lesson-run\" id=\"" + run.id + "\">\n<canvas id=\"" + run.id +
+                    "-network\" width=\"480\" height=\"480\"></canvas>\n<div class=\"lesson-controls\">"
+                    "<button type=\"button\" id=\"" + run.id + "-play\">play</button> <input type=\"range\" id=\"" +
+                    run.id + "-slider\" min=\"0\" max=\"" + std::to_string(std::max<std::size_t>(1, run.snapshots.size()) - 1) +
+                    "\" value=\"0\" aria-label=\"snapshot\"></div>\n<div class=\"lesson-label\" id=\"" + run.id +
+                    "-label\"></div>\n<canvas id=\"" + run.id +
+                    "-radius\" width=\"480\" height=\"110\"></canvas>\n<p class=\"note\">" + run.caption +
+                    "</p>\n</div>\n";
+            data += std::string(first_run ? "" : ",") + "\"" + run.id + "\":" + lesson_run_json(run);
+            first_run = false;
+          }
+        for (const auto &q : step.questions)
+          body += "<details class=\"question\"><summary>" + q.question + "</summary><p>" + q.answer +
+                  "</p></details>\n";
+        body += "</section>\n";
+      }
+    data += "}}";
+    // JSON inside <script>: "</" must not end the element early.
+    std::string safe;
+    for (std::size_t k = 0; k < data.size(); ++k)
+      safe += data[k] == '<' ? std::string("\\u003c") : std::string(1, data[k]);
+    body += "<script type=\"application/json\" id=\"lesson-data\">" + safe + "</script>\n<script>" +
+            lesson_script + "</script>\n";
+    std::string page = html_page("swellcheck lesson", body);
+    const auto  head_end = page.find("</style>");
+    if (head_end != std::string::npos)
+      page.insert(head_end, lesson_style);
+    return page;
+  }
+} // namespace swellcheck::reports

@@ -1,0 +1,47 @@
+// The lesson page (DIR/lesson/index.html, `swellcheck lesson`): steps that
+// build on each other, each with the runs it shows (the force network over
+// the snapshots, moved through by a slider and a play button) and questions
+// to predict before the answer, computed from the run, is revealed. One
+// self-contained page: the data ride in it as JSON, drawn by vanilla
+// JavaScript on canvases; no network, no library.
+#pragma once
+
+#include "reports/report_inputs.h"
+
+#include <string>
+#include <vector>
+
+namespace swellcheck::reports
+{
+  struct LessonRun
+  {
+    std::string                  id;      ///< unique in the page (letters, digits, '-')
+    std::string                  caption; ///< HTML
+    std::vector<SnapshotPicture> snapshots;
+    std::vector<double>          radius_t, radius_over_R0; ///< R(t)/R0 (dem/snapshots.csv)
+  };
+
+  struct LessonQuestion
+  {
+    std::string question; ///< HTML
+    std::string answer;   ///< HTML, from the run
+  };
+
+  struct LessonStep
+  {
+    std::string                 id;    ///< the step's anchor
+    std::string                 title;
+    std::string                 text;  ///< HTML
+    std::vector<LessonRun>      runs;
+    std::vector<LessonQuestion> questions;
+  };
+
+  /// The whole page. Every step's runs are drawn from the embedded data;
+  /// the page's URL fragment may set a run's snapshot (#RUN=K) so that a
+  /// browser test can move a slider by script.
+  std::string lesson_page_html(const std::vector<LessonStep> &steps, const std::string &version);
+
+  /// The data of one run as the page embeds it (JSON, positions and forces
+  /// rounded to what a drawing needs), to measure the page's size.
+  std::string lesson_run_json(const LessonRun &run);
+} // namespace swellcheck::reports
