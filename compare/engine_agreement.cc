@@ -61,7 +61,8 @@ namespace swellcheck::compare
   }
 
   std::vector<Check> engine_agreement(const EngineRunNumbers &s, const EngineRunNumbers &o,
-                                      const double minimum_diameter, const double law_order)
+                                      const double minimum_diameter, const double law_order,
+                                      const double normal_yield_force)
   {
     // The two laws are the same linear bond law at first order in the
     // displacements; they differ at second order (exact edge-point springs
@@ -129,12 +130,18 @@ namespace swellcheck::compare
           largest_force = std::max(largest_force, std::abs(force));
           largest_difference = std::max(largest_difference, std::abs(other->second - force));
         }
+      // Over the largest force, or the bonds' strength where the forces stay
+      // below it: forces far below f_n^y (the homothety's dynamic lag) are
+      // the start-up's ringing, whose phase the damping sets, not a
+      // quasi-static response of the law.
+      const double scale = std::max(largest_force, normal_yield_force);
       Check forces = make_check(
-        "engines.bond_forces", largest_force > 0.0 ? largest_difference / largest_force : nan, 0.0, quasistatic,
+        "engines.bond_forces", scale > 0.0 ? largest_difference / scale : nan, 0.0, quasistatic,
         ToleranceKind::at_most,
         "largest |f_n,other - f_n| over the bonds of one snapshot (t = " + reason_number(s.bond_forces_time) +
-          ", the last before the first break), over the largest |f_n| there; " + std::to_string(common) + " of " +
-          std::to_string(s.bond_forces.size()) + " bonds in both; ten times the laws' second-order difference");
+          ", the last before the first break), over the largest |f_n| there or f_n^y if that is larger; " +
+          std::to_string(common) + " of " + std::to_string(s.bond_forces.size()) +
+          " bonds in both; ten times the laws' second-order difference");
       if (s.bond_forces.empty() && o.bond_forces.empty())
         checks.push_back(not_applicable_check(forces.name, forces.note, "no snapshot at one time in both runs"));
       else

@@ -48,12 +48,15 @@ namespace swellcheck::compare
   /// The agreement checks of `other` against `reference` (swellcheck's DEM
   /// on the same sample); `minimum_diameter` scales the distance between
   /// the first breaks, `law_order` = f_n^y / (E_n D_min), the laws'
-  /// second-order difference, sets the quasi-static tolerances (ten times). The checks of the quasi-static response (E, R(t),
-  /// sigma_max(t), the first break's time and place, the strength and
-  /// force ratios, the crack's starting side) count; those of the cascade
-  /// after the first break (its extent, the number of breaks) are advisory.
+  /// second-order difference, sets the quasi-static tolerances (ten times),
+  /// and the bond forces are compared in units of the largest one or of
+  /// `normal_yield_force` (f_n^y) if that is larger. The checks of the
+  /// quasi-static response (E, R(t), sigma_max(t), the bond forces, the
+  /// first break's time and bond, the strength and force ratios, the
+  /// crack's starting side) count; those of the cascade after the first
+  /// break (its extent, the number of breaks, their order) are advisory.
   std::vector<Check> engine_agreement(const EngineRunNumbers &reference, const EngineRunNumbers &other,
-                                      double minimum_diameter, double law_order);
+                                      double minimum_diameter, double law_order, double normal_yield_force);
 
   /// How many of `a`'s breaks, from the first on, `b` broke in the same order.
   std::size_t breaks_in_the_same_order(const std::vector<std::pair<std::uint64_t, std::uint64_t>> &a,

@@ -203,7 +203,8 @@ namespace swellcheck::pipeline
       return smallest;
     }();
     const std::vector<compare::Check> checks =
-      compare::engine_agreement(s, o, d_min, law.normal_yield_force / (law.normal_stiffness * d_min));
+      compare::engine_agreement(s, o, d_min, law.normal_yield_force / (law.normal_stiffness * d_min),
+                                law.normal_yield_force);
     const bool pass = compare::all_pass(checks);
     json checks_json = json::array();
     for (const auto &check : checks)

@@ -63,7 +63,7 @@ namespace swellcheck::compare
 
   TEST(EngineAgreement, EqualRunsAgreeOnEveryCheck)
   {
-    const auto checks = engine_agreement(a_run(), a_run(), 1.0, 1e-3);
+    const auto checks = engine_agreement(a_run(), a_run(), 1.0, 1e-3, 1e-4);
     EXPECT_EQ(checks.size(), 12u);
     for (const auto &c : checks)
       EXPECT_TRUE(c.pass) << c.name << ": " << c.reason;
@@ -76,7 +76,7 @@ namespace swellcheck::compare
     {
       EngineRunNumbers o = s;
       o.E *= 1.02; // a 2% stiffer law: twice the 1% band
-      const auto checks = engine_agreement(s, o, 1.0, 1e-3);
+      const auto checks = engine_agreement(s, o, 1.0, 1e-3, 1e-4);
       EXPECT_FALSE(named(checks, "engines.E").pass);
       EXPECT_NE(named(checks, "engines.E").reason.find("why: the laws differ at second order"), std::string::npos);
       EXPECT_FALSE(all_pass(checks));
@@ -85,25 +85,29 @@ namespace swellcheck::compare
       EngineRunNumbers o = s;
       for (double &r : o.radius)
         r = 1.0 + 1.02 * (r - 1.0); // 2% of the growth
-      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3), "engines.radius_difference_over_growth").value, 0.02, 1e-9);
-      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.radius_difference_over_growth").pass);
+      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.radius_difference_over_growth").value, 0.02, 1e-9);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.radius_difference_over_growth").pass);
     }
     {
       // The neighbouring bond of the same disk, half a diameter away: caught by its ids.
       EngineRunNumbers o = s;
       o.first_break_j = 4;
       o.first_break_x += 0.5;
-      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.first_break_bond").pass);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.first_break_bond").pass);
       o.first_break_i = 3; // the same bond, i and j the other way round
       o.first_break_j = 1;
-      EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.first_break_bond").pass);
+      EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.first_break_bond").pass);
     }
     {
       // One bond 2% of the largest force off.
       EngineRunNumbers o = s;
       o.bond_forces[{5, 6}] += 0.02 * 33e-5;
-      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3), "engines.bond_forces").value, 0.02, 1e-12);
-      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.bond_forces").pass);
+      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.bond_forces").value, 0.02, 1e-12);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.bond_forces").pass);
+      // Forces far below the bonds' strength (here f_n^y = 1e-2) are measured
+      // in units of it: 6.6e-6 / 1e-2 passes.
+      EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3, 1e-2), "engines.bond_forces").value, 6.6e-4, 1e-12);
+      EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-2), "engines.bond_forces").pass);
     }
     for (const auto &[name, scale] : std::vector<std::pair<std::string, double>>{
            {"engines.sigma_max_difference", 1.02}, {"engines.strength_ratio", 1.02}, {"engines.force_ratio", 1.02}})
@@ -113,23 +117,23 @@ namespace swellcheck::compare
           v *= name == "engines.sigma_max_difference" ? scale : 1.0;
         o.strength_ratio *= name == "engines.strength_ratio" ? scale : 1.0;
         o.force_ratio *= name == "engines.force_ratio" ? scale : 1.0;
-        const auto checks = engine_agreement(s, o, 1.0, 1e-3);
+        const auto checks = engine_agreement(s, o, 1.0, 1e-3, 1e-4);
         EXPECT_FALSE(named(checks, name).pass) << name;
         // A law whose second-order difference is larger (f_n^y / E_n D_min = 3e-3) allows it.
-        EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 3e-3), name).pass) << name;
+        EXPECT_TRUE(named(engine_agreement(s, o, 1.0, 3e-3, 1e-4), name).pass) << name;
       }
     {
       EngineRunNumbers o = s;
       o.first_break_time *= 1.015;
       o.yield_rule = "native";
-      const Check c = named(engine_agreement(s, o, 1.0, 1e-3), "engines.first_break_time");
+      const Check c = named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.first_break_time");
       EXPECT_FALSE(c.pass);
       EXPECT_NE(c.reason.find("different rules"), std::string::npos) << c.reason;
     }
     {
       EngineRunNumbers o = s;
       o.crack_initiation = "edge";
-      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.crack_initiation_side").pass);
+      EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.crack_initiation_side").pass);
     }
   }
 
@@ -139,7 +143,7 @@ namespace swellcheck::compare
     EngineRunNumbers       o = s;
     o.breaks = 80;
     o.crack_advance = 0.3;
-    const auto checks = engine_agreement(s, o, 1.0, 1e-3);
+    const auto checks = engine_agreement(s, o, 1.0, 1e-3, 1e-4);
     EXPECT_FALSE(named(checks, "engines.breaks").pass);
     EXPECT_TRUE(named(checks, "engines.breaks").advisory);
     EXPECT_FALSE(named(checks, "engines.crack_advance").pass);
@@ -147,8 +151,8 @@ namespace swellcheck::compare
     // The same bonds, the third and fourth swapped: two of 34 in order.
     std::swap(o.broken_bonds[2], o.broken_bonds[3]);
     EXPECT_EQ(breaks_in_the_same_order(s.broken_bonds, o.broken_bonds), 2u);
-    EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3), "engines.breaks_in_the_same_order").value, 2.0 / 34.0, 1e-15);
-    EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3), "engines.breaks_in_the_same_order").pass);
+    EXPECT_NEAR(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.breaks_in_the_same_order").value, 2.0 / 34.0, 1e-15);
+    EXPECT_FALSE(named(engine_agreement(s, o, 1.0, 1e-3, 1e-4), "engines.breaks_in_the_same_order").pass);
   }
 
   TEST(EngineAgreement, ARunWithoutABreakAgainstOneWithFails)
@@ -156,7 +160,7 @@ namespace swellcheck::compare
     const EngineRunNumbers s = a_run();
     EngineRunNumbers       o = s;
     o.broke = false;
-    const auto checks = engine_agreement(s, o, 1.0, 1e-3);
+    const auto checks = engine_agreement(s, o, 1.0, 1e-3, 1e-4);
     const Check c = named(checks, "engines.first_break_time");
     EXPECT_FALSE(c.pass);
     EXPECT_TRUE(c.applicable);
@@ -164,7 +168,7 @@ namespace swellcheck::compare
     // Neither broke: the check does not apply, the others still count.
     EngineRunNumbers s2 = s;
     s2.broke = false;
-    const auto neither = engine_agreement(s2, o, 1.0, 1e-3);
+    const auto neither = engine_agreement(s2, o, 1.0, 1e-3, 1e-4);
     EXPECT_FALSE(named(neither, "engines.first_break_time").applicable);
     EXPECT_FALSE(named(neither, "engines.first_break_bond").applicable); // listed, not left out
     EXPECT_TRUE(all_pass(neither));
