@@ -4,6 +4,8 @@
 #include "reports/html_page.h"
 #include "reports/lesson_page.h"
 #include "reports/report_inputs.h"
+#include "reports/gnuplot_chart.h"
+#include "reports/stress_charts.h"
 #include "rundir/csv_reader.h"
 #include "rundir/errors.h"
 #include "rundir/json_file.h"
@@ -12,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -40,6 +43,11 @@ namespace swellcheck::pipeline
                       "subsection Integration\n  set end condition = end time\n  set end time = 300\nend\n"
                       "subsection Continuum\n  set R0 = 10.1\n  set end time = 300\nend\n"
                       "subsection Output\n  set snapshot interval = 30\nend\n"},
+      {"lesson-shrinkage",
+       small_sample + "subsection Loading\n  set swelling rate = -1e-5\nend\n"
+                      "subsection Integration\n  set end time = 600\nend\n"
+                      "subsection Continuum\n  set R0 = 10.1\n  set end time = 300\nend\n"
+                      "subsection Output\n  set snapshot interval = 20\nend\n"},
       {"lesson-gradient",
        small_sample + "subsection Loading\n  set swelling rate = 1e-5\nend\n"
                       "subsection Integration\n  set end time = 600\nend\n"
@@ -55,7 +63,11 @@ namespace swellcheck::pipeline
       run.caption = caption;
       for (const auto &entry : reports::read_snapshot_index(dir))
         run.snapshots.push_back(reports::read_snapshot_picture(entry));
-      const double           R0 = rundir::read_json_file(dir / "sample/sample.json").at("R0").get<double>();
+      const nlohmann::json   sample = rundir::read_json_file(dir / "sample/sample.json");
+      const double           R0     = sample.at("R0").get<double>();
+      run.R0       = R0;
+      run.centre_x = sample.at("centre").at(0).get<double>();
+      run.centre_y = sample.at("centre").at(1).get<double>();
       const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
       index.require_columns({"t", "R"});
       for (std::size_t r = 0; r < index.rows(); ++r)
@@ -64,6 +76,18 @@ namespace swellcheck::pipeline
           run.radius_over_R0.push_back(index.number(r, "R") / R0);
         }
       return run;
+    }
+
+    /// A finding of the continuum stage (continuum/findings.json) by name:
+    /// its value and explanation.
+    std::string finding_answer(const std::filesystem::path &dir, const std::string &name)
+    {
+      const nlohmann::json findings = rundir::read_json_file(dir / "continuum/findings.json");
+      for (const auto &f : findings.value("findings", nlohmann::json::array()))
+        if (f.value("name", "") == name)
+          return reports::html_escape(name) + " = " + reports::format_number(f.value("value", 0.0)) + ": " +
+                 reports::html_escape(f.value("explanation", ""));
+      return reports::html_escape(name) + ": not among this run's findings";
     }
 
     /// A check of a run's summary.json: its value and note, as an answer quotes them.
@@ -148,6 +172,122 @@ namespace swellcheck::pipeline
            ": the first break at r/R = " + reports::format_number(crack.value("initiation_r_over_R", 0.0)) +
            ", t = " + reports::format_number(crack.value("initiation_time", 0.0)) + ". " +
            check_answer(summary, "crack.initiation_r_over_R")});
+      steps.push_back(std::move(step));
+    }
+    const auto gradient = runs / "lesson-gradient";
+    const nlohmann::json gradient_summary = summary_of("lesson-gradient");
+    const nlohmann::json fit = gradient_summary.value("fit", nlohmann::json::object());
+    {
+      // The snapshot nearest the last time the fit of E used.
+      const reports::LessonRun &run = steps.back().runs.front();
+      const auto fit_times = fit.value("fit_times", std::vector<double>{});
+      const double wanted = fit_times.empty() ? 0.0 : fit_times.back();
+      std::size_t  nearest = 0;
+      for (std::size_t k = 0; k < run.snapshots.size(); ++k)
+        if (std::abs(run.snapshots[k].time - wanted) < std::abs(run.snapshots[nearest].time - wanted))
+          nearest = k;
+      reports::LessonStep step;
+      step.id    = "coarse-graining";
+      step.title = "From contact forces to a stress";
+      step.text  = "<p>A stress is a force per length averaged over many contacts: over an annulus of area A, "
+                   "sigma = (1/A) sum of f<sub>n</sub> L n&otimes;n over its bonds (Love-Weber; L the branch "
+                   "length, n its direction, compression positive). Move the annulus width: narrow annuli "
+                   "resolve the profile but hold few bonds, so their scatter (the standard error between eight "
+                   "sectors, the bars) grows; wide annuli are smooth but blur the profile.</p>";
+      step.coarse_graining.push_back({run.id, nearest});
+      step.questions.push_back(
+        {"Predict: at the centre, is sigma<sub>tt</sub> in compression or in tension under swelling?",
+         "Tension (negative here): the inside is stretched by the faster-growing outside. This run's "
+         "sigma<sub>tt</sub> crosses zero at r/R = " +
+           reports::format_number(
+             [&] {
+               for (const auto &c : gradient_summary.value("checks", nlohmann::json::array()))
+                 if (c.value("name", "") == "profile.sigma_tt_zero_crossing_r_over_R")
+                   return c.value("value", 0.0);
+               return 0.0;
+             }()) +
+           " (the continuum: 1/2)."});
+      steps.push_back(std::move(step));
+    }
+    {
+      reports::LessonStep step;
+      step.id    = "continuum";
+      step.title = "The continuum with metric change";
+      step.text  = "<p>The continuum model: each material element wants to grow by its swelling (a metric "
+                   "change), elasticity resists the incompatibility, and the stress follows. The paper writes "
+                   "rate equations and gives a closed form (Eq. 8); swellcheck solves the same rate equations "
+                   "exactly and by finite elements. Below, the DEM's profiles (points) against both.</p>";
+      step.figures = "<figure>" + reports::svg_for_html(
+                                     reports::render_chart_svg(
+                                       reports::stress_profile_chart(
+                                         rundir::CsvTable::read(gradient / "compare/profiles.csv"),
+                                         rundir::CsvTable::read(gradient / "compare/models.csv"),
+                                         rundir::CsvTable::read(gradient / "compare/stress_growth.csv"),
+                                         fit.value("E_independent", 1.0))
+                                         .chart),
+                                     "lesson-profiles-") +
+                     "<figcaption>Normalised stresses at the fit times: DEM annuli, the solution of the rate "
+                     "equations and Eq. 8.</figcaption></figure>\n";
+      step.questions.push_back(
+        {"Predict: Eq. 8 and the exact solution of the same rate equations have the same shapes. Do they have "
+         "the same amplitude?",
+         "No: " + finding_answer(gradient, "stress amplitude ratio paper / rate-exact, first order") +
+           " And the finite elements against the exact solution: " +
+           finding_answer(gradient, "fe sigma_rr max relative error against rate-exact at end time")});
+      steps.push_back(std::move(step));
+    }
+    {
+      reports::LessonStep step;
+      step.id    = "modulus";
+      step.title = "Fitting E to the profiles";
+      step.text  = "<p>The DEM has no E of its own: its bonds have stiffnesses. Fitting the continuum's profiles to "
+                   "the DEM's gives an effective modulus, and an independent elastic test of the same sample "
+                   "(strain through its boundary) gives another. They should agree if the continuum is right.</p>";
+      const auto ci = fit.value("E_ci95", std::vector<double>{0.0, 0.0});
+      step.questions.push_back(
+        {"Predict: which fit agrees with the sample's own modulus, the one against Eq. 8 or the one against the "
+         "exact solution?",
+         "The exact solution's: E = " + reports::format_number(fit.value("E", 0.0)) + " [" +
+           reports::format_number(ci.at(0)) + ", " + reports::format_number(ci.at(1)) + "] against E<sub>independent</sub> = " +
+           reports::format_number(fit.value("E_independent", 0.0)) + "; against Eq. 8 E<sub>paper</sub> = " +
+           reports::format_number(fit.value("E_paper", 0.0)) + ", half of it: Eq. 8 doubles the stress."});
+      steps.push_back(std::move(step));
+    }
+    {
+      const nlohmann::json strength = gradient_summary.value("strength", nlohmann::json::object());
+      reports::LessonStep  step;
+      step.id    = "strength";
+      step.title = "Strength: the strongest contact, not the mean";
+      step.text  = "<p>If every bond carried the same force, the sample would fail at the theoretical strength "
+                   "sigma<sub>th</sub> = n<sub>c</sub> &lang;l&rang; f<sub>n</sub><sup>y</sup> (bonds per area times "
+                   "branch length times bond strength). But forces go through chains: the strongest bond reaches "
+                   "f<sub>n</sub><sup>y</sup> long before the mean does.</p>";
+      step.questions.push_back(
+        {"Predict: how much larger is the theoretical strength than the stress at which the first bond breaks?",
+         "sigma<sub>th</sub> / sigma<sup>y</sup> = " + reports::format_number(strength.value("ratio", 0.0)) +
+           " (sigma<sub>th</sub> = " + reports::format_number(strength.value("sigma_th", 0.0)) +
+           ", sigma<sup>y</sup> = " + reports::format_number(strength.value("sigma_y", 0.0)) +
+           "); the strongest tensile force of the failure zone is " +
+           reports::format_number(strength.value("force_ratio", 0.0)) +
+           " times the mean there. The paper: 4.3 and 5, on a larger sample (the ratio grows with the size)."});
+      steps.push_back(std::move(step));
+    }
+    {
+      const nlohmann::json summary = summary_of("lesson-shrinkage");
+      const nlohmann::json crack   = summary.value("crack", nlohmann::json::object());
+      reports::LessonStep  step;
+      step.id    = "cracks";
+      step.title = "Cracks: swelling against shrinkage";
+      step.text  = "<p>Reverse the rate: the outside now shrinks faster than the inside, and the tension moves "
+                   "to the rim, along the circumference. Compare with the swelling run of step 3.</p>";
+      step.runs.push_back(read_lesson_run(runs / "lesson-shrinkage", "shrinkage-run",
+                                          "Shrinkage: the rim is stretched along its circumference."));
+      step.questions.push_back(
+        {"Predict: under shrinkage, where does the first crack start, and which way does it run?",
+         "At the " + reports::html_escape(crack.value("initiation", std::string("?"))) + ": r/R = " +
+           reports::format_number(crack.value("initiation_r_over_R", 0.0)) + ", t = " +
+           reports::format_number(crack.value("initiation_time", 0.0)) +
+           ", and it runs inward (swelling: from the centre outward)."});
       steps.push_back(std::move(step));
     }
     const std::string page = reports::lesson_page_html(steps, rundir::version_line());

@@ -115,6 +115,68 @@ namespace swellcheck::reports
     slider.addEventListener('input', function () { show(+slider.value); });
     show(id in wanted ? wanted[id] : 0);
   });
+  // Coarse graining in the page: sigma = sum over bonds of f_n L n(x)n / A,
+  // compression positive, in annuli about the centre, and in eight sectors
+  // of each annulus for the standard error of the mean.
+  Array.prototype.forEach.call(document.querySelectorAll('.cg-widget'), function (box) {
+    var id = box.getAttribute('data-run'), run = data.runs[id];
+    var snap = run.snapshots[+box.getAttribute('data-snapshot')];
+    var canvas = document.getElementById(id + '-cg'), g = canvas.getContext('2d');
+    var width = document.getElementById(id + '-cg-width');
+    var label = document.getElementById(id + '-cg-label');
+    var cx = run.centre[0], cy = run.centre[1], R = run.R0 * snap.R;
+    function profile(w) {
+      var n = Math.max(1, Math.floor(R / w)), sectors = 8, out = [];
+      for (var a = 0; a < n; ++a) out.push({rr: new Array(sectors).fill(0), tt: new Array(sectors).fill(0)});
+      var c = snap.c;
+      for (var m = 0; m + 4 < c.length; m += 5) {
+        var mx = (c[m] + c[m + 2]) / 2 - cx, my = (c[m + 1] + c[m + 3]) / 2 - cy;
+        var r = Math.sqrt(mx * mx + my * my), a = Math.floor(r / w);
+        if (a >= n) continue;
+        var lx = c[m + 2] - c[m], ly = c[m + 3] - c[m + 1], L = Math.sqrt(lx * lx + ly * ly);
+        var er = r > 0 ? [mx / r, my / r] : [1, 0], nr = (lx * er[0] + ly * er[1]) / L, nt = (-lx * er[1] + ly * er[0]) / L;
+        var f = c[m + 4] * run.fmax, s = Math.floor(((Math.atan2(my, mx) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
+        out[a].rr[s] += f * L * nr * nr; out[a].tt[s] += f * L * nt * nt;
+      }
+      return out.map(function (ring, a) {
+        var area = Math.PI * (Math.pow((a + 1) * w, 2) - Math.pow(a * w, 2)) / sectors;
+        var stats = function (v) {
+          var x = v.map(function (s) { return s / area; }), mean = x.reduce(function (p, q) { return p + q; }, 0) / x.length;
+          var sd = Math.sqrt(x.reduce(function (p, q) { return p + (q - mean) * (q - mean); }, 0) / (x.length - 1));
+          return [mean, sd / Math.sqrt(x.length)];
+        };
+        return {r: (a + 0.5) * w / R, rr: stats(ring.rr), tt: stats(ring.tt)};
+      });
+    }
+    function draw() {
+      var w = +width.value, p = profile(w), pad = 40, W = canvas.width, H = canvas.height;
+      var lo = 0, hi = 0;
+      p.forEach(function (q) {
+        lo = Math.min(lo, q.rr[0] - q.rr[1], q.tt[0] - q.tt[1]); hi = Math.max(hi, q.rr[0] + q.rr[1], q.tt[0] + q.tt[1]);
+      });
+      if (hi === lo) hi = lo + 1e-12;
+      var X = function (x) { return pad + x * (W - 2 * pad); }, Y = function (y) { return H - pad - (y - lo) / (hi - lo) * (H - 2 * pad); };
+      g.clearRect(0, 0, W, H);
+      g.strokeStyle = '#999'; g.lineWidth = 1; g.strokeRect(pad, pad, W - 2 * pad, H - 2 * pad);
+      g.beginPath(); g.moveTo(X(0), Y(0)); g.lineTo(X(1), Y(0)); g.stroke();
+      [['rr', '#1f5fb4', -3], ['tt', '#d62728', 3]].forEach(function (k) {
+        g.strokeStyle = k[1]; g.fillStyle = k[1]; g.lineWidth = 1.5;
+        p.forEach(function (q) {
+          var x = X(q.r) + k[2], v = q[k[0]];
+          g.beginPath(); g.moveTo(x, Y(v[0] - v[1])); g.lineTo(x, Y(v[0] + v[1])); g.stroke();
+          g.beginPath(); g.arc(x, Y(v[0]), 3, 0, 2 * Math.PI); g.fill();
+        });
+      });
+      g.fillStyle = '#333'; g.font = '12px sans-serif';
+      g.fillText('r / R', W / 2, H - 10);
+      g.fillText('stress (compression > 0), t = ' + snap.t.toPrecision(4) + ':  ', pad, pad - 10);
+      g.fillStyle = '#1f5fb4'; g.fillText('sigma_rr', pad + 250, pad - 10);
+      g.fillStyle = '#d62728'; g.fillText('sigma_tt', pad + 320, pad - 10);
+      label.textContent = w + ' D_min: ' + p.length + ' annuli';
+    }
+    width.addEventListener('input', draw);
+    draw();
+  });
   document.body.setAttribute('data-lesson-ready', 'yes');
 })();
 )js";
@@ -170,6 +232,8 @@ details.question summary { cursor: pointer; font-weight: bold; }
       for (const auto &d : run.snapshots.front().disks)
         diameters.push_back(rounded(d.diameter, 4));
     return nlohmann::json{{"fmax", fmax},
+                          {"centre", {run.centre_x, run.centre_y}},
+                          {"R0", run.R0},
                           {"d", diameters},
                           {"rt", run.radius_t},
                           {"rv", run.radius_over_R0},
@@ -209,6 +273,13 @@ details.question summary { cursor: pointer; font-weight: bold; }
             data += std::string(first_run ? "" : ",") + "\"" + run.id + "\":" + lesson_run_json(run);
             first_run = false;
           }
+        for (const auto &cg : step.coarse_graining)
+          body += "<div class=\"cg-widget\" data-run=\"" + cg.run_id + "\" data-snapshot=\"" +
+                  std::to_string(cg.snapshot) + "\">\n<canvas id=\"" + cg.run_id + "-cg\" width=\"560\" "
+                  "height=\"320\"></canvas>\n<div class=\"lesson-controls\">annulus width <input type=\"range\" "
+                  "id=\"" + cg.run_id + "-cg-width\" min=\"1\" max=\"6\" step=\"0.5\" value=\"2\" "
+                  "aria-label=\"annulus width\"> <span id=\"" + cg.run_id + "-cg-label\"></span></div>\n</div>\n";
+        body += step.figures;
         for (const auto &q : step.questions)
           body += "<details class=\"question\"><summary>" + q.question + "</summary><p>" + q.answer +
                   "</p></details>\n";

@@ -19,6 +19,17 @@ namespace swellcheck::reports
     std::string                  caption; ///< HTML
     std::vector<SnapshotPicture> snapshots;
     std::vector<double>          radius_t, radius_over_R0; ///< R(t)/R0 (dem/snapshots.csv)
+    double                       centre_x = 0.0, centre_y = 0.0, R0 = 1.0; ///< the sample's
+  };
+
+  /// The coarse-graining widget: the stress profiles sigma_rr(r), sigma_tt(r)
+  /// of one snapshot of a run computed in the page from its bonds (Love-Weber
+  /// over annuli, the normal forces), with a slider for the annulus width and
+  /// the standard error between eight sectors.
+  struct LessonCoarseGraining
+  {
+    std::string run_id;   ///< a run of the page
+    std::size_t snapshot = 0;
   };
 
   struct LessonQuestion
@@ -33,6 +44,8 @@ namespace swellcheck::reports
     std::string                 title;
     std::string                 text;  ///< HTML
     std::vector<LessonRun>      runs;
+    std::vector<LessonCoarseGraining> coarse_graining;
+    std::string                 figures; ///< HTML (inline SVG figures), after the runs
     std::vector<LessonQuestion> questions;
   };
 

@@ -4,6 +4,8 @@
 // disk without a console message, and moving a slider (by the page's URL
 // fragment, which the page's script reads) changes that run's picture and
 // nothing above it. Screenshots are kept in build/tests/reports/lesson/.
+// Eight steps: one particle, a homothety, a gradient, coarse graining (an
+// annulus-width slider), the continuum, the fit of E, strength, cracks.
 #include "tests/test_support.h"
 
 #include "rundir/errors.h"
@@ -13,8 +15,8 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
-#include <regex>
 
 namespace swellcheck::reports
 {
@@ -54,16 +56,27 @@ namespace swellcheck::reports
     const auto page_file = dir / "lesson/index.html";
     const std::string page = read_file(page_file);
     EXPECT_LT(page.size(), 3u << 20) << "a few MB at most";
-    for (const char *step : {"one-particle", "homothety", "gradient"})
-      {
-        EXPECT_NE(page.find("<section id=\"" + std::string(step) + "\" class=\"lesson-step\">"), std::string::npos) << step;
-        for (const char *part : {"-run-network", "-run-slider", "-run-play", "-run-radius"})
-          EXPECT_NE(page.find("id=\"" + std::string(step) + part + "\""), std::string::npos) << step << part;
-      }
+    for (const char *step : {"one-particle", "homothety", "gradient", "coarse-graining", "continuum", "modulus",
+                             "strength", "cracks"})
+      EXPECT_NE(page.find("<section id=\"" + std::string(step) + "\" class=\"lesson-step\">"), std::string::npos) << step;
+    for (const char *run : {"one-particle", "homothety", "gradient", "shrinkage"})
+      for (const char *part : {"-run-network", "-run-slider", "-run-play", "-run-radius"})
+        EXPECT_NE(page.find("id=\"" + std::string(run) + part + "\""), std::string::npos) << run << part;
+    // The coarse-graining widget (its annulus-width slider) and the continuum's figure.
+    EXPECT_NE(page.find("id=\"gradient-run-cg-width\""), std::string::npos);
+    EXPECT_NE(page.find("<figure><svg"), std::string::npos);
+    std::size_t questions = 0;
+    for (auto at = page.find("<details class=\"question\">"); at != std::string::npos;
+         at = page.find("<details class=\"question\">", at + 1))
+      ++questions;
+    EXPECT_EQ(questions, 8u);
     // The answers quote the runs' own checks, with their values.
     EXPECT_NE(page.find("single_particle.ring_mean_force_over_radial</code> = "), std::string::npos);
     EXPECT_NE(page.find("uniform.max_force_over_yield</code> = "), std::string::npos);
     EXPECT_NE(page.find("Near the center: the first break at r/R = "), std::string::npos);
+    EXPECT_NE(page.find("stress amplitude ratio paper / rate-exact, first order = 2:"), std::string::npos);
+    EXPECT_NE(page.find("At the edge: r/R = "), std::string::npos);
+    EXPECT_NE(page.find("sigma<sub>th</sub> / sigma<sup>y</sup> = "), std::string::npos);
     // The data: every run's snapshots, one slider position each.
     const auto begin = page.find("<script type=\"application/json\" id=\"lesson-data\">");
     ASSERT_NE(begin, std::string::npos);
