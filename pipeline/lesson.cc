@@ -55,29 +55,6 @@ namespace swellcheck::pipeline
                       "subsection Output\n  set snapshot interval = 20\nend\n"},
     };
 
-    reports::LessonRun read_lesson_run(const std::filesystem::path &dir, const std::string &id,
-                                       const std::string &caption)
-    {
-      reports::LessonRun run;
-      run.id      = id;
-      run.caption = caption;
-      for (const auto &entry : reports::read_snapshot_index(dir))
-        run.snapshots.push_back(reports::read_snapshot_picture(entry));
-      const nlohmann::json   sample = rundir::read_json_file(dir / "sample/sample.json");
-      const double           R0     = sample.at("R0").get<double>();
-      run.R0       = R0;
-      run.centre_x = sample.at("centre").at(0).get<double>();
-      run.centre_y = sample.at("centre").at(1).get<double>();
-      const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
-      index.require_columns({"t", "R"});
-      for (std::size_t r = 0; r < index.rows(); ++r)
-        {
-          run.radius_t.push_back(index.number(r, "t"));
-          run.radius_over_R0.push_back(index.number(r, "R") / R0);
-        }
-      return run;
-    }
-
     /// A finding of the continuum stage (continuum/findings.json) by name:
     /// its value and explanation.
     std::string finding_answer(const std::filesystem::path &dir, const std::string &name)
@@ -131,7 +108,7 @@ namespace swellcheck::pipeline
       step.text  = "<p>One disk near the centre grows by a rate of 1e-4 per unit time; its neighbours do not. "
                    "It pushes them away: its own bonds are compressed. The ring of bonds around it is "
                    "stretched, as a hoop is when something inside it grows (the paper's Fig. 2).</p>";
-      step.runs.push_back(read_lesson_run(runs / "lesson-one-particle", "one-particle-run",
+      step.runs.push_back(reports::read_lesson_run(runs / "lesson-one-particle", "one-particle-run",
                                           "The whole sample; the forces are around the swelling disk."));
       step.questions.push_back(
         {"Predict: are the ring (orthoradial) bonds around the swelling disk in compression or in tension?",
@@ -147,7 +124,7 @@ namespace swellcheck::pipeline
       step.text  = "<p>Every disk grows at the same rate: the sample grows as a photograph enlarges (a homothety). "
                    "Two touching disks that both grow move apart by exactly their growth, so no contact "
                    "deforms: no self-stress, only the small forces that carry the growth at a finite rate.</p>";
-      step.runs.push_back(read_lesson_run(runs / "lesson-homothety", "homothety-run",
+      step.runs.push_back(reports::read_lesson_run(runs / "lesson-homothety", "homothety-run",
                                           "R(t) grows like exp(alpha t); the forces stay far below the bonds' strength."));
       step.questions.push_back(
         {"Predict: how large do the bond forces get, compared with the bonds' strength f<sub>n</sub><sup>y</sup>?",
@@ -163,7 +140,7 @@ namespace swellcheck::pipeline
                    "grows faster than the inside and stretches it. The inside ends in tension all round, the "
                    "outside in compression along its circumference, with no load on the boundary at all: "
                    "self-stresses. When the tension reaches the bonds' strength, a crack starts.</p>";
-      step.runs.push_back(read_lesson_run(runs / "lesson-gradient", "gradient-run",
+      step.runs.push_back(reports::read_lesson_run(runs / "lesson-gradient", "gradient-run",
                                           "Watch the red (tension) grow at the centre, and the crack open."));
       const nlohmann::json crack = summary.value("crack", nlohmann::json::object());
       step.questions.push_back(
@@ -280,7 +257,7 @@ namespace swellcheck::pipeline
       step.title = "Cracks: swelling against shrinkage";
       step.text  = "<p>Reverse the rate: the outside now shrinks faster than the inside, and the tension moves "
                    "to the rim, along the circumference. Compare with the swelling run of step 3.</p>";
-      step.runs.push_back(read_lesson_run(runs / "lesson-shrinkage", "shrinkage-run",
+      step.runs.push_back(reports::read_lesson_run(runs / "lesson-shrinkage", "shrinkage-run",
                                           "Shrinkage: the rim is stretched along its circumference."));
       step.questions.push_back(
         {"Predict: under shrinkage, where does the first crack start, and which way does it run?",

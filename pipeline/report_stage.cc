@@ -7,6 +7,7 @@
 #include "rundir/json_file.h"
 #include "reports/report_inputs.h"
 #include "reports/scene_report.h"
+#include "reports/lesson_page.h"
 #include "reports/stress_charts.h"
 #include "rundir/version.h"
 
@@ -167,6 +168,8 @@ namespace swellcheck::pipeline
     report.used_prm = rundir::read_text_file(scene_directory / "used.prm");
     report.version  = rundir::version_text();
     add_engines(report, scene_directory);
+    report.over_time.push_back(reports::read_lesson_run(
+      scene_directory, "run", "The force network at each snapshot; the last is the final state."));
     if (report.summary.value("field", "gradient") != "gradient" ||
         !reports::comparison_completed(report.summary))
       return write_field_report(report, scene_directory);

@@ -1,6 +1,8 @@
 #include "reports/lesson_page.h"
 
 #include "reports/html_page.h"
+#include "rundir/csv_reader.h"
+#include "rundir/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -241,6 +243,60 @@ details.question summary { cursor: pointer; font-weight: bold; }
       .dump();
   }
 
+  LessonRun read_lesson_run(const std::filesystem::path &dir, const std::string &id, const std::string &caption)
+  {
+    LessonRun run;
+    run.id      = id;
+    run.caption = caption;
+    for (const auto &entry : read_snapshot_index(dir))
+      run.snapshots.push_back(read_snapshot_picture(entry));
+    const nlohmann::json   sample = rundir::read_json_file(dir / "sample/sample.json");
+    run.R0       = sample.at("R0").get<double>();
+    run.centre_x = sample.at("centre").at(0).get<double>();
+    run.centre_y = sample.at("centre").at(1).get<double>();
+    const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
+    index.require_columns({"t", "R"});
+    for (std::size_t r = 0; r < index.rows(); ++r)
+      {
+        run.radius_t.push_back(index.number(r, "t"));
+        run.radius_over_R0.push_back(index.number(r, "R") / run.R0);
+      }
+    return run;
+  }
+
+  std::string snapshot_slider_html(const LessonRun &run)
+  {
+    return "<div class=\"lesson-run\" id=\"" + run.id + "\">\n<canvas id=\"" + run.id +
+           "-network\" width=\"480\" height=\"480\"></canvas>\n<div class=\"lesson-controls\">"
+           "<button type=\"button\" id=\"" + run.id + "-play\">play</button> <input type=\"range\" id=\"" + run.id +
+           "-slider\" min=\"0\" max=\"" + std::to_string(std::max<std::size_t>(1, run.snapshots.size()) - 1) +
+           "\" value=\"0\" aria-label=\"snapshot\"></div>\n<div class=\"lesson-label\" id=\"" + run.id +
+           "-label\"></div>\n<canvas id=\"" + run.id + "-radius\" width=\"480\" height=\"110\"></canvas>\n<p class=\"note\">" +
+           run.caption + "</p>\n</div>\n";
+  }
+
+  std::string snapshot_sliders_script(const std::vector<const LessonRun *> &runs)
+  {
+    std::string data = "{\"runs\":{";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      data += std::string(k ? "," : "") + "\"" + runs[k]->id + "\":" + lesson_run_json(*runs[k]);
+    data += "}}";
+    // JSON inside <script>: "</" must not end the element early.
+    std::string safe;
+    for (const char c : data)
+      safe += c == '<' ? std::string("\\u003c") : std::string(1, c);
+    return "<script type=\"application/json\" id=\"lesson-data\">" + safe + "</script>\n<script>" +
+           lesson_script + "</script>\n";
+  }
+
+  std::string with_snapshot_slider_style(std::string page)
+  {
+    const auto head_end = page.find("</style>");
+    if (head_end != std::string::npos)
+      page.insert(head_end, lesson_style);
+    return page;
+  }
+
   std::string lesson_page_html(const std::vector<LessonStep> &steps, const std::string &version)
   {
     std::string body = "<h1>Self-stresses and cracks from particle swelling: a lesson</h1>\n"
@@ -253,8 +309,7 @@ details.question summary { cursor: pointer; font-weight: bold; }
     for (const auto &step : steps)
       body += "<li><a href=\"#" + step.id + "\">" + html_escape(step.title) + "</a></li>\n";
     body += "</ol></nav>\n";
-    std::string data = "{\"runs\":{";
-    bool        first_run = true;
+    std::vector<const LessonRun *> runs;
     for (std::size_t k = 0; k < steps.size(); ++k)
       {
         const LessonStep &step = steps[k];
@@ -262,16 +317,8 @@ details.question summary { cursor: pointer; font-weight: bold; }
                 html_escape(step.title) + "</h2>\n" + step.text + "\n";
         for (const auto &run : step.runs)
           {
-            body += "<div class=\"lesson-run\" id=\"" + run.id + "\">\n<canvas id=\"" + run.id +
-                    "-network\" width=\"480\" height=\"480\"></canvas>\n<div class=\"lesson-controls\">"
-                    "<button type=\"button\" id=\"" + run.id + "-play\">play</button> <input type=\"range\" id=\"" +
-                    run.id + "-slider\" min=\"0\" max=\"" + std::to_string(std::max<std::size_t>(1, run.snapshots.size()) - 1) +
-                    "\" value=\"0\" aria-label=\"snapshot\"></div>\n<div class=\"lesson-label\" id=\"" + run.id +
-                    "-label\"></div>\n<canvas id=\"" + run.id +
-                    "-radius\" width=\"480\" height=\"110\"></canvas>\n<p class=\"note\">" + run.caption +
-                    "</p>\n</div>\n";
-            data += std::string(first_run ? "" : ",") + "\"" + run.id + "\":" + lesson_run_json(run);
-            first_run = false;
+            body += snapshot_slider_html(run);
+            runs.push_back(&run);
           }
         for (const auto &cg : step.coarse_graining)
           body += "<div class=\"cg-widget\" data-run=\"" + cg.run_id + "\" data-snapshot=\"" +
@@ -285,17 +332,7 @@ details.question summary { cursor: pointer; font-weight: bold; }
                   "</p></details>\n";
         body += "</section>\n";
       }
-    data += "}}";
-    // JSON inside <script>: "</" must not end the element early.
-    std::string safe;
-    for (std::size_t k = 0; k < data.size(); ++k)
-      safe += data[k] == '<' ? std::string("\\u003c") : std::string(1, data[k]);
-    body += "<script type=\"application/json\" id=\"lesson-data\">" + safe + "</script>\n<script>" +
-            lesson_script + "</script>\n";
-    std::string page = html_page("swellcheck lesson", body);
-    const auto  head_end = page.find("</style>");
-    if (head_end != std::string::npos)
-      page.insert(head_end, lesson_style);
-    return page;
+    body += snapshot_sliders_script(runs);
+    return with_snapshot_slider_style(html_page("swellcheck lesson", body));
   }
 } // namespace swellcheck::reports

@@ -8,6 +8,7 @@
 
 #include "reports/report_inputs.h"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,23 @@ namespace swellcheck::reports
   /// the page's URL fragment may set a run's snapshot (#RUN=K) so that a
   /// browser test can move a slider by script.
   std::string lesson_page_html(const std::vector<LessonStep> &steps, const std::string &version);
+
+  /// A run directory's snapshots (every one, with its disks and contacts),
+  /// R(t)/R0 and the sample's centre and R0, as a slider draws them.
+  LessonRun read_lesson_run(const std::filesystem::path &scene_directory, const std::string &id,
+                            const std::string &caption);
+
+  /// One run's snapshot slider: its network canvas, play button, slider,
+  /// label and R(t) chart (HTML); drawn by snapshot_sliders_script().
+  std::string snapshot_slider_html(const LessonRun &run);
+
+  /// The data of `runs` (JSON in a script element) and the script that
+  /// draws every snapshot slider and coarse-graining widget of the page.
+  std::string snapshot_sliders_script(const std::vector<const LessonRun *> &runs);
+
+  /// `page` (a whole page from html_page) with the sliders' style sheet in
+  /// its head.
+  std::string with_snapshot_slider_style(std::string page);
 
   /// The data of one run as the page embeds it (JSON, positions and forces
   /// rounded to what a drawing needs), to measure the page's size.

@@ -242,6 +242,25 @@ namespace swellcheck::reports
           table);
     }
 
+    // Every snapshot of the run, moved through by a slider (the lesson's).
+    std::string over_time_section(const SceneReport &report)
+    {
+      if (report.over_time.empty())
+        return "";
+      std::vector<const LessonRun *> runs;
+      std::string                    widgets;
+      for (const auto &run : report.over_time)
+        {
+          widgets += snapshot_slider_html(run);
+          runs.push_back(&run);
+        }
+      return section("over-time", "The run over time",
+                     "<p>Every snapshot of the run: move the slider or press play. Normal forces in blue "
+                     "(compression) and red (tension), the width growing with |f<sub>n</sub>|; below, "
+                     "R(t)/R<sub>0</sub> with the snapshot's time.</p>\n" +
+                       widgets + snapshot_sliders_script(runs));
+    }
+
     std::string forces_section(const SceneReport &report)
     {
       const SceneFigures &f = report.figures;
@@ -489,13 +508,15 @@ namespace swellcheck::reports
                   "small dynamic lag of the start-up, with no pattern growing with time."));
       const std::string header =
         page_header(report, "The bonded-disk sample under the " + html_escape(field) + " swelling field", "");
-      return html_page("swellcheck report: " + report.scene,
-                       header + checks_section(summary) + engines_section(report) + sample_section(report) +
-                         section("forces", stopped  ? "The final state (the comparison stopped)"
-                                           : single ? "Single-particle swelling (paper Fig. 2)"
-                                                    : "Uniform swelling: a homothety",
-                                 figure("fig-forces", f.forces_svg, caption)) +
-                         run_section(report));
+      return with_snapshot_slider_style(
+        html_page("swellcheck report: " + report.scene,
+                  header + checks_section(summary) + engines_section(report) + sample_section(report) +
+                    over_time_section(report) +
+                    section("forces", stopped  ? "The final state (the comparison stopped)"
+                                      : single ? "Single-particle swelling (paper Fig. 2)"
+                                               : "Uniform swelling: a homothety",
+                            figure("fig-forces", f.forces_svg, caption)) +
+                    run_section(report)));
     }
   } // namespace
 
@@ -545,6 +566,7 @@ namespace swellcheck::reports
         "<li><a href=\"#reproduction\">The paper's numbers</a></li>\n"
       "<li><a href=\"#sample\">The sample</a></li>\n"
       "<li><a href=\"#forces\">Normal forces before failure</a></li>\n"
+      "<li><a href=\"#over-time\">The run over time</a></li>\n"
       "<li><a href=\"#profiles\">Stress profiles</a></li>\n"
       "<li><a href=\"#growth\">Radius and growth of the tension</a></li>\n"
       "<li><a href=\"#crack\">The crack pattern</a></li>\n"
@@ -553,11 +575,12 @@ namespace swellcheck::reports
       "<li><a href=\"#continuum\">Continuum findings</a></li>\n"
       "<li><a href=\"#run\">Timings, parameters, versions</a></li>\n"
       "</ul></nav>\n");
-    return html_page("swellcheck report: " + report.scene,
-                     header + checks_section(summary) + engines_section(report) + reproduction_section(summary) +
-                       sample_section(report) +
-                       forces_section(report) + profiles_section(report) + growth_section(report) +
-                       crack_section(report) + strength_section(summary) + moduli_section(summary) +
-                       continuum_section(summary) + run_section(report));
+    return with_snapshot_slider_style(
+      html_page("swellcheck report: " + report.scene,
+                header + checks_section(summary) + engines_section(report) + reproduction_section(summary) +
+                  sample_section(report) + forces_section(report) + over_time_section(report) +
+                  profiles_section(report) + growth_section(report) + crack_section(report) +
+                  strength_section(summary) + moduli_section(summary) + continuum_section(summary) +
+                  run_section(report)));
   }
 } // namespace swellcheck::reports

@@ -3,6 +3,8 @@
 // moduli, the continuum findings, parameters, versions and timings.
 #pragma once
 
+#include "reports/lesson_page.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -38,6 +40,9 @@ namespace swellcheck::reports
     /// engines.json when another engine's run is set beside swellcheck's
     /// (pipeline/engine_side_by_side.h); null otherwise.
     nlohmann::json engines;
+    /// The run's snapshots for the slider of the section "over time" (one
+    /// run; empty: no section).
+    std::vector<LessonRun> over_time;
   };
 
   /// The whole page, self-contained (figures as inline SVG).

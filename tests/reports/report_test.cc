@@ -1,6 +1,7 @@
 // The HTML report of a whole small run: `verify small-swelling` (a few
 // seconds) writes DIR/small-swelling/report/index.html, DIR/index.html and
 // DIR/checks.xml. One test case, so that the run is made once.
+#include "rundir/csv_reader.h"
 #include "rundir/errors.h"
 
 #include "tests/test_support.h"
@@ -109,9 +110,13 @@ namespace swellcheck::reports
     const std::string html = read_file(scene / "report" / "index.html");
     ASSERT_FALSE(html.empty());
     EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-    for (const auto *id : {"checks", "sample", "forces", "profiles", "growth", "crack", "strength",
+    for (const auto *id : {"checks", "sample", "forces", "over-time", "profiles", "growth", "crack", "strength",
                            "moduli", "continuum", "run"})
       EXPECT_NE(html.find("<section id=\"" + std::string(id) + "\">"), std::string::npos) << id;
+    // The run over time: a slider over every snapshot (dem/snapshots.csv's rows).
+    const auto snapshot_rows = rundir::CsvTable::read(scene / "dem/snapshots.csv").rows();
+    EXPECT_NE(html.find("id=\"run-slider\" min=\"0\" max=\"" + std::to_string(snapshot_rows - 1) + "\""),
+              std::string::npos);
     for (const auto *figure : {"fig-sample", "fig-forces", "fig-profiles", "fig-radius", "fig-growth", "fig-crack"})
       EXPECT_NE(html.find("<figure id=\"" + std::string(figure) + "\">"), std::string::npos) << figure;
     EXPECT_EQ(count(html, "<figcaption>"), 6u);
