@@ -1,7 +1,8 @@
 // `swellcheck lesson` (pipeline/lesson.h, reports/lesson_page.h): the
 // lesson's scenes run, the page holds every step with its runs, sliders and
 // questions answered from the runs, and in headless Chromium it loads from
-// disk without a console message, and moving a slider (by the page's URL
+// disk without a console message, HTML Tidy finds nothing to say of it, and
+// moving a slider (by the page's URL
 // fragment, which the page's script reads) changes that run's picture and
 // nothing above it. Screenshots are kept in build/tests/reports/lesson/.
 // Eight steps: one particle, a homothety, a gradient, coarse graining (an
@@ -87,6 +88,20 @@ namespace swellcheck::reports
     EXPECT_NE(page.find("id=\"gradient-run-slider\" min=\"0\" max=\"" + std::to_string(gradient_snapshots - 1) + "\""),
               std::string::npos);
 
+    // HTML Tidy (Debian's tidy, which swellcheck.sh installs): neither an
+    // error nor a warning. Red on a page with an unclosed element.
+    if (std::filesystem::exists("/usr/bin/tidy"))
+      {
+        const auto tidy_log = dir / "tidy.log";
+        EXPECT_EQ(std::system(("/usr/bin/tidy -errors -quiet --show-warnings yes " + page_file.string() + " > " +
+                               tidy_log.string() + " 2>&1")
+                                .c_str()),
+                  0)
+          << read_file(tidy_log);
+        EXPECT_EQ(read_file(tidy_log), "");
+        const auto bad = dir.write("bad.html", "<!DOCTYPE html><html><head><title>x</title></head><body><div><p>x</body></html>");
+        EXPECT_NE(std::system(("/usr/bin/tidy -errors -quiet --show-warnings yes " + bad.string() + " > /dev/null 2>&1").c_str()), 0);
+      }
     const std::filesystem::path chromium = "/usr/bin/chromium";
     if (!std::filesystem::exists(chromium))
       GTEST_SKIP() << chromium << " is not installed: the lesson is not opened in a browser";
