@@ -170,8 +170,25 @@ namespace swellcheck::pipeline
                    "sigma = (1/A) sum of f<sub>n</sub> L n&otimes;n over its bonds (Love-Weber; L the branch "
                    "length, n its direction, compression positive). Move the annulus width: narrow annuli "
                    "resolve the profile but hold few bonds, so their scatter (the standard error between eight "
-                   "sectors, the bars) grows; wide annuli are smooth but blur the profile.</p>";
+                   "sectors, the bars) grows; wide annuli are smooth but blur the profile. The slider of step 3 "
+                   "moves the snapshot; dashed, the continuum at the same time.</p>";
       step.coarse_graining.push_back({run.id, nearest});
+      // The continuum beside it: the rate-exact solution at the sample's own E.
+      reports::LessonRun &gradient_run = steps.back().runs.front();
+      gradient_run.continuum_E = fit.value("E_independent", 1.0);
+      const rundir::CsvTable profiles = rundir::CsvTable::read(gradient / "continuum/profiles.csv");
+      profiles.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
+      for (std::size_t row = 0; row < profiles.rows(); ++row)
+        {
+          if (profiles.text(row, "model") != "rate-exact")
+            continue;
+          const double t = profiles.number(row, "t");
+          if (gradient_run.continuum.empty() || gradient_run.continuum.back().t != t)
+            gradient_run.continuum.push_back({t, {}, {}, {}});
+          gradient_run.continuum.back().r_over_R.push_back(profiles.number(row, "r_over_R"));
+          gradient_run.continuum.back().sigma_rr.push_back(profiles.number(row, "sigma_rr"));
+          gradient_run.continuum.back().sigma_tt.push_back(profiles.number(row, "sigma_tt"));
+        }
       step.questions.push_back(
         {"Predict: at the centre, is sigma<sub>tt</sub> in compression or in tension under swelling?",
          "Tension (negative here): the inside is stretched by the faster-growing outside. This run's "

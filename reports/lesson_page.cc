@@ -99,6 +99,7 @@ namespace swellcheck::reports
       slider.value = s;
       drawNetwork(s);
       drawChart(s);
+      slider.dispatchEvent(new CustomEvent('snapshot', {detail: s}));
       var snap = run.snapshots[s];
       label.textContent = 't = ' + snap.t.toPrecision(4) + ', R/R0 = ' + snap.R.toFixed(6) +
         ', largest |f_n| = ' + (run.fmax * snap.fmax).toPrecision(3) + ' (snapshot ' + (s + 1) + ' of ' +
@@ -122,12 +123,24 @@ namespace swellcheck::reports
   // of each annulus for the standard error of the mean.
   Array.prototype.forEach.call(document.querySelectorAll('.cg-widget'), function (box) {
     var id = box.getAttribute('data-run'), run = data.runs[id];
+    var runSlider = document.getElementById(id + '-slider');
     var snap = run.snapshots[+box.getAttribute('data-snapshot')];
     var canvas = document.getElementById(id + '-cg'), g = canvas.getContext('2d');
     var width = document.getElementById(id + '-cg-width');
     var label = document.getElementById(id + '-cg-label');
-    var cx = run.centre[0], cy = run.centre[1], R = run.R0 * snap.R;
+    var cx = run.centre[0], cy = run.centre[1];
+    // The continuum at the snapshot's time: the nearest output time's
+    // profile, scaled linearly in t and by E.
+    function continuumAt(t) {
+      if (!run.continuum.length || t <= 0) return null;
+      var best = run.continuum[0];
+      run.continuum.forEach(function (p) { if (Math.abs(p.t - t) < Math.abs(best.t - t)) best = p; });
+      var k = run.continuum_E * t / best.t;
+      return {from: best.t, r: best.r, rr: best.rr.map(function (v) { return k * v; }),
+              tt: best.tt.map(function (v) { return k * v; })};
+    }
     function profile(w) {
+      var R = run.R0 * snap.R;
       var n = Math.max(1, Math.floor(R / w)), sectors = 8, out = [];
       for (var a = 0; a < n; ++a) out.push({rr: new Array(sectors).fill(0), tt: new Array(sectors).fill(0)});
       var c = snap.c;
@@ -152,10 +165,12 @@ namespace swellcheck::reports
     }
     function draw() {
       var w = +width.value, p = profile(w), pad = 40, W = canvas.width, H = canvas.height;
+      var model = continuumAt(snap.t);
       var lo = 0, hi = 0;
       p.forEach(function (q) {
         lo = Math.min(lo, q.rr[0] - q.rr[1], q.tt[0] - q.tt[1]); hi = Math.max(hi, q.rr[0] + q.rr[1], q.tt[0] + q.tt[1]);
       });
+      if (model) model.rr.concat(model.tt).forEach(function (v) { lo = Math.min(lo, v); hi = Math.max(hi, v); });
       if (hi === lo) hi = lo + 1e-12;
       var X = function (x) { return pad + x * (W - 2 * pad); }, Y = function (y) { return H - pad - (y - lo) / (hi - lo) * (H - 2 * pad); };
       g.clearRect(0, 0, W, H);
@@ -169,14 +184,29 @@ namespace swellcheck::reports
           g.beginPath(); g.arc(x, Y(v[0]), 3, 0, 2 * Math.PI); g.fill();
         });
       });
+      if (model) {
+        [['rr', '#1f5fb4'], ['tt', '#d62728']].forEach(function (k) {
+          g.strokeStyle = k[1]; g.lineWidth = 1.2; g.setLineDash([5, 4]);
+          g.beginPath();
+          model.r.forEach(function (r, i) { (i ? g.lineTo : g.moveTo).call(g, X(r), Y(model[k[0]][i])); });
+          g.stroke();
+          g.setLineDash([]);
+        });
+      }
       g.fillStyle = '#333'; g.font = '12px sans-serif';
       g.fillText('r / R', W / 2, H - 10);
       g.fillText('stress (compression > 0), t = ' + snap.t.toPrecision(4) + ':  ', pad, pad - 10);
       g.fillStyle = '#1f5fb4'; g.fillText('sigma_rr', pad + 250, pad - 10);
       g.fillStyle = '#d62728'; g.fillText('sigma_tt', pad + 320, pad - 10);
-      label.textContent = w + ' D_min: ' + p.length + ' annuli';
+      label.textContent = w + ' D_min: ' + p.length + ' annuli' + (model ? '; dashed: the continuum (rate-exact at E = ' +
+        run.continuum_E.toPrecision(3) + ', from t = ' + model.from + ')' : '');
     }
     width.addEventListener('input', draw);
+    // The run's slider (and its play button) moves the snapshot.
+    if (runSlider) {
+      if (+runSlider.value > 0) snap = run.snapshots[+runSlider.value];
+      runSlider.addEventListener('snapshot', function (e) { snap = run.snapshots[e.detail]; draw(); });
+    }
     draw();
   });
   document.body.setAttribute('data-lesson-ready', 'yes');
@@ -235,6 +265,13 @@ details.question summary { cursor: pointer; font-weight: bold; }
         diameters.push_back(rounded(d.diameter, 4));
     return nlohmann::json{{"fmax", fmax},
                           {"centre", {run.centre_x, run.centre_y}},
+                          {"continuum", [&] {
+                             nlohmann::json profiles = nlohmann::json::array();
+                             for (const auto &p : run.continuum)
+                               profiles.push_back({{"t", p.t}, {"r", p.r_over_R}, {"rr", p.sigma_rr}, {"tt", p.sigma_tt}});
+                             return profiles;
+                           }()},
+                          {"continuum_E", run.continuum_E},
                           {"R0", run.R0},
                           {"d", diameters},
                           {"rt", run.radius_t},

@@ -21,6 +21,18 @@ namespace swellcheck::reports
     std::vector<SnapshotPicture> snapshots;
     std::vector<double>          radius_t, radius_over_R0; ///< R(t)/R0 (dem/snapshots.csv)
     double                       centre_x = 0.0, centre_y = 0.0, R0 = 1.0; ///< the sample's
+    /// The continuum's profiles to draw beside the coarse-grained ones: the
+    /// rate-exact solution at E = 1 (continuum/profiles.csv) at its output
+    /// times, drawn at a snapshot's time t from the nearest output time t_k
+    /// scaled by t / t_k (the stress grows linearly in alpha t to first
+    /// order) and by `continuum_E`; none if empty.
+    struct ContinuumProfile
+    {
+      double              t = 0.0;
+      std::vector<double> r_over_R, sigma_rr, sigma_tt;
+    };
+    std::vector<ContinuumProfile> continuum;
+    double                        continuum_E = 1.0;
   };
 
   /// The coarse-graining widget: the stress profiles sigma_rr(r), sigma_tt(r)
@@ -30,7 +42,7 @@ namespace swellcheck::reports
   struct LessonCoarseGraining
   {
     std::string run_id;   ///< a run of the page
-    std::size_t snapshot = 0;
+    std::size_t snapshot = 0; ///< the snapshot shown first; the run's slider moves it
   };
 
   struct LessonQuestion
