@@ -3,8 +3,9 @@
 // questions answered from the runs, and in headless Chromium it loads from
 // disk without a console message, HTML Tidy finds nothing to say of it, and
 // moving a slider (by the page's URL
-// fragment, which the page's script reads) changes that run's picture and
-// nothing above it. Screenshots are kept in build/tests/reports/lesson/.
+// fragment, which the page's script reads, and by dragging it with the mouse
+// through the DevTools protocol) changes that run's picture and nothing
+// above it. Screenshots are kept in build/tests/reports/lesson/.
 // Eight steps: one particle, a homothety, a gradient, coarse graining (an
 // annulus-width slider), the continuum, the fit of E, strength, cracks.
 #include "tests/test_support.h"
@@ -140,5 +141,36 @@ namespace swellcheck::reports
     for (std::size_t k = 0; k < std::min(bottom_a.size(), bottom_b.size()); ++k)
       changed += bottom_a[k] != bottom_b[k];
     EXPECT_GT(changed, 10000u) << "the gradient run's picture did not change with its slider";
+
+    // A person's move: the gradient run's slider dragged with the mouse
+    // through the DevTools protocol (tests/reports/drive_slider.mjs, on
+    // Node's own WebSocket), with the pictures of its canvas and of the
+    // first step's taken before and after.
+    if (std::system("node --experimental-websocket -e \"process.exit(typeof WebSocket === 'function' ? 0 : 1)\" "
+                    "> /dev/null 2>&1") != 0)
+      GTEST_SKIP() << "node with a WebSocket (Node 20 or later) is not installed: the slider is not dragged";
+    const auto driver = std::filesystem::path(SWELLCHECK_SOURCE_DIR) / "tests/reports/drive_slider.mjs";
+    const auto drag   = kept / "drag";
+    std::filesystem::create_directories(drag);
+    const std::string command = "timeout 120 node --experimental-websocket " + driver.string() + " " +
+                                chromium.string() + " 'file://" + page_file.string() + "' " +
+                                (dir / "profile-drag").string() + " " + drag.string() +
+                                " gradient-run-slider gradient-run-network one-particle-run-network > " +
+                                (drag / "result.json").string() + " 2> " + (drag / "driver.log").string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << read_file(drag / "driver.log");
+    const nlohmann::json moved = nlohmann::json::parse(read_file(drag / "result.json"));
+    EXPECT_EQ(moved.at("before").at("value"), "0");
+    EXPECT_NE(moved.at("after").at("value"), "0") << "the drag did not move the slider";
+    EXPECT_NE(moved.at("before").at("label"), moved.at("after").at("label"));
+    EXPECT_TRUE(moved.at("messages").empty()) << moved.at("messages").dump();
+    int w1 = 0, w2 = 0;
+    const auto moved_before = png_rows(drag / "moved-before.png", 0, 1 << 20, w1);
+    const auto moved_after  = png_rows(drag / "moved-after.png", 0, 1 << 20, w2);
+    ASSERT_FALSE(moved_before.empty());
+    EXPECT_FALSE(moved_before == moved_after) << "the gradient run's canvas did not change with the drag";
+    const auto still_before = png_rows(drag / "still-before.png", 0, 1 << 20, w1);
+    const auto still_after  = png_rows(drag / "still-after.png", 0, 1 << 20, w2);
+    ASSERT_FALSE(still_before.empty());
+    EXPECT_TRUE(still_before == still_after) << "the first step's canvas changed with another run's slider";
   }
 } // namespace swellcheck::reports
