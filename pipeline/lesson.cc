@@ -1,6 +1,7 @@
 #include "pipeline/lesson.h"
 
 #include "pipeline/pipeline.h"
+#include "pipeline/scene.h"
 #include "reports/html_page.h"
 #include "reports/lesson_page.h"
 #include "reports/report_inputs.h"
@@ -174,21 +175,7 @@ namespace swellcheck::pipeline
                    "moves the snapshot; dashed, the continuum at the same time.</p>";
       step.coarse_graining.push_back({run.id, nearest});
       // The continuum beside it: the rate-exact solution at the sample's own E.
-      reports::LessonRun &gradient_run = steps.back().runs.front();
-      gradient_run.continuum_E = fit.value("E_independent", 1.0);
-      const rundir::CsvTable profiles = rundir::CsvTable::read(gradient / "continuum/profiles.csv");
-      profiles.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
-      for (std::size_t row = 0; row < profiles.rows(); ++row)
-        {
-          if (profiles.text(row, "model") != "rate-exact")
-            continue;
-          const double t = profiles.number(row, "t");
-          if (gradient_run.continuum.empty() || gradient_run.continuum.back().t != t)
-            gradient_run.continuum.push_back({t, {}, {}, {}});
-          gradient_run.continuum.back().r_over_R.push_back(profiles.number(row, "r_over_R"));
-          gradient_run.continuum.back().sigma_rr.push_back(profiles.number(row, "sigma_rr"));
-          gradient_run.continuum.back().sigma_tt.push_back(profiles.number(row, "sigma_tt"));
-        }
+      reports::add_continuum_profiles(steps.back().runs.front(), gradient, fit.value("E_independent", 1.0));
       step.questions.push_back(
         {"Predict: at the centre, is sigma<sub>tt</sub> in compression or in tension under swelling?",
          "Tension (negative here): the inside is stretched by the faster-growing outside. This run's "
@@ -250,12 +237,26 @@ namespace swellcheck::pipeline
     {
       const nlohmann::json strength = gradient_summary.value("strength", nlohmann::json::object());
       reports::LessonStep  step;
+      // The tensions of the last snapshot before the first break.
+      {
+        reports::LessonRun &run = steps[2].runs.front();
+        run.normal_yield_force = Scene::load((lesson / "scenes/lesson-gradient.prm").string())
+                                   .dem_parameters().contact.normal_yield_force;
+        const double first_break =
+          gradient_summary.value("crack", nlohmann::json::object()).value("initiation_time", 1e300);
+        std::size_t before = 0;
+        for (std::size_t k = 0; k < run.snapshots.size(); ++k)
+          if (run.snapshots[k].time < first_break)
+            before = k;
+        step.tension_histograms.push_back({run.id, before});
+      }
       step.id    = "strength";
       step.title = "Strength: the strongest contact, not the mean";
       step.text  = "<p>If every bond carried the same force, the sample would fail at the theoretical strength "
                    "sigma<sub>th</sub> = n<sub>c</sub> &lang;l&rang; f<sub>n</sub><sup>y</sup> (bonds per area times "
                    "branch length times bond strength). But forces go through chains: the strongest bond reaches "
-                   "f<sub>n</sub><sup>y</sup> long before the mean does.</p>";
+                   "f<sub>n</sub><sup>y</sup> long before the mean does. Below, the tensions of the bonds "
+                   "just before the first break.</p>";
       step.questions.push_back(
         {"Predict: how much larger is the theoretical strength than the stress at which the first bond breaks?",
          "sigma<sub>th</sub> / sigma<sup>y</sup> = " + reports::format_number(strength.value("ratio", 0.0)) +

@@ -170,6 +170,15 @@ namespace swellcheck::pipeline
     add_engines(report, scene_directory);
     report.over_time.push_back(reports::read_lesson_run(
       scene_directory, "run", "The force network at each snapshot; the last is the final state."));
+    if (report.summary.value("field", "gradient") == "gradient" &&
+        std::filesystem::is_regular_file(scene_directory / "continuum/profiles.csv"))
+      {
+        const auto fit = report.summary.find("fit");
+        if (fit != report.summary.end() && fit->is_object() && fit->contains("E_independent") &&
+            fit->at("E_independent").is_number())
+          reports::add_continuum_profiles(report.over_time.back(), scene_directory,
+                                          fit->at("E_independent").get<double>());
+      }
     if (report.summary.value("field", "gradient") != "gradient" ||
         !reports::comparison_completed(report.summary))
       return write_field_report(report, scene_directory);

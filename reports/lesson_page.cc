@@ -199,7 +199,10 @@ namespace swellcheck::reports
       g.fillStyle = '#1f5fb4'; g.fillText('sigma_rr', pad + 250, pad - 10);
       g.fillStyle = '#d62728'; g.fillText('sigma_tt', pad + 320, pad - 10);
       label.textContent = w + ' D_min: ' + p.length + ' annuli' + (model ? '; dashed: the continuum (rate-exact at E = ' +
-        run.continuum_E.toPrecision(3) + ', from t = ' + model.from + ')' : '');
+        run.continuum_E.toPrecision(3) + ', from t = ' + model.from + ')' : '') +
+        (model && run.first_break >= 0 && snap.t > run.first_break
+           ? '; after the first break (t = ' + run.first_break.toPrecision(4) + ') the DEM has cracked, the continuum has not'
+           : '');
     }
     width.addEventListener('input', draw);
     // The run's slider (and its play button) moves the snapshot.
@@ -208,6 +211,33 @@ namespace swellcheck::reports
       runSlider.addEventListener('snapshot', function (e) { snap = run.snapshots[e.detail]; draw(); });
     }
     draw();
+  });
+  // Histogram of the bonds' tension -f_n / f_n^y at one snapshot (bonded
+  // contacts in tension), the mean and the strongest marked.
+  Array.prototype.forEach.call(document.querySelectorAll('.hist-widget'), function (box) {
+    var id = box.getAttribute('data-run'), run = data.runs[id];
+    var snap = run.snapshots[+box.getAttribute('data-snapshot')];
+    var canvas = document.getElementById(id + '-hist'), g = canvas.getContext('2d');
+    var tension = [];
+    for (var m = 4; m < snap.c.length; m += 5)
+      if (snap.c[m] < 0) tension.push(-snap.c[m] * run.fmax / run.yield_force);
+    var bins = 20, counts = new Array(bins).fill(0), top = Math.max.apply(null, tension.concat([1e-12]));
+    tension.forEach(function (v) { counts[Math.min(bins - 1, Math.floor(v / top * bins))] += 1; });
+    var mean = tension.reduce(function (p, q) { return p + q; }, 0) / Math.max(1, tension.length);
+    var pad = 40, W = canvas.width, H = canvas.height, most = Math.max.apply(null, counts.concat([1]));
+    var X = function (v) { return pad + v / top * (W - 2 * pad); };
+    g.strokeStyle = '#999'; g.strokeRect(pad, pad / 2, W - 2 * pad, H - 1.5 * pad);
+    g.fillStyle = '#d62728';
+    counts.forEach(function (c, k) {
+      var h = c / most * (H - 1.5 * pad);
+      g.fillRect(X(k * top / bins) + 1, H - pad - h, (W - 2 * pad) / bins - 2, h);
+    });
+    [[mean, 'mean ' + mean.toFixed(2)], [top, 'strongest ' + top.toFixed(2)]].forEach(function (v) {
+      g.strokeStyle = '#333'; g.setLineDash([4, 3]);
+      g.beginPath(); g.moveTo(X(v[0]), pad / 2); g.lineTo(X(v[0]), H - pad); g.stroke(); g.setLineDash([]);
+      g.fillStyle = '#333'; g.font = '12px sans-serif'; g.fillText(v[1], Math.min(X(v[0]) - 30, W - pad - 90), pad / 2 + 14);
+    });
+    g.fillText('-f_n / f_n^y of the ' + tension.length + ' bonds in tension, t = ' + snap.t.toPrecision(4), pad, H - 10);
   });
   document.body.setAttribute('data-lesson-ready', 'yes');
 })();
@@ -272,6 +302,8 @@ details.question summary { cursor: pointer; font-weight: bold; }
                              return profiles;
                            }()},
                           {"continuum_E", run.continuum_E},
+                          {"yield_force", run.normal_yield_force},
+                          {"first_break", run.first_break_time},
                           {"R0", run.R0},
                           {"d", diameters},
                           {"rt", run.radius_t},
@@ -291,6 +323,9 @@ details.question summary { cursor: pointer; font-weight: bold; }
     run.R0       = sample.at("R0").get<double>();
     run.centre_x = sample.at("centre").at(0).get<double>();
     run.centre_y = sample.at("centre").at(1).get<double>();
+    const auto breaks = read_broken_bonds(dir);
+    if (!breaks.empty())
+      run.first_break_time = breaks.front().time;
     const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
     index.require_columns({"t", "R"});
     for (std::size_t r = 0; r < index.rows(); ++r)
@@ -299,6 +334,34 @@ details.question summary { cursor: pointer; font-weight: bold; }
         run.radius_over_R0.push_back(index.number(r, "R") / run.R0);
       }
     return run;
+  }
+
+  void add_continuum_profiles(LessonRun &run, const std::filesystem::path &dir, const double E)
+  {
+    run.continuum_E = E;
+    run.continuum.clear();
+    const rundir::CsvTable profiles = rundir::CsvTable::read(dir / "continuum/profiles.csv");
+    profiles.require_columns({"model", "t", "r_over_R", "sigma_rr", "sigma_tt"});
+    for (std::size_t row = 0; row < profiles.rows(); ++row)
+      {
+        if (profiles.text(row, "model") != "rate-exact")
+          continue;
+        const double t = profiles.number(row, "t");
+        if (run.continuum.empty() || run.continuum.back().t != t)
+          run.continuum.push_back({t, {}, {}, {}});
+        run.continuum.back().r_over_R.push_back(profiles.number(row, "r_over_R"));
+        run.continuum.back().sigma_rr.push_back(profiles.number(row, "sigma_rr"));
+        run.continuum.back().sigma_tt.push_back(profiles.number(row, "sigma_tt"));
+      }
+  }
+
+  std::string coarse_graining_html(const LessonCoarseGraining &cg)
+  {
+    return "<div class=\"cg-widget\" data-run=\"" + cg.run_id + "\" data-snapshot=\"" + std::to_string(cg.snapshot) +
+           "\">\n<canvas id=\"" + cg.run_id + "-cg\" width=\"560\" height=\"320\"></canvas>\n<div "
+           "class=\"lesson-controls\">annulus width <input type=\"range\" id=\"" + cg.run_id +
+           "-cg-width\" min=\"1\" max=\"6\" step=\"0.5\" value=\"2\" aria-label=\"annulus width\"> <span id=\"" +
+           cg.run_id + "-cg-label\"></span></div>\n</div>\n";
   }
 
   std::string snapshot_slider_html(const LessonRun &run)
@@ -358,11 +421,11 @@ details.question summary { cursor: pointer; font-weight: bold; }
             runs.push_back(&run);
           }
         for (const auto &cg : step.coarse_graining)
-          body += "<div class=\"cg-widget\" data-run=\"" + cg.run_id + "\" data-snapshot=\"" +
-                  std::to_string(cg.snapshot) + "\">\n<canvas id=\"" + cg.run_id + "-cg\" width=\"560\" "
-                  "height=\"320\"></canvas>\n<div class=\"lesson-controls\">annulus width <input type=\"range\" "
-                  "id=\"" + cg.run_id + "-cg-width\" min=\"1\" max=\"6\" step=\"0.5\" value=\"2\" "
-                  "aria-label=\"annulus width\"> <span id=\"" + cg.run_id + "-cg-label\"></span></div>\n</div>\n";
+          body += coarse_graining_html(cg);
+        for (const auto &h : step.tension_histograms)
+          body += "<div class=\"hist-widget\" data-run=\"" + h.run_id + "\" data-snapshot=\"" +
+                  std::to_string(h.snapshot) + "\">\n<canvas id=\"" + h.run_id + "-hist\" width=\"560\" "
+                  "height=\"260\"></canvas>\n</div>\n";
         body += step.figures;
         for (const auto &q : step.questions)
           body += "<details class=\"question\"><summary>" + q.question + "</summary><p>" + q.answer +

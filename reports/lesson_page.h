@@ -33,6 +33,8 @@ namespace swellcheck::reports
     };
     std::vector<ContinuumProfile> continuum;
     double                        continuum_E = 1.0;
+    double                        normal_yield_force = 1e-3; ///< f_n^y, the tension histogram's unit
+    double                        first_break_time = -1.0;   ///< < 0: none (dem/breaks.csv's first row)
   };
 
   /// The coarse-graining widget: the stress profiles sigma_rr(r), sigma_tt(r)
@@ -58,6 +60,9 @@ namespace swellcheck::reports
     std::string                 text;  ///< HTML
     std::vector<LessonRun>      runs;
     std::vector<LessonCoarseGraining> coarse_graining;
+    /// Histograms of the bonds' tensile forces -f_n at one snapshot of a run
+    /// (run_id, snapshot), over f_n^y, with the mean and the strongest marked.
+    std::vector<LessonCoarseGraining> tension_histograms;
     std::string                 figures; ///< HTML (inline SVG figures), after the runs
     std::vector<LessonQuestion> questions;
   };
@@ -71,6 +76,13 @@ namespace swellcheck::reports
   /// R(t)/R0 and the sample's centre and R0, as a slider draws them.
   LessonRun read_lesson_run(const std::filesystem::path &scene_directory, const std::string &id,
                             const std::string &caption);
+
+  /// The coarse-graining widget of `cg` (its canvas and annulus-width slider).
+  std::string coarse_graining_html(const LessonCoarseGraining &cg);
+
+  /// The rate-exact profiles of DIR/SCENE/continuum/profiles.csv (E = 1)
+  /// into `run`, to be drawn at E (LessonRun::continuum).
+  void add_continuum_profiles(LessonRun &run, const std::filesystem::path &scene_directory, double E);
 
   /// One run's snapshot slider: its network canvas, play button, slider,
   /// label and R(t) chart (HTML); drawn by snapshot_sliders_script().

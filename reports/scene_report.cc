@@ -252,12 +252,19 @@ namespace swellcheck::reports
       for (const auto &run : report.over_time)
         {
           widgets += snapshot_slider_html(run);
+          // The profiles at the slider's snapshot, against the continuum.
+          if (!run.continuum.empty())
+            widgets += coarse_graining_html({run.id, 0});
           runs.push_back(&run);
         }
       return section("over-time", "The run over time",
                      "<p>Every snapshot of the run: move the slider or press play. Normal forces in blue "
                      "(compression) and red (tension), the width growing with |f<sub>n</sub>|; below, "
-                     "R(t)/R<sub>0</sub> with the snapshot's time.</p>\n" +
+                     "R(t)/R<sub>0</sub> with the snapshot's time and, for the gradient scenes, the "
+                     "coarse-grained sigma<sub>rr</sub>, sigma<sub>tt</sub> of that snapshot (annuli of the "
+                     "width chosen, the bars the standard error between eight sectors) against the "
+                     "continuum (dashed: the rate-exact solution at E<sub>independent</sub>, scaled from its "
+                     "nearest output time).</p>\n" +
                        widgets + snapshot_sliders_script(runs));
     }
 

@@ -3,11 +3,12 @@
 // pictures of two canvases, drags a slider with the mouse as a person would,
 // and takes them again. Used by tests/reports/lesson_test.cc.
 //
-//   node --experimental-websocket drive_slider.mjs CHROMIUM PAGE PROFILE OUT SLIDER MOVED STILL
+//   node --experimental-websocket drive_slider.mjs CHROMIUM PAGE PROFILE OUT SLIDER MOVED STILL [SECTION...]
 //
 // SLIDER: the id of the range input to drag; MOVED, STILL: ids of a canvas
 // the drag must change and of one it must leave alone. Writes OUT/moved-
 // before.png, OUT/moved-after.png, OUT/still-before.png, OUT/still-after.png
+// and OUT/step-SECTION.png for each SECTION (an element id) after the drag,
 // and prints one JSON line: the slider's value before and after, the label
 // texts and every console message or exception the page raised.
 import { spawn } from 'node:child_process';
@@ -15,7 +16,7 @@ import { readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { setTimeout as sleep } from 'node:timers/promises';
 
-const [chromium, page, profile, out, sliderId, movedId, stillId] = process.argv.slice(2);
+const [chromium, page, profile, out, sliderId, movedId, stillId, ...sections] = process.argv.slice(2);
 const browser = spawn(chromium, ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
   '--remote-debugging-port=0', `--user-data-dir=${profile}`, '--window-size=1100,1400', page],
@@ -91,6 +92,7 @@ await sleep(200);
 const after = { value: await evaluate(`document.getElementById(${JSON.stringify(sliderId)}).value`), label: await label(sliderId) };
 await shoot(movedId, join(out, 'moved-after.png'));
 await shoot(stillId, join(out, 'still-after.png'));
+for (const section of sections) await shoot(section, join(out, `step-${section}.png`));
 console.log(JSON.stringify({ before, after, messages }));
 ws.close();
 browser.kill('SIGKILL');

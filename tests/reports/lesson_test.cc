@@ -155,7 +155,8 @@ namespace swellcheck::reports
     const std::string command = "timeout 120 node --experimental-websocket " + driver.string() + " " +
                                 chromium.string() + " 'file://" + page_file.string() + "' " +
                                 (dir / "profile-drag").string() + " " + drag.string() +
-                                " gradient-run-slider gradient-run-network one-particle-run-network > " +
+                                " gradient-run-slider gradient-run-network one-particle-run-network"
+                                " one-particle coarse-graining strength > " +
                                 (drag / "result.json").string() + " 2> " + (drag / "driver.log").string();
     ASSERT_EQ(std::system(command.c_str()), 0) << read_file(drag / "driver.log");
     const nlohmann::json moved = nlohmann::json::parse(read_file(drag / "result.json"));
@@ -172,5 +173,11 @@ namespace swellcheck::reports
     const auto still_after  = png_rows(drag / "still-after.png", 0, 1 << 20, w2);
     ASSERT_FALSE(still_before.empty());
     EXPECT_TRUE(still_before == still_after) << "the first step's canvas changed with another run's slider";
+    // Screenshots of three steps, kept with the build output.
+    for (const char *step : {"one-particle", "coarse-graining", "strength"})
+      {
+        int width = 0;
+        EXPECT_FALSE(png_rows(drag / ("step-" + std::string(step) + ".png"), 0, 10, width).empty()) << step;
+      }
   }
 } // namespace swellcheck::reports
