@@ -71,6 +71,14 @@ namespace swellcheck::reports
         ctx.lineTo(X(c[m + 2]), Y(c[m + 3]));
         ctx.stroke();
       }
+      // The bonds broken by this snapshot's time: black crosses at their contact points.
+      ctx.strokeStyle = '#000'; ctx.lineWidth = 1.6;
+      for (var b = 0; b + 2 < run.breaks.length; b += 3) {
+        if (run.breaks[b] > snap.t + 1e-9) continue;
+        var bx = X(run.breaks[b + 1]), by = Y(run.breaks[b + 2]), h = 3.5;
+        ctx.beginPath(); ctx.moveTo(bx - h, by - h); ctx.lineTo(bx + h, by + h);
+        ctx.moveTo(bx - h, by + h); ctx.lineTo(bx + h, by - h); ctx.stroke();
+      }
     }
     function drawChart(s) {
       var g = chart.getContext('2d');
@@ -101,7 +109,9 @@ namespace swellcheck::reports
       drawChart(s);
       slider.dispatchEvent(new CustomEvent('snapshot', {detail: s}));
       var snap = run.snapshots[s];
-      label.textContent = 't = ' + snap.t.toPrecision(4) + ', R/R0 = ' + snap.R.toFixed(6) +
+      var broken = 0;
+      for (var b = 0; b < run.breaks.length; b += 3) broken += run.breaks[b] <= snap.t + 1e-9 ? 1 : 0;
+      label.textContent = 't = ' + snap.t.toPrecision(4) + ', R/R0 = ' + snap.R.toFixed(6) + ', ' + broken + ' broken' +
         ', largest |f_n| = ' + (run.fmax * snap.fmax).toPrecision(3) + ' (snapshot ' + (s + 1) + ' of ' +
         run.snapshots.length + ')';
     }
@@ -304,6 +314,13 @@ details.question summary { cursor: pointer; font-weight: bold; }
                           {"continuum_E", run.continuum_E},
                           {"yield_force", run.normal_yield_force},
                           {"first_break", run.first_break_time},
+                          {"breaks", [&] {
+                             std::vector<double> flat; // t, x, y per break
+                             for (const auto &b : run.breaks)
+                               for (const double v : {b.time, rounded(b.x, 3), rounded(b.y, 3)})
+                                 flat.push_back(v);
+                             return flat;
+                           }()},
                           {"R0", run.R0},
                           {"d", diameters},
                           {"rt", run.radius_t},
@@ -323,9 +340,9 @@ details.question summary { cursor: pointer; font-weight: bold; }
     run.R0       = sample.at("R0").get<double>();
     run.centre_x = sample.at("centre").at(0).get<double>();
     run.centre_y = sample.at("centre").at(1).get<double>();
-    const auto breaks = read_broken_bonds(dir);
-    if (!breaks.empty())
-      run.first_break_time = breaks.front().time;
+    run.breaks = read_broken_bonds(dir);
+    if (!run.breaks.empty())
+      run.first_break_time = run.breaks.front().time;
     const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
     index.require_columns({"t", "R"});
     for (std::size_t r = 0; r < index.rows(); ++r)
@@ -404,7 +421,8 @@ details.question summary { cursor: pointer; font-weight: bold; }
                        html_escape(version) +
                        "). Move the slider or press play to go through its snapshots: "
                        "<span class=\"legend-compression\">blue</span> bonds are in compression, "
-                       "<span class=\"legend-tension\">red</span> in tension, the width grows with the force. "
+                       "<span class=\"legend-tension\">red</span> in tension, the width grows with the force; "
+                       "a black cross marks a bond that has broken. "
                        "Predict each answer before you open it.</p>\n<nav><ol>\n";
     for (const auto &step : steps)
       body += "<li><a href=\"#" + step.id + "\">" + html_escape(step.title) + "</a></li>\n";

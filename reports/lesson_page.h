@@ -35,6 +35,7 @@ namespace swellcheck::reports
     double                        continuum_E = 1.0;
     double                        normal_yield_force = 1e-3; ///< f_n^y, the tension histogram's unit
     double                        first_break_time = -1.0;   ///< < 0: none (dem/breaks.csv's first row)
+    std::vector<BrokenBond>       breaks;                    ///< dem/breaks.csv: drawn once broken
   };
 
   /// The coarse-graining widget: the stress profiles sigma_rr(r), sigma_tt(r)
