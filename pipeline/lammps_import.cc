@@ -314,8 +314,10 @@ namespace swellcheck::pipeline
     // An earlier import's files go first: a refused frame leaves none.
     std::filesystem::remove_all(run.directory.path("dem"));
     rundir::SnapshotFiles            snapshots(run.directory, false);
-    std::vector<dem::SeriesRow>      series;
-    std::vector<dem::BreakRecord>    breaks;
+    // The frames as a DEM run's records: the last frame is the final state.
+    dem::RunResult                   result;
+    std::vector<dem::SeriesRow>     &series = result.series;
+    std::vector<dem::BreakRecord>   &breaks = result.breaks;
     std::map<std::pair<std::uint64_t, std::uint64_t>, BondAction> previous;
     for (std::size_t k = 0; k < atom_frames.size(); ++k)
       {
@@ -406,15 +408,16 @@ namespace swellcheck::pipeline
           }
         row.mean_tensile_force = tensile ? tension / double(tensile) : 0.0;
         series.push_back(row);
-        snapshots.add(snapshot);
+        if (k + 1 < atom_frames.size())
+          snapshots.add(snapshot);
+        else
+          result.final_state = std::move(snapshot);
         previous = bonds;
       }
     // Every frame read and checked: the sample of these dumps.
     rundir::write_sample_directory(run.directory, sample, parameters,
                                    {{"imported_from", import.atoms.string()}, {"engine", "lammps"}});
-    run.directory.write("dem/series.csv", [&](std::ostream &out) { rundir::write_series(out, series); });
-    run.directory.write("dem/breaks.csv", [&](std::ostream &out) { rundir::write_breaks(out, breaks); });
-    snapshots.commit();
+    rundir::write_dem_results(run.directory, result, snapshots);
     const nlohmann::json info = {
       {"engine", "lammps"},
       {"engine_version", version},

@@ -115,14 +115,20 @@ namespace swellcheck::pipeline
       std::vector<std::string>               needs;
       std::function<void(const SceneRun &)> run;
     };
+    // The compare and report stages of swellcheck's run and of another
+    // engine's: a failed check counts in the exit status.
+    const auto compare_counted = [&](const SceneRun &run) {
+      if (!run_compare_stage(run.directory.root(), *run.log))
+        all_checks_pass = false;
+    };
+    const auto report = [](const SceneRun &run) { run_report_stage(run.directory.root()); };
     const std::vector<Stage> stages = {
       {"sample", {}, run_sample_stage},
       {"dem", {"sample"}, run_dem_stage},
       {"continuum", {}, run_continuum_stage},
       {"compare", {"dem", "continuum"},
        [&](const SceneRun &run) {
-         if (!run_compare_stage(run.directory.root(), *run.log))
-           all_checks_pass = false;
+         compare_counted(run);
          if (options.require_reproduction)
            {
              const auto summary_file = run.directory.path("summary.json");
@@ -132,7 +138,7 @@ namespace swellcheck::pipeline
                  not_reproduced.push_back(run.scene.name() + ": " + claim.claim);
            }
        }},
-      {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
+      {"report", {"compare"}, report},
     };
 
     // Another engine's run of the scene, beside swellcheck's, on its sample.
@@ -150,11 +156,7 @@ namespace swellcheck::pipeline
        }},
       {"dem", {"sample"}, run_yade_dem_stage},
       {"continuum", {}, run_continuum_stage},
-      {"compare", {"dem", "continuum"},
-       [&](const SceneRun &run) {
-         if (!run_compare_stage(run.directory.root(), *run.log))
-           all_checks_pass = false;
-       }},
+      {"compare", {"dem", "continuum"}, compare_counted},
       {"side by side", {"compare"},
        [&](const SceneRun &run) {
          if (!std::filesystem::is_regular_file(*reference_run / "summary.json"))
@@ -162,7 +164,7 @@ namespace swellcheck::pipeline
          if (!run_side_by_side_stage(*reference_run, run.directory.root(), *run.log))
            all_checks_pass = false;
        }},
-      {"report", {"compare"}, [](const SceneRun &run) { run_report_stage(run.directory.root()); }},
+      {"report", {"compare"}, report},
     };
 
     std::map<std::string, std::string> not_built; // stage -> why

@@ -1,6 +1,7 @@
 #include "pipeline/yade_engine.h"
 
 #include "pipeline/embedded_data.h"
+#include "rundir/child_process.h"
 #include "rundir/dem_contract.h"
 #include "rundir/errors.h"
 #include "rundir/json_file.h"
@@ -23,14 +24,6 @@ namespace swellcheck::pipeline
 {
   namespace
   {
-    std::string shell_quoted(const std::string &text)
-    {
-      std::string quoted = "'";
-      for (const char c : text)
-        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return quoted + "'";
-    }
-
     /// The last `lines` lines of a text file, for an error message.
     std::string tail_of(const std::filesystem::path &file, const std::size_t lines)
     {
@@ -158,10 +151,8 @@ namespace swellcheck::pipeline
     const auto script = run_export_yade_stage(run);
     const auto log    = run.directory.path("yade/yade.log");
     // YADE writes its files staged beside dem/ and renames them at the end.
-    const std::string command = shell_quoted(yade) + " -n -x -j1 " + shell_quoted(script.string()) + " --out " +
-                                shell_quoted(dem.string()) + " > " + shell_quoted(log.string()) + " 2>&1";
     const auto start  = std::chrono::steady_clock::now();
-    const int  status = std::system(command.c_str());
+    const int  status = rundir::run_child_process(yade, {"-n", "-x", "-j1", script.string(), "--out", dem.string()}, log);
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
     if (status != 0)
       throw std::runtime_error("yade failed (exit status " +

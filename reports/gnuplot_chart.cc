@@ -1,5 +1,7 @@
 #include "reports/gnuplot_chart.h"
 
+#include "rundir/child_process.h"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -8,12 +10,7 @@
 #include <system_error>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
-extern char **environ;
 
 namespace swellcheck::reports
 {
@@ -60,36 +57,6 @@ namespace swellcheck::reports
       return text.str();
     }
 
-    // Runs `program script` in `directory` with stdout and stderr to `log`;
-    // returns the wait status, or throws if the program cannot be started.
-    int run_in_directory(const std::string &program, const std::filesystem::path &directory,
-                         const std::string &script, const std::filesystem::path &log)
-    {
-      posix_spawn_file_actions_t actions;
-      posix_spawn_file_actions_init(&actions);
-      const std::string log_name = log.string();
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_name.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, 0600);
-      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-      posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-      // posix_spawn has no portable chdir: the script is given by absolute
-      // path and starts with a `cd` into its directory.
-      const std::string path_argument = (directory / script).string();
-      std::vector<char *> argv = {const_cast<char *>(program.c_str()),
-                                  const_cast<char *>(path_argument.c_str()), nullptr};
-      pid_t      pid    = 0;
-      const int  result = ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-      posix_spawn_file_actions_destroy(&actions);
-      if (result != 0)
-        throw GnuplotError("cannot run " + program + " (" + std::strerror(result) +
-                           "): the report's charts are drawn by gnuplot; install it "
-                           "(Debian: apt-get install gnuplot-nox) or put it on PATH");
-      int status = 0;
-      while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-          throw GnuplotError("waiting for " + program + ": " + std::strerror(errno));
-      return status;
-    }
   } // namespace
 
   std::string gnuplot_quote(const std::string &text)
@@ -114,7 +81,19 @@ namespace swellcheck::reports
     write_file(directory.path() / "chart.gp", script.str());
 
     const auto log    = directory.path() / "gnuplot.log";
-    const int  status = run_in_directory(program, directory.path(), "chart.gp", log);
+    // No portable chdir for a child: the script is given by absolute path
+    // and starts with a `cd` into its directory.
+    const int status = [&] {
+      try
+        {
+          return rundir::run_child_process(program, {(directory.path() / "chart.gp").string()}, log);
+        }
+      catch (const rundir::ChildNotStarted &error)
+        {
+          throw GnuplotError(std::string(error.what()) + ": the report's charts are drawn by gnuplot; install it "
+                                                         "(Debian: apt-get install gnuplot-nox) or put it on PATH");
+        }
+    }();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
       {
         // posix_spawnp reports a missing program through the child's exit

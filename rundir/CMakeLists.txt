@@ -1,6 +1,6 @@
 # The run directory and its files: atomic writing, CSV reading and writing,
 # sample files, DEM files (CSV, VTU + PVD), reading DEM results back, the
-# errors of bad input, the version.
+# errors of bad input, the version; running a child process (gnuplot, yade).
 
 # The git commit for --version, refreshed at every build.
 add_custom_target(swellcheck_git_commit
@@ -12,6 +12,7 @@ add_custom_target(swellcheck_git_commit
 
 add_library(swellcheck_rundir STATIC
   check_json.cc
+  child_process.cc
   csv_reader.cc
   csv_writer.cc
   dem_contract.cc
