@@ -15,7 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -40,10 +42,13 @@ namespace swellcheck::pipeline
                       "subsection Continuum\n  set R0 = 10.1\n  set end time = 20\nend\n"
                       "subsection Output\n  set snapshot interval = 2\nend\n"},
       {"lesson-homothety",
-       small_sample + "subsection Loading\n  set swelling field = uniform\n  set swelling rate = 1e-5\nend\n"
-                      "subsection Integration\n  set end condition = end time\n  set end time = 300\nend\n"
-                      "subsection Continuum\n  set R0 = 10.1\n  set end time = 300\nend\n"
-                      "subsection Output\n  set snapshot interval = 30\nend\n"},
+       // The uniform scene's rate: at the gradient's 1e-5 the start's
+       // impulse alone loads the bonds to 11% of their strength, past the
+       // check's 10%.
+       small_sample + "subsection Loading\n  set swelling field = uniform\n  set swelling rate = 2e-6\nend\n"
+                      "subsection Integration\n  set end condition = end time\n  set end time = 1000\nend\n"
+                      "subsection Continuum\n  set R0 = 10.1\n  set end time = 1000\nend\n"
+                      "subsection Output\n  set snapshot interval = 100\nend\n"},
       {"lesson-shrinkage",
        small_sample + "subsection Loading\n  set swelling rate = -1e-5\nend\n"
                       "subsection Integration\n  set end time = 600\nend\n"
@@ -79,12 +84,34 @@ namespace swellcheck::pipeline
                  reports::html_escape(check.value("note", ""));
       return "<code>" + reports::html_escape(name) + "</code>: not in this run's summary";
     }
+
+    /// A check's value in a run's summary.json; NaN when the run has none.
+    double check_value(const nlohmann::json &summary, const std::string &name)
+    {
+      for (const auto &check : summary.value("checks", nlohmann::json::array()))
+        if (check.value("name", "") == name && check.contains("value") && check["value"].is_number())
+          return check["value"].get<double>();
+      return std::nan("");
+    }
+
+    /// A continuum finding's value; NaN when the run has none.
+    double finding_value(const std::filesystem::path &dir, const std::string &name)
+    {
+      const nlohmann::json findings = rundir::read_json_file(dir / "continuum/findings.json");
+      for (const auto &f : findings.value("findings", nlohmann::json::array()))
+        if (f.value("name", "") == name && f.contains("value") && f["value"].is_number())
+          return f["value"].get<double>();
+      return std::nan("");
+    }
   } // namespace
 
   int run_lesson(const std::filesystem::path &out, std::ostream &log)
   {
     rundir::require_writable_directory(out, "--out");
     const std::filesystem::path lesson = out / "lesson";
+    // An earlier lesson's page goes first: a run that fails leaves no page
+    // that looks like this run's.
+    std::filesystem::remove(lesson / "index.html");
     std::vector<std::string>    scene_files;
     for (const auto &scene : lesson_scenes)
       {
@@ -92,9 +119,7 @@ namespace swellcheck::pipeline
                                       [&](std::ostream &o) { o << scene.prm; });
         scene_files.push_back((lesson / "scenes" / (scene.name + ".prm")).string());
       }
-    VerifyOptions options;
-    options.write_index = true;
-    const int status = run_verify(scene_files, lesson / "runs", log, options);
+    const int status = run_verify(scene_files, lesson / "runs", log);
     if (status == rundir::exit_status::bad_input || status == rundir::exit_status::not_built_yet)
       return status;
     const auto runs = lesson / "runs";
@@ -113,7 +138,13 @@ namespace swellcheck::pipeline
                                           "The whole sample; the forces are around the swelling disk."));
       step.questions.push_back(
         {"Predict: are the ring (orthoradial) bonds around the swelling disk in compression or in tension?",
-         "Tension. From this run: " + check_answer(summary, "single_particle.ring_mean_force_over_radial") +
+         // Positive: the ring's mean force has the sign opposite to the radial
+         // bonds', which are compressed when most have the expected sign.
+         std::string(check_value(summary, "single_particle.ring_mean_force_over_radial") > 0.0 &&
+                         check_value(summary, "single_particle.radial_bonds_with_expected_sign") > 0.5
+                       ? "Tension"
+                       : "Not tension in this run") +
+           ". From this run: " + check_answer(summary, "single_particle.ring_mean_force_over_radial") +
            " And " + check_answer(summary, "single_particle.radial_bonds_with_expected_sign")});
       steps.push_back(std::move(step));
     }
@@ -129,7 +160,15 @@ namespace swellcheck::pipeline
                                           "R(t) grows like exp(alpha t); the forces stay far below the bonds' strength."));
       step.questions.push_back(
         {"Predict: how large do the bond forces get, compared with the bonds' strength f<sub>n</sub><sup>y</sup>?",
-         "Tiny. From this run: " + check_answer(summary, "uniform.max_force_over_yield")});
+         [&] {
+           const double largest = check_value(summary, "uniform.max_force_over_yield");
+           return (largest < 0.1   ? std::string("Small: at most ") + reports::format_number(100.0 * largest) +
+                                        " % of it"
+                   : largest < 1.0 ? std::string("Below it, but not small: up to ") +
+                                        reports::format_number(100.0 * largest) + " % of it"
+                                   : std::string("As large as the strength: bonds break")) +
+                  ". From this run: " + check_answer(summary, "uniform.max_force_over_yield");
+         }()});
       steps.push_back(std::move(step));
     }
     {
@@ -178,16 +217,22 @@ namespace swellcheck::pipeline
       reports::add_continuum_profiles(steps.back().runs.front(), gradient, fit.value("E_independent", 1.0));
       step.questions.push_back(
         {"Predict: at the centre, is sigma<sub>tt</sub> in compression or in tension under swelling?",
-         "Tension (negative here): the inside is stretched by the faster-growing outside. This run's "
-         "sigma<sub>tt</sub> crosses zero at r/R = " +
-           reports::format_number(
-             [&] {
-               for (const auto &c : gradient_summary.value("checks", nlohmann::json::array()))
-                 if (c.value("name", "") == "profile.sigma_tt_zero_crossing_r_over_R")
-                   return c.value("value", 0.0);
-               return 0.0;
-             }()) +
-           " (the continuum: 1/2)."});
+         [&] {
+           // The innermost annulus at the fit's last time, compression
+           // positive: its sign is the answer.
+           const rundir::CsvTable profiles = rundir::CsvTable::read(gradient / "compare/profiles.csv");
+           double centre_tt = std::nan(""), centre_r = 1e300, last = -1.0;
+           for (std::size_t row = 0; row < profiles.rows(); ++row)
+             if (profiles.number(row, "used_in_fit") != 0.0)
+               last = std::max(last, profiles.number(row, "t"));
+           for (std::size_t row = 0; row < profiles.rows(); ++row)
+             if (profiles.number(row, "t") == last && profiles.number(row, "r_over_R") < centre_r)
+               centre_r = profiles.number(row, "r_over_R"), centre_tt = profiles.number(row, "sigma_tt");
+           return std::string(centre_tt < 0.0 ? "Tension" : "Compression") + " in this run: sigma<sub>tt</sub> = " +
+                  reports::format_number(centre_tt) + " in the innermost annulus (compression positive). It crosses "
+                  "zero at r/R = " + reports::format_number(check_value(gradient_summary, "profile.sigma_tt_zero_crossing_r_over_R")) +
+                  " (the continuum: 1/2).";
+         }()});
       steps.push_back(std::move(step));
     }
     {
@@ -212,7 +257,11 @@ namespace swellcheck::pipeline
       step.questions.push_back(
         {"Predict: Eq. 8 and the exact solution of the same rate equations have the same shapes. Do they have "
          "the same amplitude?",
-         "No: " + finding_answer(gradient, "stress amplitude ratio paper / rate-exact, first order") +
+         [&] {
+           const double ratio = finding_value(gradient, "stress amplitude ratio paper / rate-exact, first order");
+           return std::string(std::abs(ratio - 1.0) > 0.05 ? "No, " + reports::format_number(ratio) + " times" : "Yes") +
+                  ": ";
+         }() + finding_answer(gradient, "stress amplitude ratio paper / rate-exact, first order") +
            " And the finite elements against the exact solution: " +
            finding_answer(gradient, "fe sigma_rr max relative error against rate-exact at end time")});
       steps.push_back(std::move(step));
@@ -228,10 +277,19 @@ namespace swellcheck::pipeline
       step.questions.push_back(
         {"Predict: which fit agrees with the sample's own modulus, the one against Eq. 8 or the one against the "
          "exact solution?",
-         "The exact solution's: E = " + reports::format_number(fit.value("E", 0.0)) + " [" +
+         [&] {
+           const double E = fit.value("E", 0.0), E_paper = fit.value("E_paper", 0.0);
+           const double E_own = fit.value("E_independent", 0.0);
+           return std::string(std::abs(E - E_own) <= std::abs(E_paper - E_own) ? "The exact solution's"
+                                                                               : "Eq. 8's") +
+                  " in this run: E = ";
+         }() + reports::format_number(fit.value("E", 0.0)) + " [" +
            reports::format_number(ci.at(0)) + ", " + reports::format_number(ci.at(1)) + "] against E<sub>independent</sub> = " +
            reports::format_number(fit.value("E_independent", 0.0)) + "; against Eq. 8 E<sub>paper</sub> = " +
-           reports::format_number(fit.value("E_paper", 0.0)) + ", half of it: Eq. 8 doubles the stress."});
+           reports::format_number(fit.value("E_paper", 0.0)) + ", " +
+           reports::format_number(fit.value("E_paper", 0.0) / fit.value("E", 1.0)) +
+           " times the first: at the same E, Eq. 8's stresses are " +
+           reports::format_number(fit.value("E", 1.0) / fit.value("E_paper", 1.0)) + " times the exact solution's."});
       steps.push_back(std::move(step));
     }
     {
@@ -282,7 +340,20 @@ namespace swellcheck::pipeline
          "At the " + reports::html_escape(crack.value("initiation", std::string("?"))) + ": r/R = " +
            reports::format_number(crack.value("initiation_r_over_R", 0.0)) + ", t = " +
            reports::format_number(crack.value("initiation_time", 0.0)) +
-           ", and it runs inward (swelling: from the centre outward)."});
+           ", " +
+           [&] {
+             // Which way the main crack ran from its first break, in r/R.
+             const nlohmann::json main = crack.value("main_crack", nlohmann::json());
+             if (!main.is_object())
+               return std::string("and no crack ran from it in this run.");
+             const double first = main.value("first_r_over_R", 0.0);
+             const double inward = first - main.value("r_over_R_min", first);
+             const double outward = main.value("r_over_R_max", first) - first;
+             return std::string("and the main crack ran ") + (inward > outward ? "inward" : "outward") + ", to r/R = " +
+                    reports::format_number(inward > outward ? main.value("r_over_R_min", first)
+                                                            : main.value("r_over_R_max", first)) +
+                    " (" + std::to_string(main.value("breaks", 0)) + " breaks). Step 3's swelling run for comparison.";
+           }()});
       steps.push_back(std::move(step));
     }
     const std::string page = reports::lesson_page_html(steps, rundir::version_line());

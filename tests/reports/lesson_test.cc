@@ -75,9 +75,22 @@ namespace swellcheck::reports
     // The answers quote the runs' own checks, with their values.
     EXPECT_NE(page.find("single_particle.ring_mean_force_over_radial</code> = "), std::string::npos);
     EXPECT_NE(page.find("uniform.max_force_over_yield</code> = "), std::string::npos);
+    // Each answer's conclusion is drawn from its run's values: these are
+    // the physics' answers, so a wrong run shows here as a wrong word.
+    EXPECT_NE(page.find("Tension. From this run: "), std::string::npos);
+    EXPECT_NE(page.find("Small: at most "), std::string::npos);
     EXPECT_NE(page.find("Near the center: the first break at r/R = "), std::string::npos);
-    EXPECT_NE(page.find("stress amplitude ratio paper / rate-exact, first order = 2:"), std::string::npos);
+    EXPECT_NE(page.find("Tension in this run: sigma<sub>tt</sub> = -"), std::string::npos);
+    EXPECT_NE(page.find("No, 2 times: stress amplitude ratio paper / rate-exact, first order = 2:"), std::string::npos);
+    EXPECT_NE(page.find("The exact solution's in this run: E = "), std::string::npos);
     EXPECT_NE(page.find("At the edge: r/R = "), std::string::npos);
+    EXPECT_NE(page.find("and the main crack ran inward, to r/R = "), std::string::npos);
+    // What the lesson teaches, its runs verify: each passes its own checks.
+    for (const char *run : {"lesson-one-particle", "lesson-homothety", "lesson-gradient", "lesson-shrinkage"})
+      {
+        const auto summary = nlohmann::json::parse(read_file(dir / "lesson/runs" / run / "summary.json"));
+        EXPECT_EQ(summary.at("verdict"), "pass") << run;
+      }
     EXPECT_NE(page.find("sigma<sub>th</sub> / sigma<sup>y</sup> = "), std::string::npos);
     // The data: every run's snapshots, one slider position each.
     const auto begin = page.find("<script type=\"application/json\" id=\"lesson-data\">");
