@@ -41,17 +41,17 @@ namespace swellcheck::dem
     });
   }
 
-  double finish_kick(System &s, const double dt)
+  namespace
   {
-    Particles &p = s.particles;
-    const ParticleLoads &l = s.loads;
-    const double half = 0.5 * dt;
-    const double *__restrict const mass = p.mass.data(), *__restrict const inertia = p.inertia.data();
-    const double *__restrict const fx = l.fx.data(), *__restrict const fy = l.fy.data();
-    const double *__restrict const torque = l.torque.data();
-    double *__restrict const vx = p.vx.data(), *__restrict const vy = p.vy.data();
-    double *__restrict const omega = p.omega.data();
-    const double twice_kinetic = sum_over_blocks(p.size(), [=](const std::size_t begin, const std::size_t end) {
+    /// finish_kick over items [begin, end): its own function so that the
+    /// restrict qualifiers hold in the loop (through a lambda's captures GCC
+    /// lost them and stored the velocities by scatter instructions).
+    double finish_kick_block(const std::size_t begin, const std::size_t end, const double half,
+                             const double *__restrict mass, const double *__restrict inertia,
+                             const double *__restrict fx, const double *__restrict fy,
+                             const double *__restrict torque, double *__restrict vx, double *__restrict vy,
+                             double *__restrict omega)
+    {
       double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
       for (std::size_t k = begin; k < end; ++k)
@@ -63,6 +63,17 @@ namespace swellcheck::dem
           sum += mass[k] * (vx[k] * vx[k] + vy[k] * vy[k]) + inertia[k] * omega[k] * omega[k];
         }
       return sum;
+    }
+  } // namespace
+
+  double finish_kick(System &s, const double dt)
+  {
+    Particles &p = s.particles;
+    const ParticleLoads &l = s.loads;
+    const double half = 0.5 * dt;
+    const double twice_kinetic = sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
+      return finish_kick_block(begin, end, half, p.mass.data(), p.inertia.data(), l.fx.data(), l.fy.data(),
+                               l.torque.data(), p.vx.data(), p.vy.data(), p.omega.data());
     });
     return 0.5 * twice_kinetic;
   }
