@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace swellcheck::dem
@@ -235,22 +236,51 @@ namespace swellcheck::dem
       return sums;
     }
 
+    /// The four doubles of an EndLoad as one vector (GCC's vector
+    /// extension: one 256-bit add where the CPU has it, two 128-bit ones on
+    /// plain x86-64), component by component the same sums as four scalars.
+    typedef double EndLoadVector __attribute__((vector_size(sizeof(EndLoad))));
+    static_assert(sizeof(EndLoad) == 4 * sizeof(double));
+
     /// Adds each particle's bond loads, in ascending bond order, to its loads.
     void gather_bond_loads(const Bonds &b, const BondLoads &in, ParticleLoads &loads, const std::size_t particle)
     {
-      double fx = 0.0, fy = 0.0, torque = 0.0, energy_per_diameter = 0.0;
+      EndLoadVector sum = {0.0, 0.0, 0.0, 0.0};
+      const EndLoad *const end = in.end.data();
+      const std::uint32_t *const entries = b.incidence.entries.data();
       for (std::uint32_t m = b.incidence.offsets[particle]; m < b.incidence.offsets[particle + 1]; ++m)
         {
-          const EndLoad &load = in.end[b.incidence.entries[m]];
-          fx += load.fx;
-          fy += load.fy;
-          torque += load.torque;
-          energy_per_diameter += load.energy_per_diameter;
+          EndLoadVector load;
+          std::memcpy(&load, &end[entries[m]], sizeof load);
+          sum += load;
         }
-      loads.fx[particle] += fx;
-      loads.fy[particle] += fy;
-      loads.torque[particle] += torque;
-      loads.energy_per_diameter[particle] += energy_per_diameter;
+      loads.fx[particle] += sum[0];
+      loads.fy[particle] += sum[1];
+      loads.torque[particle] += sum[2];
+      loads.energy_per_diameter[particle] += sum[3];
+    }
+
+    /// The bond loop's particle records over [begin, end): vectorised, the
+    /// rotation's sine and cosine by the series for every particle, then by
+    /// the library for the rare ones outside its range (series_expansions.h).
+    void pack_particle_range(const std::size_t begin, const std::size_t end, const double *__restrict x,
+                             const double *__restrict y, const double *__restrict rotation,
+                             const double *__restrict diameter, const double *__restrict vx,
+                             const double *__restrict vy, const double *__restrict omega,
+                             const double *__restrict swelling_rate, PackedParticle *__restrict out)
+    {
+      double outside = 0.0;
+#pragma omp simd reduction(+ : outside)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          out[k] = {x[k],           y[k],  cos_series(rotation[k]), sin_series(rotation[k]), rotation[k],
+                    0.5 * diameter[k], vx[k], vy[k],                  omega[k],                swelling_rate[k]};
+          outside += sincos_series_holds(rotation[k]) ? 0.0 : 1.0;
+        }
+      if (outside > 0.0)
+        for (std::size_t k = begin; k < end; ++k)
+          if (!sincos_series_holds(rotation[k]))
+            __builtin_sincos(rotation[k], &out[k].sin_rotation, &out[k].cos_rotation);
     }
 
     /// The bond's full action, recomputed for the rare consumers of more
@@ -295,17 +325,10 @@ namespace swellcheck::dem
     const YieldSurface surface(law.strength);
     const std::size_t blocks = reduction_blocks(bond_count);
     std::vector<BondBlockSums> block_sums(blocks);
-    for_each_index(n, [&](const std::size_t k) {
-      PackedParticle &q = s.packed[k];
-      q.x = p.x[k];
-      q.y = p.y[k];
-      sincos_of_small(p.rotation[k], q.sin_rotation, q.cos_rotation);
-      q.rotation = p.rotation[k];
-      q.radius = 0.5 * p.diameter[k];
-      q.vx = s.vx_predicted[k];
-      q.vy = s.vy_predicted[k];
-      q.omega = s.omega_predicted[k];
-      q.swelling_rate = s.swelling_rate[k];
+    for_each_range(n, [&](const std::size_t begin, const std::size_t end) {
+      pack_particle_range(begin, end, p.x.data(), p.y.data(), p.rotation.data(), p.diameter.data(),
+                          s.vx_predicted.data(), s.vy_predicted.data(), s.omega_predicted.data(),
+                          s.swelling_rate.data(), s.packed.data());
     });
     // Blocks of bonds (their count, not the thread count, fixes the sums).
     const bool parallel_blocks = run_in_parallel(n);

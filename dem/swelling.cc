@@ -52,30 +52,61 @@ namespace swellcheck::dem
                      [&](const std::size_t k) { rates[k] *= std::pow(p.diameter[k], loading.diameter_exponent); });
   }
 
+  namespace
+  {
+    /// One particle's growth by `factor`: D, and m and I if they follow;
+    /// returns the kinetic energy of the added mass.
+    inline double grow(const double factor, const bool mass_follows_diameter, double &diameter, double &mass,
+                       double &inertia, const double vx, const double vy, const double omega)
+    {
+      diameter *= factor;
+      if (!mass_follows_diameter)
+        return 0.0;
+      const double mass_factor = factor * factor;
+      const double added_mass = mass * (mass_factor - 1.0);
+      const double added_inertia = inertia * (mass_factor * mass_factor - 1.0);
+      mass *= mass_factor;
+      inertia *= mass_factor * mass_factor;
+      return 0.5 * (added_mass * (vx * vx + vy * vy) + added_inertia * omega * omega);
+    }
+
+    /// swell_diameters over [begin, end), vectorised: the series factor for
+    /// every particle where it holds (1 where it does not), then exp() for
+    /// the rare others, so each particle grows once by exp_of_small's factor.
+    double swell_range(const std::size_t begin, const std::size_t end, const double *__restrict rates,
+                       const double time_step, const bool mass_follows_diameter, double *__restrict diameter,
+                       double *__restrict mass, double *__restrict inertia, const double *__restrict vx,
+                       const double *__restrict vy, const double *__restrict omega)
+    {
+      double added_kinetic = 0.0, outside = 0.0;
+#pragma omp simd reduction(+ : added_kinetic, outside)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double x = rates[k] * time_step;
+          const bool holds = exp_series_holds(x);
+          const double factor = holds ? exp_series(x) : 1.0;
+          outside += holds ? 0.0 : 1.0;
+          added_kinetic +=
+            grow(factor, mass_follows_diameter, diameter[k], mass[k], inertia[k], vx[k], vy[k], omega[k]);
+        }
+      if (outside > 0.0)
+        for (std::size_t k = begin; k < end; ++k)
+          {
+            const double x = rates[k] * time_step;
+            if (!exp_series_holds(x))
+              added_kinetic +=
+                grow(std::exp(x), mass_follows_diameter, diameter[k], mass[k], inertia[k], vx[k], vy[k], omega[k]);
+          }
+      return added_kinetic;
+    }
+  } // namespace
+
   double swell_diameters(Particles &p, const std::vector<double> &rates, const double time_step,
                          const bool mass_follows_diameter)
   {
     return sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
-      double added_kinetic = 0.0;
-#pragma omp simd reduction(+ : added_kinetic)
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          if (rates[k] == 0.0)
-            continue;
-          const double factor = exp_of_small(rates[k] * time_step);
-          p.diameter[k] *= factor;
-          if (mass_follows_diameter)
-            {
-              const double mass_factor = factor * factor;
-              const double added_mass = p.mass[k] * (mass_factor - 1.0);
-              const double added_inertia = p.inertia[k] * (mass_factor * mass_factor - 1.0);
-              added_kinetic += 0.5 * (added_mass * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
-                                      added_inertia * p.omega[k] * p.omega[k]);
-              p.mass[k] *= mass_factor;
-              p.inertia[k] *= mass_factor * mass_factor;
-            }
-        }
-      return added_kinetic;
+      return swell_range(begin, end, rates.data(), time_step, mass_follows_diameter, p.diameter.data(),
+                         p.mass.data(), p.inertia.data(), p.vx.data(), p.vy.data(), p.omega.data());
     });
   }
 } // namespace swellcheck::dem

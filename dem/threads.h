@@ -49,6 +49,24 @@ namespace swellcheck::dem
       body(k);
   }
 
+  /// body(begin, end) over shares of [0, n) that together cover it, on the
+  /// DEM's threads when n is large enough: for_each_index by ranges, for a
+  /// loop written in a function whose restrict parameters let it vectorise.
+  /// The items must be independent (each writes only its own).
+  template <typename Body>
+  void for_each_range(const std::size_t n, Body &&body)
+  {
+    if (!run_in_parallel(n))
+      {
+        body(std::size_t(0), n);
+        return;
+      }
+    const long long shares = (long long)thread_count();
+#pragma omp parallel for schedule(static)
+    for (long long share = 0; share < shares; ++share)
+      body(n * std::size_t(share) / std::size_t(shares), n * std::size_t(share + 1) / std::size_t(shares));
+  }
+
   /// body(k) for every k < n, on the DEM's threads when n is large enough.
   /// The calls must be independent (each writes only its own items). Forked
   /// or not, the same compiled loop does the work.
