@@ -34,56 +34,76 @@ namespace swellcheck::dem
     double rotational; ///< E_gamma
   };
 
-  /// Current state of one end of a bond.
-  struct BondEnd
+  /// Functions of the law's number type, lane by lane: double here, four
+  /// doubles in simd.h (a specialisation found when the law is instantiated,
+  /// so that only the vectorised loop's file sees the vector type).
+  template <typename T>
+  struct LaneMath;
+  template <>
+  struct LaneMath<double>
   {
-    double x, y;                 ///< centre
-    double cos_rotation, sin_rotation;
-    double rotation;             ///< theta (unwrapped)
-    double radius;               ///< current D/2
-    double arm_x, arm_y;         ///< body-frame edge point, per radius (Bonds)
+    static double square_root(const double x) { return std::sqrt(x); }
   };
 
-  struct BondAction
+  /// Current state of one end of a bond; T = double for one bond, Double4
+  /// (simd.h) for four bonds at once, lane by lane.
+  template <typename T>
+  struct BondEndOf
   {
-    double d_n, d_t, gamma;      ///< relative displacements (compression: d_n > 0)
-    double f_n, f_t, moment;     ///< E_n d_n, E_t d_t, E_gamma gamma
-    double nx, ny;               ///< unit normal, i towards j
-    double force_x, force_y;     ///< total elastic force exerted on j (minus on i)
-    double torque_i, torque_j;   ///< elastic torques on i and j
-    double edge_i_x, edge_i_y;   ///< lab-frame offset of i's edge point from its centre
-    double edge_j_x, edge_j_y;   ///< same for j
-    double contact_x, contact_y; ///< midpoint of the two edge points
-    double energy;               ///< U
-    double energy_per_diameter_i, energy_per_diameter_j; ///< dU/dD at fixed positions
+    T x, y;                 ///< centre
+    T cos_rotation, sin_rotation;
+    T rotation;             ///< theta (unwrapped)
+    T radius;               ///< current D/2
+    T arm_x, arm_y;         ///< body-frame edge point, per radius (Bonds)
   };
 
-  inline BondAction evaluate_bond(const BondEnd &i, const BondEnd &j,
-                                  const double rotation_reference,
-                                  const BondStiffness &stiffness)
+  template <typename T>
+  struct BondActionOf
   {
-    BondAction a;
+    T d_n, d_t, gamma;      ///< relative displacements (compression: d_n > 0)
+    T f_n, f_t, moment;     ///< E_n d_n, E_t d_t, E_gamma gamma
+    T nx, ny;               ///< unit normal, i towards j
+    T force_x, force_y;     ///< total elastic force exerted on j (minus on i)
+    T torque_i, torque_j;   ///< elastic torques on i and j
+    T edge_i_x, edge_i_y;   ///< lab-frame offset of i's edge point from its centre
+    T edge_j_x, edge_j_y;   ///< same for j
+    T contact_x, contact_y; ///< midpoint of the two edge points
+    T energy;               ///< U
+    T energy_per_diameter_i, energy_per_diameter_j; ///< dU/dD at fixed positions
+  };
+
+  using BondEnd    = BondEndOf<double>;
+  using BondAction = BondActionOf<double>;
+
+  /// The law on one bond (T = double) or on four (T = Double4): one
+  /// expression, so that the vectorised bond loop and the scalar
+  /// evaluations of a bond give the same numbers.
+  template <typename T>
+  inline BondActionOf<T> evaluate_bond(const BondEndOf<T> &i, const BondEndOf<T> &j, const T rotation_reference,
+                                       const BondStiffness &stiffness)
+  {
+    BondActionOf<T> a;
     // Body-frame arms turned into the lab frame (per radius), then scaled.
-    const double turned_i_x = i.cos_rotation * i.arm_x - i.sin_rotation * i.arm_y;
-    const double turned_i_y = i.sin_rotation * i.arm_x + i.cos_rotation * i.arm_y;
-    const double turned_j_x = j.cos_rotation * j.arm_x - j.sin_rotation * j.arm_y;
-    const double turned_j_y = j.sin_rotation * j.arm_x + j.cos_rotation * j.arm_y;
+    const T turned_i_x = i.cos_rotation * i.arm_x - i.sin_rotation * i.arm_y;
+    const T turned_i_y = i.sin_rotation * i.arm_x + i.cos_rotation * i.arm_y;
+    const T turned_j_x = j.cos_rotation * j.arm_x - j.sin_rotation * j.arm_y;
+    const T turned_j_y = j.sin_rotation * j.arm_x + j.cos_rotation * j.arm_y;
     a.edge_i_x = i.radius * turned_i_x;
     a.edge_i_y = i.radius * turned_i_y;
     a.edge_j_x = j.radius * turned_j_x;
     a.edge_j_y = j.radius * turned_j_y;
-    const double lx = j.x - i.x, ly = j.y - i.y;
+    const T lx = j.x - i.x, ly = j.y - i.y;
     // 1/L as L / L^2: the square root and the division run in parallel
     // (a shorter dependency chain than 1 / sqrt(L^2) in the hot loop).
-    const double length_squared = lx * lx + ly * ly;
-    const double inverse_length = std::sqrt(length_squared) * (1.0 / length_squared);
+    const T length_squared = lx * lx + ly * ly;
+    const T inverse_length = LaneMath<T>::square_root(length_squared) * (1.0 / length_squared);
     a.nx = lx * inverse_length;
     a.ny = ly * inverse_length;
-    const double tx = -a.ny, ty = a.nx;
+    const T tx = -a.ny, ty = a.nx;
     // Delta = p_j - p_i, written so that it is exactly zero when the edge
     // points coincide (no cancellation of the large centre coordinates).
-    const double delta_x = lx + a.edge_j_x - a.edge_i_x;
-    const double delta_y = ly + a.edge_j_y - a.edge_i_y;
+    const T delta_x = lx + a.edge_j_x - a.edge_i_x;
+    const T delta_y = ly + a.edge_j_y - a.edge_i_y;
     a.d_n   = -(delta_x * a.nx + delta_y * a.ny);
     a.d_t   = -(delta_x * tx + delta_y * ty);
     a.gamma = j.rotation - i.rotation - rotation_reference;
@@ -92,10 +112,10 @@ namespace swellcheck::dem
     a.moment = stiffness.rotational * a.gamma;
 
     // -dU/dDelta, applied at the edge point of j (and its opposite at i's).
-    const double spring_x = a.f_n * a.nx + a.f_t * tx;
-    const double spring_y = a.f_n * a.ny + a.f_t * ty;
+    const T spring_x = a.f_n * a.nx + a.f_t * tx;
+    const T spring_y = a.f_n * a.ny + a.f_t * ty;
     // Turning of n with the centres: applied at the centres.
-    const double geometric = (stiffness.normal - stiffness.tangential) * a.d_n * a.d_t * inverse_length;
+    const T geometric = (stiffness.normal - stiffness.tangential) * a.d_n * a.d_t * inverse_length;
     a.force_x = spring_x - geometric * tx;
     a.force_y = spring_y - geometric * ty;
     a.torque_j = a.edge_j_x * spring_y - a.edge_j_y * spring_x - a.moment;
@@ -110,7 +130,8 @@ namespace swellcheck::dem
   }
 
   /// zeta of a bond's action (yield_surface.h).
-  inline double bond_yield_function(const BondAction &action, const YieldSurface &surface)
+  template <typename T>
+  inline T bond_yield_function(const BondActionOf<T> &action, const YieldSurface &surface)
   {
     return surface.zeta(action.f_n, action.f_t, action.moment);
   }

@@ -2,6 +2,7 @@
 
 #include "dem/contact_damping.h"
 #include "dem/series_expansions.h"
+#include "dem/simd.h"
 #include "dem/threads.h"
 
 #include <algorithm>
@@ -122,24 +123,134 @@ namespace swellcheck::dem
       std::uint64_t tensile_bonds = 0;
     };
 
-    /// The law (bond_law.h) on two packed particles and a bond's body-frame
-    /// arms and rotation reference: the one expression the vectorised loop
-    /// and bond_action() both evaluate, so they give the same numbers.
-    inline BondAction evaluate_packed_bond(const PackedParticle &P_i, const PackedParticle &P_j,
-                                           const double arm_i_x, const double arm_i_y, const double arm_j_x,
-                                           const double arm_j_y, const double rotation_reference,
-                                           const BondStiffness &stiffness)
+    /// A particle's fields as the bond law reads them, for one bond end
+    /// (T = double) or for four (T = Double4, simd.h).
+    template <typename T>
+    struct ParticleLanes
     {
-      const BondEnd end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
-                          arm_i_x, arm_i_y};
-      const BondEnd end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
-                          arm_j_x, arm_j_y};
+      T x, y, cos_rotation, sin_rotation, rotation, radius, vx, vy, omega, swelling_rate;
+    };
+
+    inline ParticleLanes<double> lanes_of(const PackedParticle &P)
+    {
+      return {P.x, P.y, P.cos_rotation, P.sin_rotation, P.rotation, P.radius, P.vx, P.vy, P.omega, P.swelling_rate};
+    }
+
+    /// The records of particles index[0..3], each loaded as its three groups
+    /// of four and transposed into lanes (24 loads and shuffles, where
+    /// field-by-field lane inserts took 40 loads and as many inserts).
+    inline ParticleLanes<Double4> lanes_of(const PackedParticle *const P, const std::uint32_t *const index)
+    {
+      const PackedParticle &p0 = P[index[0]], &p1 = P[index[1]], &p2 = P[index[2]], &p3 = P[index[3]];
+      ParticleLanes<Double4> l;
+      l.x = load4(&p0.x);
+      l.y = load4(&p1.x);
+      l.cos_rotation = load4(&p2.x);
+      l.sin_rotation = load4(&p3.x);
+      transpose4(l.x, l.y, l.cos_rotation, l.sin_rotation);
+      l.rotation = load4(&p0.rotation);
+      l.radius = load4(&p1.rotation);
+      l.vx = load4(&p2.rotation);
+      l.vy = load4(&p3.rotation);
+      transpose4(l.rotation, l.radius, l.vx, l.vy);
+      transpose4_first_two(load4(&p0.omega), load4(&p1.omega), load4(&p2.omega), load4(&p3.omega), l.omega,
+                           l.swelling_rate);
+      return l;
+    }
+
+    /// The law (bond_law.h) on two particles and a bond's body-frame arms
+    /// and rotation reference: the one expression the bond loop (four bonds
+    /// at a time, and one at a time for the rest) and bond_action() evaluate.
+    template <typename T>
+    inline BondActionOf<T> evaluate_lanes_bond(const ParticleLanes<T> &P_i, const ParticleLanes<T> &P_j,
+                                               const T arm_i_x, const T arm_i_y, const T arm_j_x, const T arm_j_y,
+                                               const T rotation_reference, const BondStiffness &stiffness)
+    {
+      const BondEndOf<T> end_i{P_i.x, P_i.y, P_i.cos_rotation, P_i.sin_rotation, P_i.rotation, P_i.radius,
+                               arm_i_x, arm_i_y};
+      const BondEndOf<T> end_j{P_j.x, P_j.y, P_j.cos_rotation, P_j.sin_rotation, P_j.rotation, P_j.radius,
+                               arm_j_x, arm_j_y};
       return evaluate_bond(end_i, end_j, rotation_reference, stiffness);
     }
 
-    /// The bond loop over bonds [begin, end): branch-free so that it
-    /// vectorises (the rare rupture is a mask here; the caller records it
-    /// after the loop). Writes every bond's loads into s.bond_loads.
+    /// What one bond (T = double) or four (T = Double4) exert in an
+    /// evaluation, with the terms of the block's sums.
+    template <typename T>
+    struct BondOutcome
+    {
+      T zeta, tension, tensile, energy, damping_power;
+      T on_i[4], on_j[4]; ///< EndLoad's fields: fx, fy, torque, energy_per_diameter
+    };
+
+    /// Branch-free, so that four bonds go as one: a rupture is a factor 0
+    /// on the bond's loads (the caller records it after the loop).
+    template <bool damped, typename T>
+    inline BondOutcome<T> bond_outcome(const ParticleLanes<T> &P_i, const ParticleLanes<T> &P_j, const T arm_i_x,
+                                       const T arm_i_y, const T arm_j_x, const T arm_j_y, const T reference,
+                                       const T c_n, const T c_t, const T c_r, const BondStiffness &stiffness,
+                                       const YieldSurface &surface)
+    {
+      const BondActionOf<T> a =
+        evaluate_lanes_bond(P_i, P_j, arm_i_x, arm_i_y, arm_j_x, arm_j_y, reference, stiffness);
+      const T zero = splat<T>(0.0), one = splat<T>(1.0);
+      BondOutcome<T> o;
+      // zeta on the spring actions, not on the (numerical) damping forces.
+      o.zeta = bond_yield_function(a, surface);
+      // A NaN is no rupture (the stability check stops the run) and no
+      // tension.
+      const T keep = o.zeta >= zero ? zero : one;
+      o.tensile = a.f_n < zero ? keep : zero;
+      o.tension = a.f_n < zero ? keep * -a.f_n : zero;
+      o.energy = keep * a.energy;
+      o.damping_power = zero;
+
+      T fx = a.force_x, fy = a.force_y;
+      T torque_i = a.torque_i, torque_j = a.torque_j;
+      if constexpr (damped)
+        {
+          // Rate of the edge points' relative displacement, with the
+          // velocities at the evaluation time and the swelling of the radii.
+          const T vpi_x = P_i.vx - P_i.omega * a.edge_i_y + P_i.swelling_rate * a.edge_i_x;
+          const T vpi_y = P_i.vy + P_i.omega * a.edge_i_x + P_i.swelling_rate * a.edge_i_y;
+          const T vpj_x = P_j.vx - P_j.omega * a.edge_j_y + P_j.swelling_rate * a.edge_j_x;
+          const T vpj_y = P_j.vy + P_j.omega * a.edge_j_x + P_j.swelling_rate * a.edge_j_y;
+          const T rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
+          const T tx = -a.ny, ty = a.nx;
+          const T rate_n = rel_x * a.nx + rel_y * a.ny;
+          const T rate_t = rel_x * tx + rel_y * ty;
+          const T rate_rotation = P_j.omega - P_i.omega;
+          const T dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
+          const T dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
+          const T damping_moment = c_r * rate_rotation; // on i; minus on j
+          // Damping forces act at the contact point.
+          const T cj_x = a.contact_x - P_j.x, cj_y = a.contact_y - P_j.y;
+          const T ci_x = a.contact_x - P_i.x, ci_y = a.contact_y - P_i.y;
+          const T dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
+          const T dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
+          const T power = dfx * (P_j.vx - P_i.vx) + dfy * (P_j.vy - P_i.vy) + dtorque_j * P_j.omega +
+                          dtorque_i * P_i.omega;
+          o.damping_power = keep * power;
+          fx += dfx;
+          fy += dfy;
+          torque_i += dtorque_i;
+          torque_j += dtorque_j;
+        }
+      // On i: minus the force on j (x - y is x + (-y) exactly).
+      o.on_i[0] = -(keep * fx);
+      o.on_i[1] = -(keep * fy);
+      o.on_i[2] = keep * torque_i;
+      o.on_i[3] = keep * a.energy_per_diameter_i;
+      o.on_j[0] = keep * fx;
+      o.on_j[1] = keep * fy;
+      o.on_j[2] = keep * torque_j;
+      o.on_j[3] = keep * a.energy_per_diameter_j;
+      return o;
+    }
+
+    /// The bond loop over bonds [begin, end): four bonds at a time (their
+    /// particles' records transposed into lanes, their loads transposed back
+    /// into EndLoad records), then one at a time for the rest. Writes every
+    /// bond's loads into s.bond_loads.
     template <bool damped>
     BondBlockSums evaluate_bond_block(System &s, const BondStiffness &stiffness, const YieldSurface &surface,
                                       const std::size_t begin, const std::size_t end)
@@ -156,74 +267,59 @@ namespace swellcheck::dem
       EndLoad *const out_end = out.end.data();
       double *const out_zeta = out.zeta.data(), *const out_tension = out.tension.data();
 
-      double bond_energy = 0.0, damping_power = 0.0, sum_tensile = 0.0, max_tensile = 0.0;
-      double max_zeta_intact = -1.0, max_zeta = -1.0;
-      double tensile_bonds = 0.0; // a count, exact in a double: one vector type for the loop
-#pragma omp simd reduction(+ : bond_energy, damping_power, sum_tensile, tensile_bonds)
-      for (std::size_t k = begin; k < end; ++k)
+      Double4 energy_4 = splat<Double4>(0.0), power_4 = energy_4, tension_4 = energy_4, tensile_4 = energy_4;
+      std::size_t k = begin;
+      for (; k + 4 <= end; k += 4)
         {
-          const PackedParticle &P_i = P[bond_i[k]], &P_j = P[bond_j[k]];
-          const BondAction a =
-            evaluate_packed_bond(P_i, P_j, arm_i_x[k], arm_i_y[k], arm_j_x[k], arm_j_y[k], reference[k], stiffness);
-          // zeta on the spring actions, not on the (numerical) damping forces.
-          const double zeta = bond_yield_function(a, surface);
-          // Factors, not branches: the loop stays one straight line, and a
-          // broken bond's loads are multiplied by 0 (the caller records the
-          // rupture). A NaN is no rupture: the stability check stops the run.
-          const double keep = zeta >= 0.0 ? 0.0 : 1.0; // a factor, not a branch
-          const double tensile = a.f_n < 0.0 ? keep : 0.0;
-          const double tension = a.f_n < 0.0 ? keep * -a.f_n : 0.0; // a NaN f_n is no tension
-          tensile_bonds += tensile;
-          out_tension[k] = tension;
-          sum_tensile += tension;
-          bond_energy += keep * a.energy;
-
-          double fx = a.force_x, fy = a.force_y;
-          double torque_i = a.torque_i, torque_j = a.torque_j;
-          if constexpr (damped)
-            {
-              // Rate of the edge points' relative displacement, with the
-              // velocities at the evaluation time and the swelling of the radii.
-              const double vpi_x = P_i.vx - P_i.omega * a.edge_i_y + P_i.swelling_rate * a.edge_i_x;
-              const double vpi_y = P_i.vy + P_i.omega * a.edge_i_x + P_i.swelling_rate * a.edge_i_y;
-              const double vpj_x = P_j.vx - P_j.omega * a.edge_j_y + P_j.swelling_rate * a.edge_j_x;
-              const double vpj_y = P_j.vy + P_j.omega * a.edge_j_x + P_j.swelling_rate * a.edge_j_y;
-              const double rel_x = vpj_x - vpi_x, rel_y = vpj_y - vpi_y;
-              const double tx = -a.ny, ty = a.nx;
-              const double rate_n = rel_x * a.nx + rel_y * a.ny;
-              const double rate_t = rel_x * tx + rel_y * ty;
-              const double rate_rotation = P_j.omega - P_i.omega;
-              const double c_n = c_normal[k], c_t = c_tangential[k], c_r = c_rotational[k];
-              const double dfx = -(c_n * rate_n * a.nx + c_t * rate_t * tx);
-              const double dfy = -(c_n * rate_n * a.ny + c_t * rate_t * ty);
-              const double damping_moment = c_r * rate_rotation; // on i; minus on j
-              // Damping forces act at the contact point.
-              const double cj_x = a.contact_x - P_j.x, cj_y = a.contact_y - P_j.y;
-              const double ci_x = a.contact_x - P_i.x, ci_y = a.contact_y - P_i.y;
-              const double dtorque_j = cj_x * dfy - cj_y * dfx - damping_moment;
-              const double dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
-              const double power = dfx * (P_j.vx - P_i.vx) + dfy * (P_j.vy - P_i.vy) + dtorque_j * P_j.omega +
-                                   dtorque_i * P_i.omega;
-              damping_power += keep * power;
-              fx += dfx;
-              fy += dfy;
-              torque_i += dtorque_i;
-              torque_j += dtorque_j;
-            }
-          // On i: minus the force on j (x - y is x + (-y) exactly).
-          out_end[2 * k] = {-(keep * fx), -(keep * fy), keep * torque_i, keep * a.energy_per_diameter_i};
-          out_end[2 * k + 1] = {keep * fx, keep * fy, keep * torque_j, keep * a.energy_per_diameter_j};
-          out_zeta[k] = zeta;
+          const BondOutcome<Double4> o = bond_outcome<damped>(
+            lanes_of(P, bond_i + k), lanes_of(P, bond_j + k), load4(arm_i_x + k), load4(arm_i_y + k),
+            load4(arm_j_x + k), load4(arm_j_y + k), load4(reference + k), load4(c_normal + k),
+            load4(c_tangential + k), load4(c_rotational + k), stiffness, surface);
+          energy_4 += o.energy;
+          power_4 += o.damping_power;
+          tension_4 += o.tension;
+          tensile_4 += o.tensile; // a count, exact in a double
+          store4(out_zeta + k, o.zeta);
+          store4(out_tension + k, o.tension);
+          Double4 i0 = o.on_i[0], i1 = o.on_i[1], i2 = o.on_i[2], i3 = o.on_i[3];
+          Double4 j0 = o.on_j[0], j1 = o.on_j[1], j2 = o.on_j[2], j3 = o.on_j[3];
+          transpose4(i0, i1, i2, i3); // row l: bond k + l's EndLoad on i
+          transpose4(j0, j1, j2, j3);
+          double *const records = &out_end[2 * k].fx;
+          store4(records + 0, i0);
+          store4(records + 4, j0);
+          store4(records + 8, i1);
+          store4(records + 12, j1);
+          store4(records + 16, i2);
+          store4(records + 20, j2);
+          store4(records + 24, i3);
+          store4(records + 28, j3);
         }
-      // The extremes in a second, short pass (max reductions in the loop
-      // above would stop it from vectorising).
-      for (std::size_t k = begin; k < end; ++k)
+      double bond_energy = sum_of_lanes(energy_4), damping_power = sum_of_lanes(power_4);
+      double sum_tensile = sum_of_lanes(tension_4), tensile_bonds = sum_of_lanes(tensile_4);
+      for (; k < end; ++k)
         {
-          const double zeta = out_zeta[k];
+          const BondOutcome<double> o = bond_outcome<damped>(
+            lanes_of(P[bond_i[k]]), lanes_of(P[bond_j[k]]), arm_i_x[k], arm_i_y[k], arm_j_x[k], arm_j_y[k],
+            reference[k], c_normal[k], c_tangential[k], c_rotational[k], stiffness, surface);
+          bond_energy += o.energy;
+          damping_power += o.damping_power;
+          sum_tensile += o.tension;
+          tensile_bonds += o.tensile;
+          out_zeta[k] = o.zeta;
+          out_tension[k] = o.tension;
+          out_end[2 * k] = {o.on_i[0], o.on_i[1], o.on_i[2], o.on_i[3]};
+          out_end[2 * k + 1] = {o.on_j[0], o.on_j[1], o.on_j[2], o.on_j[3]};
+        }
+      // The extremes in a second, short pass.
+      double max_tensile = 0.0, max_zeta_intact = -1.0, max_zeta = -1.0;
+      for (std::size_t m = begin; m < end; ++m)
+        {
+          const double zeta = out_zeta[m];
           max_zeta = std::max(max_zeta, zeta);
           if (!(zeta >= 0.0))
             max_zeta_intact = std::max(max_zeta_intact, zeta);
-          max_tensile = std::max(max_tensile, out_tension[k]);
+          max_tensile = std::max(max_tensile, out_tension[m]);
         }
       BondBlockSums sums;
       sums.bond_energy = bond_energy;
@@ -284,13 +380,12 @@ namespace swellcheck::dem
     }
 
     /// The bond's full action, recomputed for the rare consumers of more
-    /// than the loads (breaks, records) by evaluate_packed_bond, as in the
-    /// loop.
+    /// than the loads (breaks, records) by the loop's expression.
     BondAction bond_action(const System &s, const std::size_t k, const BondStiffness &stiffness)
     {
       const Bonds &b = s.bonds;
-      return evaluate_packed_bond(s.packed[b.i[k]], s.packed[b.j[k]], b.arm_i_x[k], b.arm_i_y[k], b.arm_j_x[k],
-                                  b.arm_j_y[k], b.rotation_reference[k], stiffness);
+      return evaluate_lanes_bond(lanes_of(s.packed[b.i[k]]), lanes_of(s.packed[b.j[k]]), b.arm_i_x[k], b.arm_i_y[k],
+                                 b.arm_j_x[k], b.arm_j_y[k], b.rotation_reference[k], stiffness);
     }
   } // namespace
 

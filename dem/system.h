@@ -13,10 +13,15 @@ namespace swellcheck::dem
 {
   /// What the bond loop reads of a particle, packed into one record (two
   /// cache lines at most instead of one per field); filled per evaluation.
-  struct PackedParticle
+  /// Three aligned groups of four doubles, which the four-bond loop loads
+  /// whole and transposes (contact_forces.cc); the last two are padding.
+  struct alignas(4 * sizeof(double)) PackedParticle
   {
-    double x, y, cos_rotation, sin_rotation, rotation, radius, vx, vy, omega, swelling_rate;
+    double x, y, cos_rotation, sin_rotation;
+    double rotation, radius, vx, vy;
+    double omega, swelling_rate, unused_0 = 0.0, unused_1 = 0.0;
   };
+  static_assert(sizeof(PackedParticle) == 12 * sizeof(double));
 
   /// What a bond exerts on one of its particles in one evaluation: force,
   /// torque and dU/dD (one 32-byte record, added whole by the gather).

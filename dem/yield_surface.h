@@ -59,10 +59,14 @@ namespace swellcheck::dem
     }
 
     /// zeta(f_n, f_t, M) with compression positive; a bond breaks when >= 0.
-    double zeta(const double f_n, const double f_t, const double moment) const
+    /// zeta of one bond (T = double) or of four (T = Double4, simd.h): the
+    /// same expression as terms() summed.
+    template <typename T>
+    T zeta(const T f_n, const T f_t, const T moment) const
     {
-      const YieldTerms t = terms(f_n, f_t, moment);
-      return t.normal + t.tangential + t.rotational - 1.0;
+      const T shear   = f_t * inverse_tangential_;
+      const T bending = moment * inverse_moment_;
+      return -f_n * inverse_normal_ + shear * shear + bending * bending - 1.0;
     }
 
     /// The largest of the three terms (ties go to the first).
