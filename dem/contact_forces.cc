@@ -366,8 +366,25 @@ namespace swellcheck::dem
                              const double *__restrict swelling_rate, PackedParticle *__restrict out)
     {
       double outside = 0.0;
-#pragma omp simd reduction(+ : outside)
-      for (std::size_t k = begin; k < end; ++k)
+      std::size_t k = begin;
+      // Four particles at a time: the fields of four as lanes, transposed
+      // into the records' groups of four, stored whole.
+      for (; k + 4 <= end; k += 4)
+        {
+          const Double4 theta = load4(rotation + k);
+          Double4 a0 = load4(x + k), a1 = load4(y + k), a2 = cos_series(theta), a3 = sin_series(theta);
+          Double4 b0 = theta, b1 = 0.5 * load4(diameter + k), b2 = load4(vx + k), b3 = load4(vy + k);
+          Double4 c0 = load4(omega + k), c1 = load4(swelling_rate + k), c2 = splat<Double4>(0.0), c3 = c2;
+          transpose4(a0, a1, a2, a3);
+          transpose4(b0, b1, b2, b3);
+          transpose4(c0, c1, c2, c3);
+          const Double4 rows[12] = {a0, b0, c0, a1, b1, c1, a2, b2, c2, a3, b3, c3};
+          for (int r = 0; r < 12; ++r)
+            store4(&out[k].x + 4 * r, rows[r]);
+          for (int l = 0; l < 4; ++l)
+            outside += sincos_series_holds(theta[l]) ? 0.0 : 1.0;
+        }
+      for (; k < end; ++k)
         {
           out[k] = {x[k],           y[k],  cos_series(rotation[k]), sin_series(rotation[k]), rotation[k],
                     0.5 * diameter[k], vx[k], vy[k],                  omega[k],                swelling_rate[k]};

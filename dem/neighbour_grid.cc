@@ -99,6 +99,29 @@ namespace swellcheck::dem
            pairs_.capacity() * sizeof(std::uint64_t);
   }
 
+  namespace
+  {
+    /// How many particles of [begin, end) moved or grew past half the skin
+    /// (a function of its own, so that its restrict pointers let it
+    /// vectorise).
+    double count_moved(const std::size_t begin, const std::size_t end, const double half_skin,
+                       const double *__restrict x, const double *__restrict y, const double *__restrict diameter,
+                       const double *__restrict x_at_build, const double *__restrict y_at_build,
+                       const double *__restrict radius_at_build)
+    {
+      double count = 0.0;
+#pragma omp simd reduction(+ : count)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double growth = std::max(0.0, 0.5 * diameter[k] - radius_at_build[k]);
+          const double dx = x[k] - x_at_build[k], dy = y[k] - y_at_build[k];
+          const double allowed = half_skin - growth;
+          count += (allowed < 0.0) | (dx * dx + dy * dy > allowed * allowed) ? 1.0 : 0.0;
+        }
+      return count;
+    }
+  } // namespace
+
   bool NeighbourGrid::needs_rebuild(const Particles &p) const
   {
     if (x_at_build_.size() != p.size())
@@ -107,16 +130,8 @@ namespace swellcheck::dem
     // Whether any particle moved or grew past half the skin: a count, the
     // same for any thread count.
     const double moved = sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
-      double count = 0.0;
-#pragma omp simd reduction(+ : count)
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          const double growth = std::max(0.0, 0.5 * p.diameter[k] - radius_at_build_[k]);
-          const double dx = p.x[k] - x_at_build_[k], dy = p.y[k] - y_at_build_[k];
-          const double allowed = half_skin - growth;
-          count += (allowed < 0.0) | (dx * dx + dy * dy > allowed * allowed) ? 1.0 : 0.0;
-        }
-      return count;
+      return count_moved(begin, end, half_skin, p.x.data(), p.y.data(), p.diameter.data(), x_at_build_.data(),
+                         y_at_build_.data(), radius_at_build_.data());
     });
     return moved > 0.0;
   }

@@ -44,15 +44,18 @@ namespace swellcheck::dem
     return std::fabs(x) < 1e-2;
   }
 
-  inline double sin_series(const double x)
+  /// For one value (T = double) or lane by lane (T = Double4, simd.h).
+  template <typename T>
+  inline T sin_series(const T x)
   {
-    const double x2 = x * x;
+    const T x2 = x * x;
     return x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
   }
 
-  inline double cos_series(const double x)
+  template <typename T>
+  inline T cos_series(const T x)
   {
-    const double x2 = x * x;
+    const T x2 = x * x;
     return 1.0 - x2 * 0.5 * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
   }
 

@@ -12,6 +12,24 @@
 
 namespace swellcheck::dem
 {
+  namespace
+  {
+    /// The work of the swelling over [begin, end) in a step, by the
+    /// trapezoidal rule on dU/dD (a function of its own, so that its
+    /// restrict pointers let it vectorise).
+    double swelling_work(const std::size_t begin, const std::size_t end,
+                         const double *__restrict previous_energy_per_diameter,
+                         const double *__restrict energy_per_diameter, const double *__restrict previous_diameter,
+                         const double *__restrict diameter)
+    {
+      double work = 0.0;
+#pragma omp simd reduction(+ : work)
+      for (std::size_t k = begin; k < end; ++k)
+        work += 0.5 * (previous_energy_per_diameter[k] + energy_per_diameter[k]) * (diameter[k] - previous_diameter[k]);
+      return work;
+    }
+  } // namespace
+
   Simulation::Simulation(Sample sample, Parameters parameters)
     : parameters_(std::move(parameters))
     , law_(make_contact_law(parameters_.contact))
@@ -175,12 +193,9 @@ namespace swellcheck::dem
       {
         const Particles &p = system_.particles;
         work_of_swelling = sum_over_blocks(p.size(), [&](const std::size_t begin, const std::size_t end) {
-          double work = 0.0;
-#pragma omp simd reduction(+ : work)
-          for (std::size_t k = begin; k < end; ++k)
-            work += 0.5 * (previous_energy_per_diameter_[k] + system_.loads.energy_per_diameter[k]) *
-                    (p.diameter[k] - previous_diameter_[k]);
-          return work;
+          return swelling_work(begin, end, previous_energy_per_diameter_.data(),
+                               system_.loads.energy_per_diameter.data(), previous_diameter_.data(),
+                               p.diameter.data());
         });
       }
     const double kinetic = finish_kick(system_, dt);
