@@ -182,8 +182,20 @@ namespace swellcheck::dem
       T on_i[4], on_j[4]; ///< EndLoad's fields: fx, fy, torque, energy_per_diameter
     };
 
-    /// Branch-free, so that four bonds go as one: a rupture is a factor 0
-    /// on the bond's loads (the caller records it after the loop).
+    /// Whether any lane of a comparison holds (one bond: the bool itself).
+    inline bool any_lane(const bool holds)
+    {
+      return holds;
+    }
+    template <typename Mask>
+    inline bool any_lane(const Mask holds)
+    {
+      return (holds[0] | holds[1] | holds[2] | holds[3]) != 0;
+    }
+
+    /// Four bonds go as one: a rupture is a factor 0 on the bond's loads
+    /// (the caller records it after the loop), applied only when a lane
+    /// breaks (a factor 1 would leave every bit as it is).
     template <bool damped, typename T>
     inline BondOutcome<T> bond_outcome(const ParticleLanes<T> &P_i, const ParticleLanes<T> &P_j, const T arm_i_x,
                                        const T arm_i_y, const T arm_j_x, const T arm_j_y, const T reference,
@@ -198,10 +210,10 @@ namespace swellcheck::dem
       o.zeta = bond_yield_function(a, surface);
       // A NaN is no rupture (the stability check stops the run) and no
       // tension.
-      const T keep = o.zeta >= zero ? zero : one;
-      o.tensile = a.f_n < zero ? keep : zero;
-      o.tension = a.f_n < zero ? keep * -a.f_n : zero;
-      o.energy = keep * a.energy;
+      const auto breaking = o.zeta >= zero;
+      o.tensile = a.f_n < zero ? one : zero;
+      o.tension = a.f_n < zero ? -a.f_n : zero;
+      o.energy = a.energy;
       o.damping_power = zero;
 
       T fx = a.force_x, fy = a.force_y;
@@ -229,21 +241,34 @@ namespace swellcheck::dem
           const T dtorque_i = -(ci_x * dfy - ci_y * dfx) + damping_moment;
           const T power = dfx * (P_j.vx - P_i.vx) + dfy * (P_j.vy - P_i.vy) + dtorque_j * P_j.omega +
                           dtorque_i * P_i.omega;
-          o.damping_power = keep * power;
+          o.damping_power = power;
           fx += dfx;
           fy += dfy;
           torque_i += dtorque_i;
           torque_j += dtorque_j;
         }
       // On i: minus the force on j (x - y is x + (-y) exactly).
-      o.on_i[0] = -(keep * fx);
-      o.on_i[1] = -(keep * fy);
-      o.on_i[2] = keep * torque_i;
-      o.on_i[3] = keep * a.energy_per_diameter_i;
-      o.on_j[0] = keep * fx;
-      o.on_j[1] = keep * fy;
-      o.on_j[2] = keep * torque_j;
-      o.on_j[3] = keep * a.energy_per_diameter_j;
+      o.on_i[0] = -fx;
+      o.on_i[1] = -fy;
+      o.on_i[2] = torque_i;
+      o.on_i[3] = a.energy_per_diameter_i;
+      o.on_j[0] = fx;
+      o.on_j[1] = fy;
+      o.on_j[2] = torque_j;
+      o.on_j[3] = a.energy_per_diameter_j;
+      if (any_lane(breaking))
+        {
+          const T keep = breaking ? zero : one;
+          o.tensile *= keep;
+          o.tension *= keep;
+          o.energy *= keep;
+          o.damping_power *= keep;
+          for (int f = 0; f < 4; ++f)
+            {
+              o.on_i[f] *= keep;
+              o.on_j[f] *= keep;
+            }
+        }
       return o;
     }
 

@@ -25,6 +25,23 @@ namespace swellcheck::dem
     return best;
   }
 
+  namespace
+  {
+    /// s_i = alpha r_i / R0 over [begin, end) (restrict parameters: it
+    /// vectorises).
+    void gradient_rates(const std::size_t begin, const std::size_t end, const double alpha,
+                        const SwellingFrame frame, const double *__restrict x, const double *__restrict y,
+                        double *__restrict rates)
+    {
+#pragma omp simd
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double dx = x[k] - frame.centre_x, dy = y[k] - frame.centre_y;
+          rates[k] = alpha * std::sqrt(dx * dx + dy * dy) / frame.initial_radius;
+        }
+    }
+  } // namespace
+
   void compute_swelling_rates(const Particles &p, const LoadingParameters &loading,
                               const SwellingFrame &frame, const std::size_t chosen,
                               std::vector<double> &rates)
@@ -34,9 +51,8 @@ namespace swellcheck::dem
     switch (loading.field)
       {
         case SwellingField::gradient:
-          for_each_index(p.size(), [&](const std::size_t k) {
-            const double dx = p.x[k] - frame.centre_x, dy = p.y[k] - frame.centre_y;
-            rates[k] = alpha * std::sqrt(dx * dx + dy * dy) / frame.initial_radius;
+          for_each_range(p.size(), [&](const std::size_t begin, const std::size_t end) {
+            gradient_rates(begin, end, alpha, frame, p.x.data(), p.y.data(), rates.data());
           });
           break;
         case SwellingField::uniform:

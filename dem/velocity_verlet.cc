@@ -7,37 +7,50 @@
 
 namespace swellcheck::dem
 {
-  // The loops below read the arrays through restrict pointers taken once:
-  // through the vectors themselves the compiler reloads their data pointers
-  // at every item (a store could alias them) and does not vectorise.
+  // The loops below are functions of their own whose arrays come as
+  // restrict parameters: through the vectors, or through a lambda's
+  // captures, the compiler reloads their data pointers at every item (a
+  // store could alias them) and stores by scatter, or does not vectorise.
+
+  namespace
+  {
+    void kick_and_drift_range(const std::size_t begin, const std::size_t end, const double dt,
+                              const double *__restrict mass, const double *__restrict inertia,
+                              const double *__restrict fx, const double *__restrict fy,
+                              const double *__restrict torque, double *__restrict vx, double *__restrict vy,
+                              double *__restrict omega, double *__restrict vx_predicted,
+                              double *__restrict vy_predicted, double *__restrict omega_predicted,
+                              double *__restrict x, double *__restrict y, double *__restrict rotation)
+    {
+      const double half = 0.5 * dt;
+#pragma omp simd
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const double inverse_mass = 1.0 / mass[k];
+          const double ax = fx[k] * inverse_mass, ay = fy[k] * inverse_mass;
+          const double alpha = torque[k] / inertia[k];
+          vx[k] += half * ax;
+          vy[k] += half * ay;
+          omega[k] += half * alpha;
+          vx_predicted[k] = vx[k] + half * ax;
+          vy_predicted[k] = vy[k] + half * ay;
+          omega_predicted[k] = omega[k] + half * alpha;
+          x[k] += dt * vx[k];
+          y[k] += dt * vy[k];
+          rotation[k] += dt * omega[k];
+        }
+    }
+  } // namespace
 
   void kick_and_drift(System &s, const double dt)
   {
     Particles &p = s.particles;
     const ParticleLoads &l = s.loads;
-    const double half = 0.5 * dt;
-    const double *__restrict const mass = p.mass.data(), *__restrict const inertia = p.inertia.data();
-    const double *__restrict const fx = l.fx.data(), *__restrict const fy = l.fy.data();
-    const double *__restrict const torque = l.torque.data();
-    double *__restrict const vx = p.vx.data(), *__restrict const vy = p.vy.data();
-    double *__restrict const omega = p.omega.data();
-    double *__restrict const vx_predicted = s.vx_predicted.data(), *__restrict const vy_predicted = s.vy_predicted.data();
-    double *__restrict const omega_predicted = s.omega_predicted.data();
-    double *__restrict const x = p.x.data(), *__restrict const y = p.y.data();
-    double *__restrict const rotation = p.rotation.data();
-    for_each_index(p.size(), [=](const std::size_t k) {
-      const double inverse_mass = 1.0 / mass[k];
-      const double ax = fx[k] * inverse_mass, ay = fy[k] * inverse_mass;
-      const double alpha = torque[k] / inertia[k];
-      vx[k] += half * ax;
-      vy[k] += half * ay;
-      omega[k] += half * alpha;
-      vx_predicted[k] = vx[k] + half * ax;
-      vy_predicted[k] = vy[k] + half * ay;
-      omega_predicted[k] = omega[k] + half * alpha;
-      x[k] += dt * vx[k];
-      y[k] += dt * vy[k];
-      rotation[k] += dt * omega[k];
+    for_each_range(p.size(), [&](const std::size_t begin, const std::size_t end) {
+      kick_and_drift_range(begin, end, dt, p.mass.data(), p.inertia.data(), l.fx.data(), l.fy.data(),
+                           l.torque.data(), p.vx.data(), p.vy.data(), p.omega.data(), s.vx_predicted.data(),
+                           s.vy_predicted.data(), s.omega_predicted.data(), p.x.data(), p.y.data(),
+                           p.rotation.data());
     });
   }
 
