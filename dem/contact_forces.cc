@@ -89,6 +89,26 @@ namespace swellcheck::dem
                             std::numeric_limits<double>::quiet_NaN(), fx, fy,
                             p.x[i] + arm_i * nx, p.y[i] + arm_i * ny, lx, ly});
     }
+    /// Candidates of [begin, end) that may act (acting[k - begin] != 0): the
+    /// test that opens evaluate_frictional, over many candidates at once so
+    /// that it vectorises, and with a margin of 1e-12 of the reach so that
+    /// it flags every candidate that test would let through (which then
+    /// decides exactly).
+    void flag_acting_candidates(const std::size_t begin, const std::size_t end, const std::uint32_t *__restrict ci,
+                                const std::uint32_t *__restrict cj, const double *__restrict x,
+                                const double *__restrict y, const double *__restrict diameter,
+                                const double *__restrict reference_overlap, const double *__restrict history,
+                                unsigned char *__restrict acting)
+    {
+#pragma omp simd
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = ci[k], j = cj[k];
+          const double lx = x[j] - x[i], ly = y[j] - y[i];
+          const double reach = (1.0 - reference_overlap[k]) * 0.5 * (diameter[i] + diameter[j]) * (1.0 + 1e-12);
+          acting[k - begin] = (lx * lx + ly * ly < reach * reach) | (history[k] != 0.0);
+        }
+    }
   } // namespace
 
   void refresh_bond_damping(System &s, const ContactLaw &law)
@@ -455,8 +475,18 @@ namespace swellcheck::dem
     std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
     std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
     const std::size_t existing_contacts = s.contacts.size();
-    for (std::size_t k = 0; k < existing_contacts; ++k)
-      evaluate_frictional(s, k, law, time_step, e, friction_out);
+    constexpr std::size_t candidate_block = 64;
+    for (std::size_t first = 0; first < existing_contacts; first += candidate_block)
+      {
+        const std::size_t last = std::min(existing_contacts, first + candidate_block);
+        unsigned char acting[candidate_block];
+        flag_acting_candidates(first, last, s.contacts.i.data(), s.contacts.j.data(), p.x.data(), p.y.data(),
+                               p.diameter.data(), s.contacts.reference_overlap.data(),
+                               s.contacts.tangential_displacement.data(), acting);
+        for (std::size_t k = first; k < last; ++k)
+          if (acting[k - first])
+            evaluate_frictional(s, k, law, time_step, e, friction_out);
+      }
 
     const bool damped = law.damping_ratio > 0.0;
     const YieldSurface surface(law.strength);

@@ -94,6 +94,28 @@ namespace swellcheck::dem
                        double *__restrict mass, double *__restrict inertia, const double *__restrict vx,
                        const double *__restrict vy, const double *__restrict omega)
     {
+      if (!mass_follows_diameter)
+        {
+          // The common case, on its own: no kinetic energy to add up (its
+          // reduction beside the count kept GCC's accumulators on the stack).
+          std::size_t outside = 0;
+#pragma omp simd reduction(+ : outside)
+          for (std::size_t k = begin; k < end; ++k)
+            {
+              const double x = rates[k] * time_step;
+              const bool holds = exp_series_holds(x);
+              diameter[k] *= holds ? exp_series(x) : 1.0;
+              outside += holds ? 0 : 1;
+            }
+          if (outside > 0)
+            for (std::size_t k = begin; k < end; ++k)
+              {
+                const double x = rates[k] * time_step;
+                if (!exp_series_holds(x))
+                  diameter[k] *= std::exp(x);
+              }
+          return 0.0;
+        }
       double added_kinetic = 0.0, outside = 0.0;
 #pragma omp simd reduction(+ : added_kinetic, outside)
       for (std::size_t k = begin; k < end; ++k)
