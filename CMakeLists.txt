@@ -41,12 +41,16 @@ endif()
 # The DEM's step loops for this machine's CPU (dem/CMakeLists.txt); OFF
 # gives a binary that runs on any x86-64.
 option(SWELLCHECK_NATIVE "Build the DEM's step loops with -march=native" ON)
+# The widest vectors the compiler's loop vectoriser may use there, where the
+# CPU has them: 512 (AVX-512) measured 5% faster than 256 on this project's
+# AMD EPYC (DemPaperSample); 256 suits CPUs that slow their clock for AVX-512.
+set(SWELLCHECK_VECTOR_WIDTH 512 CACHE STRING "-mprefer-vector-width of the DEM's step loops (128, 256 or 512)")
 include(CheckCXXCompilerFlag)
 if(SWELLCHECK_NATIVE)
   # Both flags together: -mprefer-vector-width is x86's.
-  check_cxx_compiler_flag("-march=native -mprefer-vector-width=256" SWELLCHECK_HAS_MARCH_NATIVE)
+  check_cxx_compiler_flag("-march=native -mprefer-vector-width=${SWELLCHECK_VECTOR_WIDTH}" SWELLCHECK_HAS_MARCH_NATIVE)
   if(NOT SWELLCHECK_HAS_MARCH_NATIVE)
-    message(STATUS "swellcheck: -march=native -mprefer-vector-width=256 not supported, portable DEM loops")
+    message(STATUS "swellcheck: -march=native -mprefer-vector-width=${SWELLCHECK_VECTOR_WIDTH} not supported, portable DEM loops")
     set(SWELLCHECK_NATIVE OFF)
   endif()
 endif()

@@ -33,5 +33,5 @@ target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)
 if(SWELLCHECK_NATIVE)
   set_source_files_properties(
     bonds.cc contact_forces.cc neighbour_grid.cc simulation.cc swelling.cc system.cc velocity_verlet.cc
-    PROPERTIES COMPILE_OPTIONS "-march=native;-mprefer-vector-width=256")
+    PROPERTIES COMPILE_OPTIONS "-march=native;-mprefer-vector-width=${SWELLCHECK_VECTOR_WIDTH}")
 endif()
