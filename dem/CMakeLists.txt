@@ -25,6 +25,10 @@ swellcheck_add_library(swellcheck_dem
   PUBLIC Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
 # sqrt and friends need not set errno: lets the inner loop inline them.
 target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)
+# Without AVX (the portable build) GCC notes that a 256-bit vector passed by
+# value (simd.h's Double4) would differ from an AVX build's ABI; the DEM's
+# vectors stay inside its bond loop's file, never cross an interface.
+target_compile_options(swellcheck_dem PRIVATE -Wno-psabi)
 
 # The step's loops (the bond loop above all) for the CPU this is built on:
 # wide vectors, gathers and FMA (README, "Speed"). Only these files: they

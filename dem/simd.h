@@ -11,11 +11,6 @@
 #include <cmath>
 #include <cstring>
 
-// Without AVX (the portable build) GCC warns that passing a 256-bit vector
-// by value would differ from an AVX build's ABI; these inline helpers are
-// used only inside the bond loop's file, never across an interface.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace swellcheck::dem
 {
   typedef double    Double4 __attribute__((vector_size(4 * sizeof(double))));

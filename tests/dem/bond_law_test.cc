@@ -2,6 +2,7 @@
 // surface (yield_surface.h), on two bonded disks with prescribed motion.
 #include "dem/bond_law.h"
 #include "dem/contact_forces.h"
+#include "dem/series_expansions.h"
 #include "dem/yield_surface.h"
 #include "test_samples.h"
 
@@ -351,5 +352,142 @@ namespace swellcheck::dem
     EXPECT_EQ(dominant_yield_term(-2.0, 0.1, 0.1, y), YieldTerm::normal);
     EXPECT_EQ(dominant_yield_term(-0.1, 3.0, 0.1, y), YieldTerm::tangential);
     EXPECT_EQ(dominant_yield_term(0.5, 0.1, 5.0, y), YieldTerm::rotational);
+  }
+} // namespace swellcheck::dem
+
+namespace swellcheck::dem
+{
+  TEST(BondLoop, EveryBondGetsTheSameNumbersInAnyLaneOfFourOrAlone)
+  {
+    // The bond loop evaluates four bonds at a time (their particles' records
+    // transposed into lanes, their loads transposed back) and the rest one
+    // at a time. A bond's numbers must not depend on where it falls: the
+    // same network with its bonds in rotated orders puts each bond in every
+    // lane and in the one-at-a-time rest, and each bond's loads, zeta and
+    // tension must agree bit for bit. A bond far beyond yield (rupture: a
+    // factor 0 in its lanes only) and rotations outside the series' range
+    // (the library's sincos) are among them. Its zeta must also be the
+    // scalar law's (evaluate_bond), to round-off.
+    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
+    gsl_rng_set(rng.get(), 29);
+    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * gsl_rng_uniform(rng.get()); };
+    const Sample sample = testing::lattice(19, 1.2, 3);
+    const std::size_t bonds = sample.bonds.size();
+    ASSERT_GE(bonds, 9u);
+    ASSERT_NE(bonds % 4, 0u) << "the lattice should leave a rest of one-at-a-time bonds";
+    Particles moved = sample.particles;
+    for (std::size_t k = 0; k < moved.size(); ++k)
+      {
+        moved.x[k] += uniform(-1e-4, 1e-4);
+        moved.y[k] += uniform(-1e-4, 1e-4);
+        moved.rotation[k] = k % 5 == 0 ? uniform(0.015, 0.02) : uniform(-5e-3, 5e-3);
+        moved.diameter[k] *= 1.0 + uniform(-1e-3, 1e-3);
+      }
+    std::vector<double> vx(moved.size()), vy(moved.size()), omega(moved.size()), rate(moved.size());
+    for (std::size_t k = 0; k < moved.size(); ++k)
+      {
+        vx[k] = uniform(-1e-2, 1e-2);
+        vy[k] = uniform(-1e-2, 1e-2);
+        omega[k] = uniform(-1e-2, 1e-2);
+        rate[k] = uniform(-1e-3, 1e-3);
+      }
+    moved.x[sample.bonds.j[0]] += 0.05; // bond 0 (and a neighbour or two) far beyond yield in tension
+
+    ContactParameters c;
+    c.damping_ratio = 0.1;
+    // Strengths that the rotations outside the series' range (edge points
+    // turned by up to 0.01, moments up to 2e-3) stay within.
+    c.normal_yield_force = 1e-2;
+    c.tangential_yield_force = 1e-1;
+    c.yield_moment = 1e-2;
+    const ContactLaw law = make_contact_law(c);
+    const YieldSurface surface(law.strength);
+
+    struct Outcome
+    {
+      std::vector<EndLoad> on_i, on_j;
+      std::vector<double> zeta, tension;
+    };
+    // Evaluates the network with its bonds in order[m] = original bond index.
+    const auto evaluate = [&](const std::vector<std::size_t> &order) {
+      System s;
+      s.particles = moved;
+      for (const std::size_t k : order)
+        s.bonds.add(sample.bonds.i[k], sample.bonds.j[k], sample.bonds.arm_i_x[k], sample.bonds.arm_i_y[k],
+                    sample.bonds.arm_j_x[k], sample.bonds.arm_j_y[k], sample.bonds.rotation_reference[k]);
+      s.resize_work_arrays();
+      s.vx_predicted = vx;
+      s.vy_predicted = vy;
+      s.omega_predicted = omega;
+      s.swelling_rate = rate;
+      std::vector<BreakRecord> breaks;
+      evaluate_contacts(s, law, 0.0, 0.0, 0, breaks);
+      EXPECT_GE(breaks.size(), 1u);
+      EXPECT_LE(breaks.size(), 4u);
+      Outcome o{std::vector<EndLoad>(bonds), std::vector<EndLoad>(bonds), std::vector<double>(bonds),
+                std::vector<double>(bonds)};
+      for (std::size_t m = 0; m < bonds; ++m)
+        {
+          o.on_i[order[m]] = s.bond_loads.end[2 * m];
+          o.on_j[order[m]] = s.bond_loads.end[2 * m + 1];
+          o.zeta[order[m]] = s.bond_loads.zeta[m];
+          o.tension[order[m]] = s.bond_loads.tension[m];
+        }
+      return o;
+    };
+    std::vector<std::size_t> order(bonds);
+    for (std::size_t m = 0; m < bonds; ++m)
+      order[m] = m;
+    const Outcome reference = evaluate(order);
+
+    // The scalar law's zeta, bond by bond.
+    for (std::size_t k = 0; k < bonds; ++k)
+      {
+        const auto end = [&](const std::uint32_t p, const double arm_x, const double arm_y) {
+          double sine, cosine;
+          sincos_of_small(moved.rotation[p], sine, cosine);
+          return BondEnd{moved.x[p], moved.y[p], cosine, sine, moved.rotation[p], 0.5 * moved.diameter[p], arm_x, arm_y};
+        };
+        const BondAction a =
+          evaluate_bond(end(sample.bonds.i[k], sample.bonds.arm_i_x[k], sample.bonds.arm_i_y[k]),
+                        end(sample.bonds.j[k], sample.bonds.arm_j_x[k], sample.bonds.arm_j_y[k]),
+                        sample.bonds.rotation_reference[k], law.stiffness);
+        // This file is not built for the CPU (no FMA contraction), the
+        // bond loop is: they agree to round-off, |zeta| ~ 1, 1e-14 is 50 ulp.
+        EXPECT_NEAR(reference.zeta[k], bond_yield_function(a, surface), 1e-14) << "bond " << k;
+      }
+    EXPECT_GT(reference.zeta[0], 0.0);
+    for (std::size_t k = 0; k < bonds; ++k)
+      if (reference.zeta[k] >= 0.0) // broken: it exerts nothing
+        {
+          EXPECT_EQ(reference.on_j[k].fx, 0.0) << "bond " << k;
+          EXPECT_EQ(reference.on_i[k].torque, 0.0) << "bond " << k;
+          EXPECT_EQ(reference.tension[k], 0.0) << "bond " << k;
+        }
+      else // every other bond acts
+        {
+          EXPECT_NE(reference.on_j[k].fx, 0.0) << "bond " << k;
+          EXPECT_NE(reference.on_i[k].torque, 0.0) << "bond " << k;
+        }
+
+    for (std::size_t shift = 1; shift <= 7; ++shift)
+      {
+        for (std::size_t m = 0; m < bonds; ++m)
+          order[m] = (m + shift) % bonds;
+        if (shift == 7)
+          std::reverse(order.begin(), order.end());
+        const Outcome o = evaluate(order);
+        for (std::size_t k = 0; k < bonds; ++k)
+          {
+            const auto same = [](const EndLoad &a, const EndLoad &b) {
+              return a.fx == b.fx && a.fy == b.fy && a.torque == b.torque &&
+                     a.energy_per_diameter == b.energy_per_diameter;
+            };
+            EXPECT_TRUE(same(o.on_i[k], reference.on_i[k])) << "bond " << k << ", order shifted by " << shift;
+            EXPECT_TRUE(same(o.on_j[k], reference.on_j[k])) << "bond " << k << ", order shifted by " << shift;
+            EXPECT_EQ(o.zeta[k], reference.zeta[k]) << "bond " << k << ", order shifted by " << shift;
+            EXPECT_EQ(o.tension[k], reference.tension[k]) << "bond " << k << ", order shifted by " << shift;
+          }
+      }
   }
 } // namespace swellcheck::dem
