@@ -314,7 +314,7 @@ namespace swellcheck::dem
 
       Double4 energy_4 = splat<Double4>(0.0), power_4 = energy_4, tension_4 = energy_4, tensile_4 = energy_4;
       std::size_t k = begin;
-      for (; k + 4 <= end; k += 4)
+      for (; double4_is_native && k + 4 <= end; k += 4)
         {
           const BondOutcome<Double4> o = bond_outcome<damped>(
             lanes_of(P, bond_i + k), lanes_of(P, bond_j + k), load4(arm_i_x + k), load4(arm_i_y + k),
@@ -414,7 +414,7 @@ namespace swellcheck::dem
       std::size_t k = begin;
       // Four particles at a time: the fields of four as lanes, transposed
       // into the records' groups of four, stored whole.
-      for (; k + 4 <= end; k += 4)
+      for (; double4_is_native && k + 4 <= end; k += 4)
         {
           const Double4 theta = load4(rotation + k);
           Double4 a0 = load4(x + k), a1 = load4(y + k), a2 = cos_series(theta), a3 = sin_series(theta);

@@ -16,6 +16,16 @@ namespace swellcheck::dem
   typedef double    Double4 __attribute__((vector_size(4 * sizeof(double))));
   typedef long long Index4 __attribute__((vector_size(4 * sizeof(long long))));
 
+  /// Whether a Double4 is one register here (AVX). Without it (the portable
+  /// build) the four-at-a-time loops were slower than one at a time
+  /// (DemPaperSample: 7.8 M particle-steps/s, the bond loop and the packing
+  /// through memory), so they run one at a time there.
+#if defined(__AVX__)
+  constexpr bool double4_is_native = true;
+#else
+  constexpr bool double4_is_native = false;
+#endif
+
   /// v broadcast to every lane of T (T itself for double).
   template <typename T>
   inline T splat(const double v);
