@@ -492,11 +492,14 @@ namespace swellcheck::dem
     const YieldSurface surface(law.strength);
     const std::size_t blocks = reduction_blocks(bond_count);
     std::vector<BondBlockSums> block_sums(blocks);
-    for_each_range(n, [&](const std::size_t begin, const std::size_t end) {
-      pack_particle_range(begin, end, p.x.data(), p.y.data(), p.rotation.data(), p.diameter.data(),
-                          s.vx_predicted.data(), s.vy_predicted.data(), s.omega_predicted.data(),
-                          s.swelling_rate.data(), s.packed.data());
-    });
+    // The records only the bond loop reads: none without bonds (a sample's
+    // compaction, whose rolling disks would also take the library's sincos).
+    if (bond_count > 0)
+      for_each_range(n, [&](const std::size_t begin, const std::size_t end) {
+        pack_particle_range(begin, end, p.x.data(), p.y.data(), p.rotation.data(), p.diameter.data(),
+                            s.vx_predicted.data(), s.vy_predicted.data(), s.omega_predicted.data(),
+                            s.swelling_rate.data(), s.packed.data());
+      });
     // Blocks of bonds (their count, not the thread count, fixes the sums).
     const bool parallel_blocks = run_in_parallel(n);
     const long long block_count = (long long)blocks;
