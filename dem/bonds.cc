@@ -53,6 +53,14 @@ namespace swellcheck::dem
     incidence.current = false;
   }
 
+  void Bonds::reserve(const std::size_t bonds)
+  {
+    for (auto *ends : {&i, &j})
+      ends->reserve(bonds);
+    for (auto *field : {&arm_i_x, &arm_i_y, &arm_j_x, &arm_j_y, &rotation_reference})
+      field->reserve(bonds);
+  }
+
   void Bonds::remove(const std::size_t k)
   {
     assert(k < size());

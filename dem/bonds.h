@@ -47,6 +47,9 @@ namespace swellcheck::dem
     void add(std::uint32_t a, std::uint32_t b, double arm_a_x, double arm_a_y, double arm_b_x,
              double arm_b_y, double rotation_reference_ab);
 
+    /// Room for `bonds` bonds in every per-bond array filled by add().
+    void reserve(std::size_t bonds);
+
     /// Removes bond k by moving the last bond into its place.
     void remove(std::size_t k);
   };

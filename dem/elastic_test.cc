@@ -2,8 +2,7 @@
 
 #include "dem/contact_forces.h"
 
-#include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Core>
 
 #include <array>
 #include <vector>
@@ -51,25 +50,91 @@ namespace swellcheck::dem
     // Relative residual |K_ff u - f| / |f| the linear elastic test stops at.
     constexpr double linear_solve_tolerance = 1e-12;
 
-    // Per bond: the rows of d_n, d_t and gamma over (u_i, v_i, theta_i,
-    // u_j, v_j, theta_j), at the reference state (edge points coincide).
-    struct BondRows
+    /// A bond's linearised kinematics, compactly: with (u_i, v_i, w_i, u_j,
+    /// v_j, w_j) its particles' displacements and rotations, the normal
+    /// relative displacement is d_n = n.(u_i - u_j) + m_i^n w_i - m_j^n w_j,
+    /// the tangential one the same with t = (-n_y, n_x) and the m^t, and
+    /// gamma = w_j - w_i, at the reference state (edge points coincide).
+    /// 48 bytes a bond: the stiffness matrix is never assembled, conjugate
+    /// gradients apply it bond by bond (an assembled K_ff and full rows took
+    /// 180 MB for a 100000-disk lattice).
+    struct BondRow
     {
-      std::array<double, 6> normal, tangential, rotation;
-      double nx, ny, tx, ty, contact_x, contact_y;
+      double nx, ny, normal_i, normal_j, tangential_i, tangential_j;
     };
 
     // The degrees of freedom (u, v, theta of i, then of j) of bond k.
-    std::array<std::size_t, 6> bond_dofs(const Bonds &b, const std::size_t k)
+    std::array<Eigen::Index, 6> bond_dofs(const Bonds &b, const std::size_t k)
+    {
+      const Eigen::Index i = b.i[k], j = b.j[k];
+      return {3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
+    }
+
+    /// The lab-frame offset of particle q's edge point of a bond from its centre.
+    void edge_offset(const Particles &p, const std::uint32_t q, const double ax, const double ay, double &ox,
+                     double &oy)
+    {
+      const double c = std::cos(p.rotation[q]), s = std::sin(p.rotation[q]);
+      ox = 0.5 * p.diameter[q] * (c * ax - s * ay);
+      oy = 0.5 * p.diameter[q] * (s * ax + c * ay);
+    }
+
+    BondRow bond_row(const Particles &p, const Bonds &b, const std::size_t k)
     {
       const std::uint32_t i = b.i[k], j = b.j[k];
-      return {3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
+      const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i], L = std::hypot(lx, ly);
+      BondRow r;
+      r.nx = lx / L;
+      r.ny = ly / L;
+      double aix, aiy, ajx, ajy;
+      edge_offset(p, i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
+      edge_offset(p, j, b.arm_j_x[k], b.arm_j_y[k], ajx, ajy);
+      const double tx = -r.ny, ty = r.nx;
+      r.normal_i     = -aiy * r.nx + aix * r.ny;
+      r.normal_j     = -ajy * r.nx + ajx * r.ny;
+      r.tangential_i = -aiy * tx + aix * ty;
+      r.tangential_j = -ajy * tx + ajx * ty;
+      return r;
+    }
+
+    /// d_n, d_t and gamma of a bond under the displacements u.
+    void bond_strains(const BondRow &r, const std::array<Eigen::Index, 6> &index, const Eigen::VectorXd &u,
+                      double &d_n, double &d_t, double &gamma)
+    {
+      const double du = u[index[0]] - u[index[3]], dv = u[index[1]] - u[index[4]];
+      const double wi = u[index[2]], wj = u[index[5]];
+      d_n   = r.nx * du + r.ny * dv + r.normal_i * wi - r.normal_j * wj;
+      d_t   = -r.ny * du + r.nx * dv + r.tangential_i * wi - r.tangential_j * wj;
+      gamma = wj - wi;
+    }
+
+    /// y = K u, bond by bond: each adds B^T diag(E_n, E_t, E_gamma) B u.
+    void apply_stiffness(const Bonds &b, const std::vector<BondRow> &rows, const ContactParameters &contact,
+                         const Eigen::VectorXd &u, Eigen::VectorXd &y)
+    {
+      y.setZero();
+      for (std::size_t k = 0; k < b.size(); ++k)
+        {
+          const BondRow &r = rows[k];
+          const auto index = bond_dofs(b, k);
+          double d_n, d_t, gamma;
+          bond_strains(r, index, u, d_n, d_t, gamma);
+          const double f_n = contact.normal_stiffness * d_n, f_t = contact.tangential_stiffness * d_t;
+          const double moment = contact.rotational_stiffness * gamma;
+          const double fx = f_n * r.nx - f_t * r.ny, fy = f_n * r.ny + f_t * r.nx;
+          y[index[0]] += fx;
+          y[index[1]] += fy;
+          y[index[2]] += f_n * r.normal_i + f_t * r.tangential_i - moment;
+          y[index[3]] -= fx;
+          y[index[4]] -= fy;
+          y[index[5]] += moment - f_n * r.normal_j - f_t * r.tangential_j;
+        }
     }
 
     // The bonds' actions for the displacements u (every degree of freedom),
     // in the reference geometry, with the force on j.
     ElasticTestOutcome bond_actions(const Sample &sample, const ContactParameters &contact,
-                                    const std::vector<BondRows> &rows, const Eigen::VectorXd &u)
+                                    const std::vector<BondRow> &rows, const Eigen::VectorXd &u)
     {
       const Particles   &p = sample.particles;
       const Bonds       &b = sample.bonds;
@@ -78,16 +143,12 @@ namespace swellcheck::dem
       contacts.reserve(b.size());
       for (std::size_t k = 0; k < b.size(); ++k)
         {
-          const BondRows &r = rows[k];
+          const BondRow &r = rows[k];
           const std::uint32_t i = b.i[k], j = b.j[k];
-          const auto index = bond_dofs(b, k);
-          double d_n = 0.0, d_t = 0.0, gamma = 0.0;
-          for (int a = 0; a < 6; ++a)
-            {
-              d_n += r.normal[a] * u[index[a]];
-              d_t += r.tangential[a] * u[index[a]];
-              gamma += r.rotation[a] * u[index[a]];
-            }
+          double d_n, d_t, gamma;
+          bond_strains(r, bond_dofs(b, k), u, d_n, d_t, gamma);
+          double aix, aiy;
+          edge_offset(p, i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
           ContactRecord c{};
           c.particle_i       = p.id[i];
           c.particle_j       = p.id[j];
@@ -96,10 +157,10 @@ namespace swellcheck::dem
           c.tangential_force = contact.tangential_stiffness * d_t;
           c.moment           = contact.rotational_stiffness * gamma;
           c.zeta             = 0.0;
-          c.force_x          = c.normal_force * r.nx + c.tangential_force * r.tx;
-          c.force_y          = c.normal_force * r.ny + c.tangential_force * r.ty;
-          c.contact_x        = r.contact_x;
-          c.contact_y        = r.contact_y;
+          c.force_x          = c.normal_force * r.nx - c.tangential_force * r.ny;
+          c.force_y          = c.normal_force * r.ny + c.tangential_force * r.nx;
+          c.contact_x        = p.x[i] + aix;
+          c.contact_y        = p.y[i] + aiy;
           c.branch_x         = p.x[j] - p.x[i];
           c.branch_y         = p.y[j] - p.y[i];
           contacts.push_back(c);
@@ -119,152 +180,110 @@ namespace swellcheck::dem
       throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
     const Particles &p = sample.particles;
     const Bonds     &b = sample.bonds;
-    const std::size_t n = p.size(), dofs = 3 * n;
+    const std::size_t n = p.size();
+    const Eigen::Index dofs = Eigen::Index(3 * n);
     const double cx = sample.centre_x, cy = sample.centre_y;
 
-    std::vector<BondRows> rows(b.size());
+    // The rows and the stiffness's diagonal (the preconditioner).
+    std::vector<BondRow> rows(b.size());
     std::vector<std::size_t> bonds_of(n, 0);
-    // K's diagonal, for the degrees of freedom without stiffness.
     Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(dofs);
-    const auto stiffness = [&](const BondRows &r, const int a, const int c) {
-      return contact.normal_stiffness * r.normal[a] * r.normal[c] +
-             contact.tangential_stiffness * r.tangential[a] * r.tangential[c] +
-             contact.rotational_stiffness * r.rotation[a] * r.rotation[c];
-    };
+    const double kn = contact.normal_stiffness, kt = contact.tangential_stiffness;
+    const double kr = contact.rotational_stiffness;
     for (std::size_t k = 0; k < b.size(); ++k)
       {
-        const std::uint32_t i = b.i[k], j = b.j[k];
-        ++bonds_of[i];
-        ++bonds_of[j];
-        BondRows &r  = rows[k];
-        const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i], L = std::hypot(lx, ly);
-        r.nx = lx / L, r.ny = ly / L, r.tx = -r.ny, r.ty = r.nx;
-        // Edge-point offsets in the lab frame (reference rotation).
-        const auto offset = [&](const std::uint32_t q, const double ax, const double ay,
-                                double &ox, double &oy) {
-          const double c = std::cos(p.rotation[q]), s = std::sin(p.rotation[q]);
-          ox = 0.5 * p.diameter[q] * (c * ax - s * ay);
-          oy = 0.5 * p.diameter[q] * (s * ax + c * ay);
-        };
-        double aix, aiy, ajx, ajy;
-        offset(i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
-        offset(j, b.arm_j_x[k], b.arm_j_y[k], ajx, ajy);
-        r.contact_x = p.x[i] + aix;
-        r.contact_y = p.y[i] + aiy;
-        // Delta = (u_j + theta_j z x a_j) - (u_i + theta_i z x a_i);
-        // d_n = -Delta.n, d_t = -Delta.t, gamma = theta_j - theta_i.
-        const auto row = [&](const double ex, const double ey) {
-          return std::array<double, 6>{ex, ey, -aiy * ex + aix * ey,
-                                       -ex, -ey, -(-ajy * ex + ajx * ey)};
-        };
-        r.normal     = row(r.nx, r.ny);
-        r.tangential = row(r.tx, r.ty);
-        r.rotation   = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
+        ++bonds_of[b.i[k]];
+        ++bonds_of[b.j[k]];
+        const BondRow &r = rows[k] = bond_row(p, b, k);
         const auto index = bond_dofs(b, k);
-        for (int a = 0; a < 6; ++a)
-          diagonal[Eigen::Index(index[a])] += stiffness(r, a, a);
+        const double xx = kn * r.nx * r.nx + kt * r.ny * r.ny, yy = kn * r.ny * r.ny + kt * r.nx * r.nx;
+        diagonal[index[0]] += xx;
+        diagonal[index[3]] += xx;
+        diagonal[index[1]] += yy;
+        diagonal[index[4]] += yy;
+        diagonal[index[2]] += kn * r.normal_i * r.normal_i + kt * r.tangential_i * r.tangential_i + kr;
+        diagonal[index[5]] += kn * r.normal_j * r.normal_j + kt * r.tangential_j * r.tangential_j + kr;
       }
 
-    // Held degrees of freedom (the same for every strain).
-    const double        interior_radius = sample.initial_radius - boundary_width;
-    std::size_t         held_particles  = 0;
-    std::vector<char>   held(dofs, 0);
+    // Held: the boundary ring, particles without a bond, and directions no
+    // bond resists. free is 1 on the unknowns, 0 on the held.
+    const double    interior_radius = sample.initial_radius - boundary_width;
+    std::size_t     held_particles  = 0;
+    Eigen::VectorXd free = Eigen::VectorXd::Ones(dofs);
     for (std::size_t q = 0; q < n; ++q)
       if (std::hypot(p.x[q] - cx, p.y[q] - cy) > interior_radius || bonds_of[q] == 0)
         {
-          held[3 * q] = held[3 * q + 1] = held[3 * q + 2] = 1;
+          free.segment(Eigen::Index(3 * q), 3).setZero();
           ++held_particles;
         }
-    // A degree of freedom with no stiffness of its own (to round-off of the
-    // largest) would make K_ff singular: it is held (a rotation at zero, a
-    // translation at its affine value).
     const double largest_diagonal = dofs ? diagonal.maxCoeff() : 0.0;
-    for (std::size_t d = 0; d < dofs; ++d)
-      if (diagonal[Eigen::Index(d)] <= 1e-12 * largest_diagonal)
-        held[d] = 1;
-    std::vector<std::ptrdiff_t> free_index(dofs, -1);
-    std::ptrdiff_t              free_count = 0;
-    for (std::size_t d = 0; d < dofs; ++d)
-      if (!held[d])
-        free_index[d] = free_count++;
-
-    // Each strain's held values, the affine displacement.
-    std::vector<Eigen::VectorXd> u(strains.size(), Eigen::VectorXd::Zero(dofs));
-    for (std::size_t s = 0; s < strains.size(); ++s)
-      for (std::size_t q = 0; q < n; ++q)
-        {
-          const double dx = p.x[q] - cx, dy = p.y[q] - cy;
-          const HomogeneousStrain &e = strains[s];
-          u[s][3 * q]     = e.xx * dx + e.xy * dy;
-          u[s][3 * q + 1] = e.xy * dx + e.yy * dy;
-        }
-
-    // K_ff (its lower half) assembled in place, bond by bond, and
-    // K_ff u_f = -K_fh u_h for every strain: no triplets and no whole K
-    // (at 100000 disks they had been 220 MB of the peak).
-    Eigen::VectorXi per_column = Eigen::VectorXi::Zero(free_count);
-    for (std::size_t k = 0; k < b.size(); ++k)
+    double       free_count       = 0.0;
+    Eigen::VectorXd inverse_diagonal = Eigen::VectorXd::Zero(dofs); // Jacobi preconditioner, 0 where held
+    for (Eigen::Index d = 0; d < dofs; ++d)
       {
-        const auto index = bond_dofs(b, k);
-        for (int a = 0; a < 6; ++a)
-          for (int c = 0; c < 6; ++c)
-            {
-              const auto r = free_index[index[a]], col = free_index[index[c]];
-              if (r >= 0 && col >= 0 && r >= col)
-                ++per_column[col];
-            }
-      }
-    Eigen::SparseMatrix<double> K_ff(free_count, free_count);
-    K_ff.reserve(per_column);
-    std::vector<Eigen::VectorXd> rhs(strains.size(), Eigen::VectorXd::Zero(free_count));
-    for (std::size_t k = 0; k < b.size(); ++k)
-      {
-        const BondRows &bond  = rows[k];
-        const auto      index = bond_dofs(b, k);
-        for (int a = 0; a < 6; ++a)
+        if (diagonal[d] <= 1e-12 * largest_diagonal)
+          free[d] = 0.0;
+        if (free[d] != 0.0)
           {
-            const auto r = free_index[index[a]];
-            if (r < 0)
-              continue;
-            for (int c = 0; c < 6; ++c)
-              {
-                const double value = stiffness(bond, a, c);
-                const auto   col   = free_index[index[c]];
-                if (col < 0)
-                  for (std::size_t s = 0; s < strains.size(); ++s)
-                    rhs[s][r] -= value * u[s][Eigen::Index(index[c])];
-                else if (r >= col)
-                  K_ff.coeffRef(r, col) += value;
-              }
+            inverse_diagonal[d] = 1.0 / diagonal[d];
+            free_count += 1.0;
           }
       }
-    K_ff.makeCompressed();
-    // Conjugate gradients preconditioned by the diagonal: memory of K_ff's
-    // order (a sparse LDL^T's factor took 540 MB at 100000 disks, this
-    // solve under 100 MB) and 2.7 times faster there (6.7 s against 17.7
-    // s; 1100 iterations), the same E and nu to six digits.
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-    solver.setTolerance(linear_solve_tolerance);
-    // Its iterations grow as the sample's radius (1100 at 100000 disks, 229
-    // at 1133): a budget a hundred times that tells a mechanism in time.
-    const auto budget = Eigen::Index(1000 + 100 * std::sqrt(double(free_count)));
-    solver.setMaxIterations(budget);
-    solver.compute(K_ff);
+    const Eigen::VectorXd held = Eigen::VectorXd::Ones(dofs) - free;
+    const auto budget = Eigen::Index(1000 + 100 * std::sqrt(free_count));
+
     std::vector<ElasticTestOutcome> outcomes(strains.size());
+    Eigen::VectorXd u(dofs), x(dofs), r(dofs), z(dofs), d(dofs), q(dofs);
     for (std::size_t s = 0; s < strains.size(); ++s)
       {
-        const Eigen::VectorXd u_free = solver.solve(rhs[s]);
-        if (solver.info() != Eigen::Success)
-          throw std::runtime_error(
-            "elastic test: conjugate gradients stopped at a relative residual of " +
-            std::to_string(solver.error()) + " after " + std::to_string(solver.iterations()) +
-            " iterations (needed " + std::to_string(linear_solve_tolerance) +
-            "): the free particles' bond network has a mechanism");
-        for (std::size_t d = 0; d < dofs; ++d)
-          if (free_index[d] >= 0)
-            u[s][d] = u_free[free_index[d]];
-        outcomes[s]                  = bond_actions(sample, contact, rows, u[s]);
-        outcomes[s].relaxation.steps = std::uint64_t(solver.iterations());
+        // The imposed displacements on every particle; the free ones are
+        // then the unknowns x of K_ff x = -K_fh u_h.
+        const HomogeneousStrain &e = strains[s];
+        u.setZero();
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            const double dx = p.x[k] - cx, dy = p.y[k] - cy;
+            u[Eigen::Index(3 * k)]     = e.xx * dx + e.xy * dy;
+            u[Eigen::Index(3 * k + 1)] = e.xy * dx + e.yy * dy;
+          }
+        u = u.cwiseProduct(held);
+        apply_stiffness(b, rows, contact, u, q);
+        r = -q.cwiseProduct(free);
+        // Jacobi-preconditioned conjugate gradients from x = 0, stopped at
+        // |r| < tolerance |f| (Eigen's criterion).
+        x.setZero();
+        const double rhs_norm2 = r.squaredNorm(), threshold = linear_solve_tolerance * linear_solve_tolerance * rhs_norm2;
+        double       residual_norm2 = rhs_norm2;
+        Eigen::Index iterations     = 0;
+        if (rhs_norm2 > 0.0)
+          {
+            z = inverse_diagonal.cwiseProduct(r);
+            d = z;
+            double rz = r.dot(z);
+            while (residual_norm2 >= threshold && iterations < budget)
+              {
+                apply_stiffness(b, rows, contact, d, q);
+                q = q.cwiseProduct(free);
+                const double alpha = rz / d.dot(q);
+                x += alpha * d;
+                r -= alpha * q;
+                residual_norm2 = r.squaredNorm();
+                ++iterations;
+                z = inverse_diagonal.cwiseProduct(r);
+                const double rz_next = r.dot(z);
+                d = z + (rz_next / rz) * d;
+                rz = rz_next;
+              }
+          }
+        const double error = rhs_norm2 > 0.0 ? std::sqrt(residual_norm2 / rhs_norm2) : 0.0;
+        if (!(error <= linear_solve_tolerance))
+          throw std::runtime_error("elastic test: conjugate gradients stopped at a relative residual of " +
+                                   std::to_string(error) + " after " + std::to_string(iterations) +
+                                   " iterations (needed " + std::to_string(linear_solve_tolerance) +
+                                   "): the free particles' bond network has a mechanism");
+        u += x;
+        outcomes[s]                  = bond_actions(sample, contact, rows, u);
+        outcomes[s].relaxation.steps = std::uint64_t(iterations);
         outcomes[s].interior_radius  = interior_radius;
         outcomes[s].held_particles   = held_particles;
       }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <string_view>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,16 +16,51 @@ namespace swellcheck::rundir
 {
   namespace
   {
-    std::vector<std::string> split(const std::string &line)
+    /// The cells of one line, as std::getline on ',' cuts them (a trailing
+    /// comma ends in an empty cell).
+    std::vector<std::string_view> split(const std::string_view line)
     {
-      std::vector<std::string> cells;
-      std::string              cell;
-      std::istringstream       in(line);
-      while (std::getline(in, cell, ','))
-        cells.push_back(cell);
-      if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-      return cells;
+      std::vector<std::string_view> cells;
+      if (line.empty())
+        return cells;
+      std::size_t begin = 0;
+      for (;;)
+        {
+          const std::size_t comma = line.find(',', begin);
+          if (comma == std::string_view::npos)
+            {
+              if (begin < line.size() || line.back() == ',')
+                cells.push_back(line.substr(begin));
+              return cells;
+            }
+          cells.push_back(line.substr(begin, comma - begin));
+          begin = comma + 1;
+        }
+    }
+
+    /// The number of cells split() would give, without making them.
+    std::size_t count_cells(const std::string_view line)
+    {
+      if (line.empty())
+        return 0;
+      std::size_t commas = 0;
+      for (const char c : line)
+        commas += c == ',';
+      return commas + 1;
+    }
+
+    /// The line that starts at `begin` (without its '\n' and a '\r' before
+    /// it), and where the next one starts.
+    std::string_view line_at(const std::string &text, const std::size_t begin, std::size_t &next)
+    {
+      std::size_t end = text.find('\n', begin);
+      next = end == std::string::npos ? text.size() : end + 1;
+      if (end == std::string::npos)
+        end = text.size();
+      std::string_view line(text.data() + begin, end - begin);
+      if (!line.empty() && line.back() == '\r')
+        line.remove_suffix(1);
+      return line;
     }
   } // namespace
 
@@ -39,6 +75,10 @@ namespace swellcheck::rundir
     if (descriptor < 0)
       throw InputError(path.string() + ": cannot be read (" + std::strerror(errno) + ")");
     std::string text;
+    // One allocation for a regular file (growing by appends took twice its
+    // size at the peak).
+    if (const auto size = std::filesystem::file_size(path, error); !error)
+      text.reserve(std::size_t(size));
     char        buffer[65536];
     for (;;)
       {
@@ -66,33 +106,59 @@ namespace swellcheck::rundir
 
   CsvTable::CsvTable(const std::string &text, const std::string &file)
     : file_(file)
+    , text_(text)
+  {
+    parse();
+  }
+
+  CsvTable::CsvTable(std::string &&text, const std::string &file)
+    : file_(file)
+    , text_(std::move(text))
+  {
+    parse();
+  }
+
+  void CsvTable::parse()
   {
     // A UTF-8 byte-order mark and CRLF line ends are accepted.
-    std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
-    std::string        line;
-    if (std::getline(in, line) && !line.empty() && line.back() == '\r')
-      line.pop_back();
-    if (line.empty())
-      throw InputError(file + ": empty, expected a header line of column names");
-    const auto header = split(line);
+    if (text_.rfind("\xEF\xBB\xBF", 0) == 0)
+      text_.erase(0, 3);
+    std::size_t next = 0;
+    const std::string_view header_line = text_.empty() ? std::string_view() : line_at(text_, 0, next);
+    if (header_line.empty())
+      throw InputError(file_ + ": empty, expected a header line of column names");
+    const auto header = split(header_line);
     for (std::size_t i = 0; i < header.size(); ++i)
-      if (!columns_.emplace(header[i], i).second)
-        throw InputError(file + ": line 1: column '" + printable(header[i]) + "' appears twice");
+      if (!columns_.emplace(std::string(header[i]), i).second)
+        throw InputError(file_ + ": line 1: column '" + printable(std::string(header[i])) + "' appears twice");
     std::size_t number = 1;
-    while (std::getline(in, line))
+    while (next < text_.size())
       {
         ++number;
-        if (!line.empty() && line.back() == '\r')
-          line.pop_back();
+        const std::size_t begin = next;
+        const std::string_view line = line_at(text_, begin, next);
         if (line.empty())
           continue;
-        auto cells = split(line);
-        if (cells.size() != header.size())
-          throw InputError(file + ": line " + std::to_string(number) + ": " +
-                           std::to_string(cells.size()) + " values, expected " +
-                           std::to_string(header.size()) + " (one per column of the header)");
-        cells_.push_back(std::move(cells));
+        const std::size_t cells = count_cells(line);
+        if (cells != header.size())
+          throw InputError(file_ + ": line " + std::to_string(number) + ": " + std::to_string(cells) +
+                           " values, expected " + std::to_string(header.size()) +
+                           " (one per column of the header)");
+        row_begin_.push_back(begin);
+        row_line_.push_back(number);
       }
+  }
+
+  std::string_view CsvTable::cell(const std::size_t row, const std::size_t column) const
+  {
+    std::size_t next = 0;
+    const std::string_view line = line_at(text_, row_begin_.at(row), next);
+    // The column-th cell as split() cuts it (parse() checked the count).
+    std::size_t begin = 0;
+    for (std::size_t c = 0; c < column; ++c)
+      begin = line.find(',', begin) + 1;
+    const std::size_t comma = line.find(',', begin);
+    return line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
   }
 
   void CsvTable::require_columns(const std::vector<std::string> &columns) const
@@ -118,32 +184,63 @@ namespace swellcheck::rundir
     return found->second;
   }
 
-  const std::string &CsvTable::text(const std::size_t row, const std::string &name) const
+  std::string CsvTable::text(const std::size_t row, const std::string &name) const
   {
-    return cells_.at(row).at(column(name));
+    return std::string(cell(row, column(name)));
   }
+
+  namespace
+  {
+    /// A cell as a NUL-terminated string for strtod and strtoull: on the
+    /// stack when it is short (every number a writer of this project
+    /// writes), so that reading a large table allocates nothing per cell.
+    class TerminatedCell
+    {
+    public:
+      explicit TerminatedCell(const std::string_view cell)
+        : size_(cell.size())
+      {
+        if (cell.size() < sizeof buffer_)
+          {
+            std::memcpy(buffer_, cell.data(), cell.size());
+            buffer_[cell.size()] = '\0';
+          }
+        else
+          long_.assign(cell);
+      }
+      const char *c_str() const { return size_ < sizeof buffer_ ? buffer_ : long_.c_str(); }
+      std::size_t size() const { return size_; }
+      bool empty() const { return size_ == 0; }
+      std::string str() const { return std::string(c_str(), size_); }
+
+    private:
+      std::size_t size_;
+      char        buffer_[64];
+      std::string long_;
+    };
+  } // namespace
 
   double CsvTable::number(const std::size_t row, const std::string &name) const
   {
-    const std::string &cell = text(row, name);
+    const TerminatedCell cell(this->cell(row, column(name)));
     char              *end  = nullptr;
     errno                   = 0;
     const double value      = std::strtod(cell.c_str(), &end);
     if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(value))
       throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
-                       ": '" + printable(cell) + "' is not a finite number");
+                       ": '" + printable(cell.str()) + "' is not a finite number");
     return value;
   }
 
   std::uint64_t CsvTable::unsigned_integer(const std::size_t row, const std::string &name) const
   {
-    const std::string &cell = text(row, name);
+    const TerminatedCell cell(this->cell(row, column(name)));
     char              *end  = nullptr;
     errno                   = 0;
     const auto value        = std::strtoull(cell.c_str(), &end, 10);
-    if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || cell[0] == '-')
+    if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || cell.c_str()[0] == '-')
       throw InputError(file_ + ": line " + std::to_string(line(row)) + ", column " + name +
-                       ": '" + printable(cell) + "' is not a non-negative integer");
+                       ": '" + printable(cell.str()) + "' is not a non-negative integer");
     return value;
   }
 } // namespace swellcheck::rundir

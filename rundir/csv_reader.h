@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace swellcheck::rundir
@@ -16,10 +17,12 @@ namespace swellcheck::rundir
     /// Parses CSV text (a header line, then rows of the same width).
     /// `file` names the source in messages. Throws InputError.
     CsvTable(const std::string &text, const std::string &file);
+    /// The same, taking the text over (no copy of a large file's text).
+    CsvTable(std::string &&text, const std::string &file);
 
     static CsvTable read(const std::filesystem::path &path);
 
-    std::size_t rows() const { return cells_.size(); }
+    std::size_t rows() const { return row_begin_.size(); }
     const std::string &file() const { return file_; }
 
     /// Throws InputError naming the file and the missing columns.
@@ -27,16 +30,24 @@ namespace swellcheck::rundir
 
     double        number(std::size_t row, const std::string &column) const;
     std::uint64_t unsigned_integer(std::size_t row, const std::string &column) const;
-    const std::string &text(std::size_t row, const std::string &column) const;
+    std::string   text(std::size_t row, const std::string &column) const;
     /// The line of the file that holds a row (the header is line 1).
-    std::size_t line(std::size_t row) const { return row + 2; }
+    /// The file line of data row `row` (blank lines are skipped).
+    std::size_t line(std::size_t row) const { return row_line_.at(row); }
 
   private:
+    void parse();
     std::size_t column(const std::string &name) const;
+    /// Cell `column` of data row `row`, a view into text_ (checked).
+    std::string_view cell(std::size_t row, std::size_t column) const;
 
-    std::string                           file_;
-    std::map<std::string, std::size_t>    columns_;
-    std::vector<std::vector<std::string>> cells_;
+    std::string                        file_;
+    std::map<std::string, std::size_t> columns_;
+    /// The file's text and where each data row starts in it: the cells are
+    /// found when asked for, so that a table costs its text and 8 bytes a
+    /// row (a string per cell took 90 MB for a 100000-disk sample's bonds).
+    std::string              text_;
+    std::vector<std::size_t> row_begin_, row_line_;
   };
 
   /// Reads a whole file; throws InputError if it cannot be read.

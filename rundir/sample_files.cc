@@ -231,6 +231,7 @@ namespace swellcheck::rundir
     const CsvTable bonds(texts.bonds_csv, where + "/bonds.csv");
     bonds.require_columns(bond_columns);
     auto &b = sample.bonds;
+    b.reserve(bonds.rows());
     for (std::size_t row = 0; row < bonds.rows(); ++row)
       {
         std::uint32_t ends[2];
