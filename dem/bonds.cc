@@ -57,7 +57,8 @@ namespace swellcheck::dem
   {
     for (auto *ends : {&i, &j})
       ends->reserve(bonds);
-    for (auto *field : {&arm_i_x, &arm_i_y, &arm_j_x, &arm_j_y, &rotation_reference})
+    for (auto *field : {&arm_i_x, &arm_i_y, &arm_j_x, &arm_j_y, &rotation_reference, &damping_normal,
+                        &damping_tangential, &damping_rotational})
       field->reserve(bonds);
   }
 
