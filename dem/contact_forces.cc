@@ -157,8 +157,9 @@ namespace swellcheck::dem
     }
 
     /// The records of particles index[0..3], each loaded as its three groups
-    /// of four and transposed into lanes (24 loads and shuffles, where
-    /// field-by-field lane inserts took 40 loads and as many inserts).
+    /// of four and transposed into lanes (12 loads and 22 shuffles, where
+    /// the compiler's field-by-field lane inserts took 40 scalar loads and
+    /// about 30 inserts).
     inline ParticleLanes<Double4> lanes_of(const PackedParticle *const P, const std::uint32_t *const index)
     {
       const PackedParticle &p0 = P[index[0]], &p1 = P[index[1]], &p2 = P[index[2]], &p3 = P[index[3]];

@@ -73,13 +73,22 @@ namespace swellcheck::dem
 #  define SWELLCHECK_SHUFFLE4(a, b, i0, i1, i2, i3) __builtin_shuffle((a), (b), Index4{i0, i1, i2, i3})
 #endif
 
+  /// The first half of a 4x4 transpose: t0 = (r0[0], r1[0], r0[2], r1[2]),
+  /// t1 = (r0[1], r1[1], r0[3], r1[3]), t2 and t3 the same of r2 and r3.
+  inline void interleave_rows(const Double4 r0, const Double4 r1, const Double4 r2, const Double4 r3, Double4 &t0,
+                              Double4 &t1, Double4 &t2, Double4 &t3)
+  {
+    t0 = SWELLCHECK_SHUFFLE4(r0, r1, 0, 4, 2, 6);
+    t1 = SWELLCHECK_SHUFFLE4(r0, r1, 1, 5, 3, 7);
+    t2 = SWELLCHECK_SHUFFLE4(r2, r3, 0, 4, 2, 6);
+    t3 = SWELLCHECK_SHUFFLE4(r2, r3, 1, 5, 3, 7);
+  }
+
   /// Rows r0..r3 of a 4x4 matrix become its columns, in place.
   inline void transpose4(Double4 &r0, Double4 &r1, Double4 &r2, Double4 &r3)
   {
-    const Double4 t0 = SWELLCHECK_SHUFFLE4(r0, r1, 0, 4, 2, 6);
-    const Double4 t1 = SWELLCHECK_SHUFFLE4(r0, r1, 1, 5, 3, 7);
-    const Double4 t2 = SWELLCHECK_SHUFFLE4(r2, r3, 0, 4, 2, 6);
-    const Double4 t3 = SWELLCHECK_SHUFFLE4(r2, r3, 1, 5, 3, 7);
+    Double4 t0, t1, t2, t3;
+    interleave_rows(r0, r1, r2, r3, t0, t1, t2, t3);
     r0 = SWELLCHECK_SHUFFLE4(t0, t2, 0, 1, 4, 5);
     r1 = SWELLCHECK_SHUFFLE4(t1, t3, 0, 1, 4, 5);
     r2 = SWELLCHECK_SHUFFLE4(t0, t2, 2, 3, 6, 7);
@@ -91,10 +100,8 @@ namespace swellcheck::dem
   inline void transpose4_first_two(const Double4 r0, const Double4 r1, const Double4 r2, const Double4 r3,
                                    Double4 &c0, Double4 &c1)
   {
-    const Double4 t0 = SWELLCHECK_SHUFFLE4(r0, r1, 0, 4, 2, 6);
-    const Double4 t1 = SWELLCHECK_SHUFFLE4(r0, r1, 1, 5, 3, 7);
-    const Double4 t2 = SWELLCHECK_SHUFFLE4(r2, r3, 0, 4, 2, 6);
-    const Double4 t3 = SWELLCHECK_SHUFFLE4(r2, r3, 1, 5, 3, 7);
+    Double4 t0, t1, t2, t3;
+    interleave_rows(r0, r1, r2, r3, t0, t1, t2, t3);
     c0 = SWELLCHECK_SHUFFLE4(t0, t2, 0, 1, 4, 5);
     c1 = SWELLCHECK_SHUFFLE4(t1, t3, 0, 1, 4, 5);
   }
