@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -138,6 +140,30 @@ namespace swellcheck::rundir
     EXPECT_NE(message.find("is not a finite number"), std::string::npos) << message;
     EXPECT_NE(message.find("'1\\x002'"), std::string::npos) << message;
     EXPECT_NE(message_of([] { CsvTable::read("/tmp"); }).find("/tmp: not a regular file"), std::string::npos);
+  }
+
+  TEST(CsvTable, CellsAreCutAsTheWriterJoinsThemAndLinesCountBlankOnes)
+  {
+    // The table keeps its text and finds a row's cells when asked: empty
+    // cells (inner and trailing), a last line without its newline, and a
+    // blank line inside, whose data rows report their file lines (the
+    // table had counted row + 2, wrong after a blank line).
+    const CsvTable table("a,b,c\n1,,3\n\n4,5,\n7,8,9", "t.csv");
+    ASSERT_EQ(table.rows(), 3u);
+    EXPECT_EQ(table.text(0, "a"), "1");
+    EXPECT_EQ(table.text(0, "b"), "");
+    EXPECT_EQ(table.number(0, "c"), 3.0);
+    EXPECT_EQ(table.text(1, "c"), "");
+    EXPECT_EQ(table.unsigned_integer(2, "c"), 9u);
+    EXPECT_EQ(table.line(0), 2u);
+    EXPECT_EQ(table.line(1), 4u);
+    EXPECT_EQ(table.line(2), 5u);
+    EXPECT_NE(message_of([&] { table.number(1, "c"); }).find("t.csv: line 4, column c: '' is not a finite number"),
+              std::string::npos)
+      << message_of([&] { table.number(1, "c"); });
+    // A long cell (past the reader's on-stack copy) reads the same.
+    const std::string digits = "0." + std::string(100, '1');
+    EXPECT_EQ(CsvTable("x\n" + digits + "\n", "l.csv").number(0, "x"), std::strtod(digits.c_str(), nullptr));
   }
 
   TEST(DemVtu, ThePvdRecordCarriesNoWallClockDate)
