@@ -34,10 +34,11 @@ namespace swellcheck::dem
 
   /// The same test solved as the linear elastic network it is at small
   /// strain: the bond law linearised about the reference state (where every
-  /// action is zero, so there is no geometric stiffness), assembled over
-  /// (u_x, u_y, theta) of every particle and solved by conjugate gradients
-  /// (Eigen, diagonal preconditioner, relative residual 1e-12) for the free
-  /// particles, the held ones displaced affinely; std::runtime_error if the
+  /// action is zero, so there is no geometric stiffness), over (u_x, u_y,
+  /// theta) of every particle, solved by conjugate gradients (Jacobi
+  /// preconditioner, relative residual 1e-12) that apply the stiffness bond
+  /// by bond, never assembled (48 bytes a bond), for the free particles,
+  /// the held ones displaced affinely; std::runtime_error if the
   /// iteration does not converge (a mechanism). Exact for the linear problem, and thousands of times faster
   /// than relaxing the dynamics when the slowest modes span the sample.
   /// Particles without bonds are held; a degree of freedom without stiffness
@@ -48,8 +49,9 @@ namespace swellcheck::dem
                                                  const HomogeneousStrain &strain,
                                                  double                   boundary_width);
 
-  /// The same for several strains of one sample, assembled once; the
-  /// outcomes in the order of `strains` (relaxation.steps: the iterations).
+  /// The same for several strains of one sample (the bonds' rows computed
+  /// once); the outcomes in the order of `strains` (relaxation.steps: the
+  /// iterations).
   std::vector<ElasticTestOutcome> linear_strained_equilibria(const Sample &sample,
                                                              const ContactParameters &contact,
                                                              const std::vector<HomogeneousStrain> &strains,

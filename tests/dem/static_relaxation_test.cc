@@ -187,8 +187,8 @@ namespace swellcheck::dem
 {
   TEST(LinearElasticTest, SeveralStrainsAssembledOnceGiveEachStrainsOwnSolve)
   {
-    // linear_strained_equilibria assembles once for all strains and reads
-    // K's lower half; each outcome must be the single-strain solve's.
+    // linear_strained_equilibria computes the bonds' rows once for all
+    // strains; each outcome must be the single-strain solve's.
     SampleParameters parameters;
     parameters.particles = 400;
     const Sample sample  = make_bonded_triangular_lattice(parameters);
