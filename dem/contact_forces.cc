@@ -430,16 +430,16 @@ namespace swellcheck::dem
           for (int l = 0; l < 4; ++l)
             outside += sincos_series_holds(theta[l]) ? 0.0 : 1.0;
         }
+      // The rare rotations outside the series' range, by the library.
+      if (outside > 0.0)
+        for (std::size_t m = begin; m < k; ++m)
+          if (!sincos_series_holds(rotation[m]))
+            sincos_of_small(rotation[m], out[m].sin_rotation, out[m].cos_rotation);
       for (; k < end; ++k)
         {
-          out[k] = {x[k],           y[k],  cos_series(rotation[k]), sin_series(rotation[k]), rotation[k],
-                    0.5 * diameter[k], vx[k], vy[k],                  omega[k],                swelling_rate[k]};
-          outside += sincos_series_holds(rotation[k]) ? 0.0 : 1.0;
+          out[k] = {x[k], y[k], 0.0, 0.0, rotation[k], 0.5 * diameter[k], vx[k], vy[k], omega[k], swelling_rate[k]};
+          sincos_of_small(rotation[k], out[k].sin_rotation, out[k].cos_rotation);
         }
-      if (outside > 0.0)
-        for (std::size_t k = begin; k < end; ++k)
-          if (!sincos_series_holds(rotation[k]))
-            __builtin_sincos(rotation[k], &out[k].sin_rotation, &out[k].cos_rotation);
     }
 
     /// The bond's full action, recomputed for the rare consumers of more

@@ -171,10 +171,8 @@ namespace swellcheck::dem
     }
   } // namespace
 
-  std::vector<ElasticTestOutcome> linear_strained_equilibria(const Sample &sample,
-                                                             const ContactParameters &contact,
-                                                             const std::vector<HomogeneousStrain> &strains,
-                                                             const double boundary_width)
+  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample, const ContactParameters &contact,
+                                                 const HomogeneousStrain &e, const double boundary_width)
   {
     if (!(boundary_width > 0.0) || !(boundary_width < sample.initial_radius))
       throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
@@ -232,68 +230,55 @@ namespace swellcheck::dem
     const Eigen::VectorXd held = Eigen::VectorXd::Ones(dofs) - free;
     const auto budget = Eigen::Index(1000 + 100 * std::sqrt(free_count));
 
-    std::vector<ElasticTestOutcome> outcomes(strains.size());
-    Eigen::VectorXd u(dofs), x(dofs), r(dofs), z(dofs), d(dofs), q(dofs);
-    for (std::size_t s = 0; s < strains.size(); ++s)
+    // The imposed displacements on every particle; the free ones are then
+    // the unknowns x of K_ff x = -K_fh u_h.
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs), x(dofs), r(dofs), z(dofs), d(dofs), q(dofs);
+    for (std::size_t k = 0; k < n; ++k)
       {
-        // The imposed displacements on every particle; the free ones are
-        // then the unknowns x of K_ff x = -K_fh u_h.
-        const HomogeneousStrain &e = strains[s];
-        u.setZero();
-        for (std::size_t k = 0; k < n; ++k)
-          {
-            const double dx = p.x[k] - cx, dy = p.y[k] - cy;
-            u[Eigen::Index(3 * k)]     = e.xx * dx + e.xy * dy;
-            u[Eigen::Index(3 * k + 1)] = e.xy * dx + e.yy * dy;
-          }
-        u = u.cwiseProduct(held);
-        apply_stiffness(b, rows, contact, u, q);
-        r = -q.cwiseProduct(free);
-        // Jacobi-preconditioned conjugate gradients from x = 0, stopped at
-        // |r| < tolerance |f| (Eigen's criterion).
-        x.setZero();
-        const double rhs_norm2 = r.squaredNorm(), threshold = linear_solve_tolerance * linear_solve_tolerance * rhs_norm2;
-        double       residual_norm2 = rhs_norm2;
-        Eigen::Index iterations     = 0;
-        if (rhs_norm2 > 0.0)
-          {
-            z = inverse_diagonal.cwiseProduct(r);
-            d = z;
-            double rz = r.dot(z);
-            while (residual_norm2 >= threshold && iterations < budget)
-              {
-                apply_stiffness(b, rows, contact, d, q);
-                q = q.cwiseProduct(free);
-                const double alpha = rz / d.dot(q);
-                x += alpha * d;
-                r -= alpha * q;
-                residual_norm2 = r.squaredNorm();
-                ++iterations;
-                z = inverse_diagonal.cwiseProduct(r);
-                const double rz_next = r.dot(z);
-                d = z + (rz_next / rz) * d;
-                rz = rz_next;
-              }
-          }
-        const double error = rhs_norm2 > 0.0 ? std::sqrt(residual_norm2 / rhs_norm2) : 0.0;
-        if (!(error <= linear_solve_tolerance))
-          throw std::runtime_error("elastic test: conjugate gradients stopped at a relative residual of " +
-                                   std::to_string(error) + " after " + std::to_string(iterations) +
-                                   " iterations (needed " + std::to_string(linear_solve_tolerance) +
-                                   "): the free particles' bond network has a mechanism");
-        u += x;
-        outcomes[s]                  = bond_actions(sample, contact, rows, u);
-        outcomes[s].relaxation.steps = std::uint64_t(iterations);
-        outcomes[s].interior_radius  = interior_radius;
-        outcomes[s].held_particles   = held_particles;
+        const double dx = p.x[k] - cx, dy = p.y[k] - cy;
+        u[Eigen::Index(3 * k)]     = e.xx * dx + e.xy * dy;
+        u[Eigen::Index(3 * k + 1)] = e.xy * dx + e.yy * dy;
       }
-    return outcomes;
-  }
-
-  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample, const ContactParameters &contact,
-                                                 const HomogeneousStrain &strain,
-                                                 const double             boundary_width)
-  {
-    return linear_strained_equilibria(sample, contact, {strain}, boundary_width).front();
+    u = u.cwiseProduct(held);
+    apply_stiffness(b, rows, contact, u, q);
+    r = -q.cwiseProduct(free);
+    // Jacobi-preconditioned conjugate gradients from x = 0, stopped at
+    // |r| < tolerance |f| (Eigen's criterion).
+    x.setZero();
+    const double rhs_norm2 = r.squaredNorm(), threshold = linear_solve_tolerance * linear_solve_tolerance * rhs_norm2;
+    double       residual_norm2 = rhs_norm2;
+    Eigen::Index iterations     = 0;
+    if (rhs_norm2 > 0.0)
+      {
+        z = inverse_diagonal.cwiseProduct(r);
+        d = z;
+        double rz = r.dot(z);
+        while (residual_norm2 >= threshold && iterations < budget)
+          {
+            apply_stiffness(b, rows, contact, d, q);
+            q = q.cwiseProduct(free);
+            const double alpha = rz / d.dot(q);
+            x += alpha * d;
+            r -= alpha * q;
+            residual_norm2 = r.squaredNorm();
+            ++iterations;
+            z = inverse_diagonal.cwiseProduct(r);
+            const double rz_next = r.dot(z);
+            d = z + (rz_next / rz) * d;
+            rz = rz_next;
+          }
+      }
+    const double error = rhs_norm2 > 0.0 ? std::sqrt(residual_norm2 / rhs_norm2) : 0.0;
+    if (!(error <= linear_solve_tolerance))
+      throw std::runtime_error("elastic test: conjugate gradients stopped at a relative residual of " +
+                               std::to_string(error) + " after " + std::to_string(iterations) +
+                               " iterations (needed " + std::to_string(linear_solve_tolerance) +
+                               "): the free particles' bond network has a mechanism");
+    u += x;
+    ElasticTestOutcome outcome = bond_actions(sample, contact, rows, u);
+    outcome.relaxation.steps   = std::uint64_t(iterations);
+    outcome.interior_radius    = interior_radius;
+    outcome.held_particles     = held_particles;
+    return outcome;
   }
 } // namespace swellcheck::dem

@@ -44,16 +44,9 @@ namespace swellcheck::dem
   /// Particles without bonds are held; a degree of freedom without stiffness
   /// (a rotation when E_t = E_gamma = 0: diagonal below 1e-12 of the largest) is held at zero. The contacts come
   /// back in the reference geometry, with the force on j.
+  /// relaxation.steps: the iterations.
   ElasticTestOutcome linear_strained_equilibrium(const Sample &sample,
                                                  const ContactParameters &contact,
                                                  const HomogeneousStrain &strain,
                                                  double                   boundary_width);
-
-  /// The same for several strains of one sample (the bonds' rows computed
-  /// once); the outcomes in the order of `strains` (relaxation.steps: the
-  /// iterations).
-  std::vector<ElasticTestOutcome> linear_strained_equilibria(const Sample &sample,
-                                                             const ContactParameters &contact,
-                                                             const std::vector<HomogeneousStrain> &strains,
-                                                             double boundary_width);
 } // namespace swellcheck::dem

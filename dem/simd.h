@@ -111,8 +111,4 @@ namespace swellcheck::dem
   {
     return (v[0] + v[1]) + (v[2] + v[3]);
   }
-  inline double sum_of_lanes(const double v)
-  {
-    return v;
-  }
 } // namespace swellcheck::dem

@@ -94,11 +94,12 @@ namespace swellcheck::dem
                        double *__restrict mass, double *__restrict inertia, const double *__restrict vx,
                        const double *__restrict vy, const double *__restrict omega)
     {
+      double      added_kinetic = 0.0;
+      std::size_t outside       = 0;
       if (!mass_follows_diameter)
         {
           // The common case, on its own: no kinetic energy to add up (its
           // reduction beside the count kept GCC's accumulators on the stack).
-          std::size_t outside = 0;
 #pragma omp simd reduction(+ : outside)
           for (std::size_t k = begin; k < end; ++k)
             {
@@ -107,33 +108,27 @@ namespace swellcheck::dem
               diameter[k] *= holds ? exp_series(x) : 1.0;
               outside += holds ? 0 : 1;
             }
-          if (outside > 0)
-            for (std::size_t k = begin; k < end; ++k)
-              {
-                const double x = rates[k] * time_step;
-                if (!exp_series_holds(x))
-                  diameter[k] *= std::exp(x);
-              }
-          return 0.0;
         }
-      double added_kinetic = 0.0, outside = 0.0;
-#pragma omp simd reduction(+ : added_kinetic, outside)
-      for (std::size_t k = begin; k < end; ++k)
+      else
         {
-          const double x = rates[k] * time_step;
-          const bool holds = exp_series_holds(x);
-          const double factor = holds ? exp_series(x) : 1.0;
-          outside += holds ? 0.0 : 1.0;
-          added_kinetic +=
-            grow(factor, mass_follows_diameter, diameter[k], mass[k], inertia[k], vx[k], vy[k], omega[k]);
+#pragma omp simd reduction(+ : added_kinetic, outside)
+          for (std::size_t k = begin; k < end; ++k)
+            {
+              const double x = rates[k] * time_step;
+              const bool holds = exp_series_holds(x);
+              outside += holds ? 0 : 1;
+              added_kinetic += grow(holds ? exp_series(x) : 1.0, true, diameter[k], mass[k], inertia[k], vx[k],
+                                    vy[k], omega[k]);
+            }
         }
-      if (outside > 0.0)
+      // The rare increments outside the series' range, by the library.
+      if (outside > 0)
         for (std::size_t k = begin; k < end; ++k)
           {
             const double x = rates[k] * time_step;
             if (!exp_series_holds(x))
-              added_kinetic +=
-                grow(std::exp(x), mass_follows_diameter, diameter[k], mass[k], inertia[k], vx[k], vy[k], omega[k]);
+              added_kinetic += grow(exp_of_small(x), mass_follows_diameter, diameter[k], mass[k], inertia[k],
+                                    vx[k], vy[k], omega[k]);
           }
       return added_kinetic;
     }

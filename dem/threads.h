@@ -73,16 +73,7 @@ namespace swellcheck::dem
   template <typename Body>
   void for_each_index(const std::size_t n, Body &&body)
   {
-    if (!run_in_parallel(n))
-      {
-        for_index_range(body, 0, n);
-        return;
-      }
-    const long long shares = (long long)thread_count();
-#pragma omp parallel for schedule(static)
-    for (long long share = 0; share < shares; ++share)
-      for_index_range(body, n * std::size_t(share) / std::size_t(shares),
-                      n * std::size_t(share + 1) / std::size_t(shares));
+    for_each_range(n, [&](const std::size_t begin, const std::size_t end) { for_index_range(body, begin, end); });
   }
 
   /// body(begin, end) over block `block` of n items (sum_over_blocks).

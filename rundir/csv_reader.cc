@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <string_view>
 
 #include <fcntl.h>
@@ -16,29 +15,18 @@ namespace swellcheck::rundir
 {
   namespace
   {
-    /// The cells of one line, as std::getline on ',' cuts them (a trailing
-    /// comma ends in an empty cell).
-    std::vector<std::string_view> split(const std::string_view line)
+    /// Cell `column` of a line, as std::getline on ',' cuts them (a
+    /// trailing comma ends in an empty cell); column < count_cells(line).
+    std::string_view nth_cell(const std::string_view line, const std::size_t column)
     {
-      std::vector<std::string_view> cells;
-      if (line.empty())
-        return cells;
       std::size_t begin = 0;
-      for (;;)
-        {
-          const std::size_t comma = line.find(',', begin);
-          if (comma == std::string_view::npos)
-            {
-              if (begin < line.size() || line.back() == ',')
-                cells.push_back(line.substr(begin));
-              return cells;
-            }
-          cells.push_back(line.substr(begin, comma - begin));
-          begin = comma + 1;
-        }
+      for (std::size_t c = 0; c < column; ++c)
+        begin = line.find(',', begin) + 1;
+      const std::size_t comma = line.find(',', begin);
+      return line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
     }
 
-    /// The number of cells split() would give, without making them.
+    /// The number of cells of a line (none in an empty one).
     std::size_t count_cells(const std::string_view line)
     {
       if (line.empty())
@@ -127,10 +115,10 @@ namespace swellcheck::rundir
     const std::string_view header_line = text_.empty() ? std::string_view() : line_at(text_, 0, next);
     if (header_line.empty())
       throw InputError(file_ + ": empty, expected a header line of column names");
-    const auto header = split(header_line);
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (!columns_.emplace(std::string(header[i]), i).second)
-        throw InputError(file_ + ": line 1: column '" + printable(std::string(header[i])) + "' appears twice");
+    const std::size_t columns = count_cells(header_line);
+    for (std::size_t i = 0; i < columns; ++i)
+      if (const std::string name(nth_cell(header_line, i)); !columns_.emplace(name, i).second)
+        throw InputError(file_ + ": line 1: column '" + printable(name) + "' appears twice");
     std::size_t number = 1;
     while (next < text_.size())
       {
@@ -140,9 +128,9 @@ namespace swellcheck::rundir
         if (line.empty())
           continue;
         const std::size_t cells = count_cells(line);
-        if (cells != header.size())
+        if (cells != columns)
           throw InputError(file_ + ": line " + std::to_string(number) + ": " + std::to_string(cells) +
-                           " values, expected " + std::to_string(header.size()) +
+                           " values, expected " + std::to_string(columns) +
                            " (one per column of the header)");
         row_begin_.push_back(begin);
         row_line_.push_back(number);
@@ -152,13 +140,7 @@ namespace swellcheck::rundir
   std::string_view CsvTable::cell(const std::size_t row, const std::size_t column) const
   {
     std::size_t next = 0;
-    const std::string_view line = line_at(text_, row_begin_.at(row), next);
-    // The column-th cell as split() cuts it (parse() checked the count).
-    std::size_t begin = 0;
-    for (std::size_t c = 0; c < column; ++c)
-      begin = line.find(',', begin) + 1;
-    const std::size_t comma = line.find(',', begin);
-    return line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
+    return nth_cell(line_at(text_, row_begin_.at(row), next), column); // parse() checked the count
   }
 
   void CsvTable::require_columns(const std::vector<std::string> &columns) const

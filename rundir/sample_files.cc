@@ -186,6 +186,11 @@ namespace swellcheck::rundir
   dem::Sample read_sample(const SampleTexts &texts, const std::string &where,
                           const dem::SampleParameters &expected)
   {
+    return read_sample(SampleTexts(texts), where, expected);
+  }
+
+  dem::Sample read_sample(SampleTexts &&texts, const std::string &where, const dem::SampleParameters &expected)
+  {
     const nlohmann::json info = read_sample_information(texts.sample_json, where);
     const auto           key  = [&](const char *name) -> const nlohmann::json & {
       if (!info.contains(name))
@@ -210,7 +215,7 @@ namespace swellcheck::rundir
                          ": the sample was made for other parameters");
 
     dem::Sample sample;
-    const CsvTable particles(texts.particles_csv, where + "/particles.csv");
+    const CsvTable particles(std::move(texts.particles_csv), where + "/particles.csv");
     particles.require_columns(particle_columns);
     std::unordered_map<std::uint64_t, std::uint32_t> local;
     sample.particles.reserve(particles.rows());
@@ -228,7 +233,7 @@ namespace swellcheck::rundir
                              expected.density);
       }
 
-    const CsvTable bonds(texts.bonds_csv, where + "/bonds.csv");
+    const CsvTable bonds(std::move(texts.bonds_csv), where + "/bonds.csv");
     bonds.require_columns(bond_columns);
     auto &b = sample.bonds;
     b.reserve(bonds.rows());
@@ -278,6 +283,6 @@ namespace swellcheck::rundir
     texts.particles_csv = read_text_file(directory / "particles.csv");
     texts.bonds_csv     = read_text_file(directory / "bonds.csv");
     texts.sample_json   = read_text_file(directory / "sample.json");
-    return read_sample(texts, directory.string(), expected);
+    return read_sample(std::move(texts), directory.string(), expected);
   }
 } // namespace swellcheck::rundir

@@ -45,6 +45,9 @@ namespace swellcheck::rundir
   /// sample without bonds).
   dem::Sample read_sample(const SampleTexts &texts, const std::string &where,
                           const dem::SampleParameters &expected);
+  /// The same, taking the texts over: the tables parse them in place, with
+  /// no copy of a large sample's bonds.csv.
+  dem::Sample read_sample(SampleTexts &&texts, const std::string &where, const dem::SampleParameters &expected);
   dem::Sample read_sample_directory(const std::filesystem::path &directory,
                                     const dem::SampleParameters &expected);
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swellcheck::dem
@@ -185,41 +186,47 @@ namespace swellcheck::dem
 
 namespace swellcheck::dem
 {
-  TEST(LinearElasticTest, SeveralStrainsAssembledOnceGiveEachStrainsOwnSolve)
+  TEST(LinearElasticTest, ALatticeUnderAHomogeneousStrainDeformsAffinelyWithItsAnalyticBondForces)
   {
-    // linear_strained_equilibria computes the bonds' rows once for all
-    // strains; each outcome must be the single-strain solve's.
+    // A monodisperse triangular lattice with its boundary held at a
+    // homogeneous strain e: by its symmetry the affine field is the
+    // equilibrium (every disk's tangential forces act at one arm, so their
+    // torques cancel), and every bond (the interior ones solved for, from
+    // x = 0) carries f_n = -E_n L n.e.n and f_t = -E_t L t.e.n (compression
+    // positive) and no moment. With polydisperse disks the same holds for a
+    // dilation only (f_t = 0); under shear the unequal arms turn the disks
+    // (measured: 1% of the forces), so that case is left out.
     SampleParameters parameters;
     parameters.particles = 400;
-    const Sample sample  = make_bonded_triangular_lattice(parameters);
-    // A lattice deforms affinely: distort it so the solve has work to do.
-    Sample distorted = sample;
-    for (std::size_t k = 0; k < distorted.particles.size(); ++k)
-      distorted.particles.x[k] += 0.01 * std::sin(3.0 * k);
-    Bonds rebonded;
-    for (std::size_t k = 0; k < sample.bonds.size(); ++k)
-      rebonded.add(distorted.particles, sample.bonds.i[k], sample.bonds.j[k]);
-    distorted.bonds = rebonded;
-    const ContactParameters              contact;
-    const std::vector<HomogeneousStrain> strains = {{1e-4, 0.0, 1e-4}, {1e-4, 0.0, -1e-4}, {0.0, 2e-4, 0.0}};
-    const auto together = linear_strained_equilibria(distorted, contact, strains, 3.0);
-    ASSERT_EQ(together.size(), strains.size());
-    for (std::size_t s = 0; s < strains.size(); ++s)
+    parameters.diameter_ratio = 1.0;
+    const Sample monodisperse = make_bonded_triangular_lattice(parameters);
+    parameters.diameter_ratio = 1.2;
+    const Sample            polydisperse = make_bonded_triangular_lattice(parameters);
+    const ContactParameters contact;
+    for (const auto &[sample, e] :
+         {std::pair{&monodisperse, HomogeneousStrain{1e-4, 0.0, 1e-4}},
+          std::pair{&monodisperse, HomogeneousStrain{1e-4, 0.0, -1e-4}},
+          std::pair{&monodisperse, HomogeneousStrain{0.0, 2e-4, 0.0}},
+          std::pair{&polydisperse, HomogeneousStrain{1e-4, 0.0, 1e-4}}})
       {
-        const auto alone = linear_strained_equilibrium(distorted, contact, strains[s], 3.0);
-        ASSERT_EQ(alone.relaxation.contacts.size(), together[s].relaxation.contacts.size());
-        double largest = 0.0, difference = 0.0;
-        for (std::size_t c = 0; c < alone.relaxation.contacts.size(); ++c)
+        const ElasticTestOutcome outcome = linear_strained_equilibrium(*sample, contact, e, 3.0);
+        ASSERT_EQ(outcome.relaxation.contacts.size(), sample->bonds.size());
+        EXPECT_GT(outcome.relaxation.steps, 0u);
+        double largest = 0.0, worst = 0.0;
+        for (const ContactRecord &c : outcome.relaxation.contacts)
           {
-            const auto &a = alone.relaxation.contacts[c], &b = together[s].relaxation.contacts[c];
-            largest    = std::max(largest, std::abs(a.normal_force));
-            difference = std::max({difference, std::abs(a.normal_force - b.normal_force),
-                                   std::abs(a.tangential_force - b.tangential_force),
-                                   std::abs(a.moment - b.moment)});
+            const double L = std::hypot(c.branch_x, c.branch_y), nx = c.branch_x / L, ny = c.branch_y / L;
+            const double en_x = e.xx * nx + e.xy * ny, en_y = e.xy * nx + e.yy * ny;
+            const double f_n = -contact.normal_stiffness * L * (nx * en_x + ny * en_y);
+            const double f_t = -contact.tangential_stiffness * L * (-ny * en_x + nx * en_y);
+            largest = std::max({largest, std::abs(f_n), std::abs(f_t)});
+            worst   = std::max({worst, std::abs(c.normal_force - f_n), std::abs(c.tangential_force - f_t),
+                                std::abs(c.moment)});
           }
-        EXPECT_GT(largest, 0.0);
-        EXPECT_EQ(difference, 0.0) << "strain " << s;
-        EXPECT_EQ(alone.held_particles, together[s].held_particles);
+        EXPECT_GT(largest, 1e-5);
+        // CG to a relative residual of 1e-12; 1e-9 of the largest force
+        // leaves room for the lattice's condition number (~1e3).
+        EXPECT_LT(worst, 1e-9 * largest) << "strain " << e.xx << ", " << e.xy << ", " << e.yy;
       }
   }
 } // namespace swellcheck::dem
