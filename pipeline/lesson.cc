@@ -61,47 +61,63 @@ namespace swellcheck::pipeline
                       "subsection Output\n  set snapshot interval = 20\nend\n"},
     };
 
+    /// The entry named `name` of document[list], an array of {"name": ...}
+    /// objects (summary.json's checks, findings.json's findings); null when
+    /// none. Points into `document`.
+    const nlohmann::json *named(const nlohmann::json &document, const char *list, const std::string &name)
+    {
+      if (document.is_object() && document.contains(list) && document[list].is_array())
+        for (const auto &entry : document[list])
+          if (entry.is_object() && entry.value("name", "") == name)
+            return &entry;
+      return nullptr;
+    }
+
+    /// The number an entry holds; NaN when there is none.
+    double value_of(const nlohmann::json *entry)
+    {
+      return entry && entry->contains("value") && (*entry)["value"].is_number() ? (*entry)["value"].get<double>()
+                                                                               : std::nan("");
+    }
+
+    nlohmann::json findings_of(const std::filesystem::path &dir)
+    {
+      return rundir::read_json_file(dir / "continuum/findings.json");
+    }
+
     /// A finding of the continuum stage (continuum/findings.json) by name:
     /// its value and explanation.
     std::string finding_answer(const std::filesystem::path &dir, const std::string &name)
     {
-      const nlohmann::json findings = rundir::read_json_file(dir / "continuum/findings.json");
-      for (const auto &f : findings.value("findings", nlohmann::json::array()))
-        if (f.value("name", "") == name)
-          return reports::html_escape(name) + " = " + reports::format_number(f.value("value", 0.0)) + ": " +
-                 reports::html_escape(f.value("explanation", ""));
+      const nlohmann::json findings = findings_of(dir);
+      if (const nlohmann::json *f = named(findings, "findings", name))
+        return reports::html_escape(name) + " = " + reports::format_number(f->value("value", 0.0)) + ": " +
+               reports::html_escape(f->value("explanation", ""));
       return reports::html_escape(name) + ": not among this run's findings";
     }
 
     /// A check of a run's summary.json: its value and note, as an answer quotes them.
     std::string check_answer(const nlohmann::json &summary, const std::string &name)
     {
-      for (const auto &check : summary.value("checks", nlohmann::json::array()))
-        if (check.value("name", "") == name)
-          return "<code>" + reports::html_escape(name) + "</code> = " +
-                 reports::format_number(check.value("value", 0.0)) + " (" +
-                 (check.value("pass", false) ? "pass" : "FAIL") + "): " +
-                 reports::html_escape(check.value("note", ""));
+      if (const nlohmann::json *check = named(summary, "checks", name))
+        return "<code>" + reports::html_escape(name) + "</code> = " +
+               reports::format_number(check->value("value", 0.0)) + " (" +
+               (check->value("pass", false) ? "pass" : "FAIL") + "): " +
+               reports::html_escape(check->value("note", ""));
       return "<code>" + reports::html_escape(name) + "</code>: not in this run's summary";
     }
 
     /// A check's value in a run's summary.json; NaN when the run has none.
     double check_value(const nlohmann::json &summary, const std::string &name)
     {
-      for (const auto &check : summary.value("checks", nlohmann::json::array()))
-        if (check.value("name", "") == name && check.contains("value") && check["value"].is_number())
-          return check["value"].get<double>();
-      return std::nan("");
+      return value_of(named(summary, "checks", name));
     }
 
     /// A continuum finding's value; NaN when the run has none.
     double finding_value(const std::filesystem::path &dir, const std::string &name)
     {
-      const nlohmann::json findings = rundir::read_json_file(dir / "continuum/findings.json");
-      for (const auto &f : findings.value("findings", nlohmann::json::array()))
-        if (f.value("name", "") == name && f.contains("value") && f["value"].is_number())
-          return f["value"].get<double>();
-      return std::nan("");
+      const nlohmann::json findings = findings_of(dir);
+      return value_of(named(findings, "findings", name));
     }
   } // namespace
 
