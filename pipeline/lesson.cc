@@ -107,6 +107,10 @@ namespace swellcheck::pipeline
       return "<code>" + reports::html_escape(name) + "</code>: not in this run's summary";
     }
 
+    /// What an answer says first when the run lacks the value it rests on
+    /// (a NaN compares false and would have picked one side of a question).
+    const std::string not_measured = "Not measured in this run";
+
     /// A check's value in a run's summary.json; NaN when the run has none.
     double check_value(const nlohmann::json &summary, const std::string &name)
     {
@@ -156,10 +160,13 @@ namespace swellcheck::pipeline
         {"Predict: are the ring (orthoradial) bonds around the swelling disk in compression or in tension?",
          // Positive: the ring's mean force has the sign opposite to the radial
          // bonds', which are compressed when most have the expected sign.
-         std::string(check_value(summary, "single_particle.ring_mean_force_over_radial") > 0.0 &&
-                         check_value(summary, "single_particle.radial_bonds_with_expected_sign") > 0.5
-                       ? "Tension"
-                       : "Not tension in this run") +
+         [&] {
+           const double ring = check_value(summary, "single_particle.ring_mean_force_over_radial");
+           const double radial = check_value(summary, "single_particle.radial_bonds_with_expected_sign");
+           if (std::isnan(ring) || std::isnan(radial))
+             return not_measured;
+           return std::string(ring > 0.0 && radial > 0.5 ? "Tension" : "Not tension in this run");
+         }() +
            ". From this run: " + check_answer(summary, "single_particle.ring_mean_force_over_radial") +
            " And " + check_answer(summary, "single_particle.radial_bonds_with_expected_sign")});
       steps.push_back(std::move(step));
@@ -178,6 +185,8 @@ namespace swellcheck::pipeline
         {"Predict: how large do the bond forces get, compared with the bonds' strength f<sub>n</sub><sup>y</sup>?",
          [&] {
            const double largest = check_value(summary, "uniform.max_force_over_yield");
+           if (std::isnan(largest))
+             return not_measured + ". From this run: " + check_answer(summary, "uniform.max_force_over_yield");
            return (largest < 0.1   ? std::string("Small: at most ") + reports::format_number(100.0 * largest) +
                                         " % of it"
                    : largest < 1.0 ? std::string("Below it, but not small: up to ") +
@@ -244,7 +253,8 @@ namespace swellcheck::pipeline
            for (std::size_t row = 0; row < profiles.rows(); ++row)
              if (profiles.number(row, "t") == last && profiles.number(row, "r_over_R") < centre_r)
                centre_r = profiles.number(row, "r_over_R"), centre_tt = profiles.number(row, "sigma_tt");
-           return std::string(centre_tt < 0.0 ? "Tension" : "Compression") + " in this run: sigma<sub>tt</sub> = " +
+           return std::string(std::isnan(centre_tt) ? "Not measured" : centre_tt < 0.0 ? "Tension" : "Compression") +
+                  " in this run: sigma<sub>tt</sub> = " +
                   reports::format_number(centre_tt) + " in the innermost annulus (compression positive). It crosses "
                   "zero at r/R = " + reports::format_number(check_value(gradient_summary, "profile.sigma_tt_zero_crossing_r_over_R")) +
                   " (the continuum: 1/2).";
@@ -275,7 +285,9 @@ namespace swellcheck::pipeline
          "the same amplitude?",
          [&] {
            const double ratio = finding_value(gradient, "stress amplitude ratio paper / rate-exact, first order");
-           return std::string(std::abs(ratio - 1.0) > 0.05 ? "No, " + reports::format_number(ratio) + " times" : "Yes") +
+           return std::string(std::isnan(ratio)                 ? not_measured
+                              : std::abs(ratio - 1.0) > 0.05 ? "No, " + reports::format_number(ratio) + " times"
+                                                             : "Yes") +
                   ": ";
          }() + finding_answer(gradient, "stress amplitude ratio paper / rate-exact, first order") +
            " And the finite elements against the exact solution: " +
