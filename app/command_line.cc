@@ -153,6 +153,12 @@ namespace swellcheck::app
       ->capture_default_str();
 
     unsigned threads = 0; // every core
+    std::vector<std::string> scene_overrides;
+    const auto add_set_option = [&scene_overrides](CLI::App *command) {
+      command->add_option("--set", scene_overrides,
+                          "Section/key=value set over the scene's value (repeatable), e.g. "
+                          "--set Integration/method=quasi-static");
+    };
     SceneArguments prepare_arguments, dem_arguments, continuum_arguments;
     auto *prepare = app.add_subcommand("prepare", "Build the bonded sample of a scene");
     add_scene_arguments(prepare, prepare_arguments);
@@ -160,9 +166,12 @@ namespace swellcheck::app
     auto *dem = app.add_subcommand("dem", "Run the discrete-element simulation of a scene");
     add_scene_arguments(dem, dem_arguments);
     add_threads_option(dem, threads);
+    add_set_option(dem);
+    add_set_option(prepare);
     auto *continuum =
       app.add_subcommand("continuum", "Solve the continuum models: closed forms and FE solve");
     add_scene_arguments(continuum, continuum_arguments);
+    add_set_option(continuum);
 
     SceneArguments export_arguments;
     std::string    export_engine;
@@ -216,6 +225,7 @@ namespace swellcheck::app
     verify->add_option("SCENE", verify_scenes, "Built-in scene names or scene files");
     verify->add_option("--out", verify_out, "Run directory")->capture_default_str();
     add_threads_option(verify, threads);
+    add_set_option(verify);
     unsigned verify_jobs = 0; // every core
     verify
       ->add_option("--jobs", verify_jobs,
@@ -281,6 +291,7 @@ namespace swellcheck::app
       }
 
     pipeline::use_threads(threads);
+    pipeline::use_scene_overrides(scene_overrides);
     try
       {
         if (params->parsed())

@@ -128,6 +128,8 @@ namespace swellcheck::app
             if (options.require_reproduction)
               arguments.push_back("--require-reproduction");
             arguments.insert(arguments.end(), {"--engine", options.engine});
+            for (const std::string &item : pipeline::scene_overrides())
+              arguments.insert(arguments.end(), {"--set", item});
             arguments.insert(arguments.end(), {"--", job.scene}); // a scene may begin with '-'
             start(job, self, arguments);
             ++next;

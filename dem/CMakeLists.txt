@@ -9,12 +9,15 @@ swellcheck_add_library(swellcheck_dem
   front_packing.cc
   lattice_sample.cc
   neighbour_grid.cc
+  network_solver.cc
+  network_stiffness.cc
   elastic_test.cc
   parameters.cc
   particles.cc
   records.cc
   sample_preparation.cc
   simulation.cc
+  simulation_quasi_static.cc
   static_relaxation.cc
   swelling.cc
   system.cc

@@ -452,6 +452,26 @@ namespace swellcheck::dem
     }
   } // namespace
 
+  void convert_broken_bond(System &s, const std::size_t k, const double normal_displacement)
+  {
+    // The contact's reference: the centre distance at which the bond's
+    // normal spring was unloaded at the moment of rupture, L + d_n, so
+    // that its overlap beyond it is the bond's d_n and the normal force
+    // is continuous. (The reference of the edge points alone, r_i (1 -
+    // |arm_i|) + r_j (1 - |arm_j|), is the same for unrotated disks, but
+    // rolling, which only E_gamma resists, turns the edge points off the
+    // line of centres: the centres then come closer than the edge points
+    // say, and a rupture released a repulsion that no spring had stored.)
+    Particles &p = s.particles;
+    Bonds &b = s.bonds;
+    const std::uint32_t i = b.i[k], j = b.j[k];
+    const double radius_i = 0.5 * p.diameter[i], radius_j = 0.5 * p.diameter[j];
+    const double length    = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+    const double reference = radius_i + radius_j - length - normal_displacement;
+    s.contacts.add(i, j, 0.0, reference / (radius_i + radius_j), true);
+    b.remove(k);
+  }
+
   ContactEvaluation evaluate_contacts(System &s,
                                       const ContactLaw &law,
                                       const double time_step,
@@ -568,23 +588,7 @@ namespace swellcheck::dem
     // with a fresh tangential history.
     const std::size_t first_new_contact = s.contacts.size();
     for (std::size_t m = broken.size(); m-- > 0;)
-      {
-        // The contact's reference: the centre distance at which the bond's
-        // normal spring was unloaded at the moment of rupture, L + d_n, so
-        // that its overlap beyond it is the bond's d_n and the normal force
-        // is continuous. (The reference of the edge points alone, r_i (1 -
-        // |arm_i|) + r_j (1 - |arm_j|), is the same for unrotated disks, but
-        // rolling, which only E_gamma resists, turns the edge points off the
-        // line of centres: the centres then come closer than the edge points
-        // say, and a rupture released a repulsion that no spring had stored.)
-        const std::size_t k = broken[m];
-        const std::uint32_t i = b.i[k], j = b.j[k];
-        const double radius_i = 0.5 * p.diameter[i], radius_j = 0.5 * p.diameter[j];
-        const double length    = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-        const double reference = radius_i + radius_j - length - broken_normal_displacement[m];
-        s.contacts.add(i, j, 0.0, reference / (radius_i + radius_j), true);
-        b.remove(k);
-      }
+      convert_broken_bond(s, broken[m], broken_normal_displacement[m]);
     for (std::size_t k = first_new_contact; k < s.contacts.size(); ++k)
       {
         const double before = e.elastic_frictional_energy;

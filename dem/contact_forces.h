@@ -58,6 +58,14 @@ namespace swellcheck::dem
   /// if `records` is given it receives one ContactRecord per intact bond and
   /// touching frictional contact. Refreshes the bond damping cache first if
   /// it is not current.
+  /// Bond k broke with the normal relative displacement d_n: it becomes a
+  /// frictional contact (fresh tangential history) whose repulsion starts
+  /// where the bond's normal spring was unloaded, so the normal force is
+  /// continuous, and the bond is removed (the last bond moves into k).
+  /// evaluate_contacts does this for every bond that reaches zeta >= 0; the
+  /// quasi-static solver for the one bond it breaks.
+  void convert_broken_bond(System &system, std::size_t k, double normal_displacement);
+
   ContactEvaluation evaluate_contacts(System &system,
                                       const ContactLaw &law,
                                       double time_step,

@@ -1,6 +1,7 @@
 #include "dem/elastic_test.h"
 
 #include "dem/contact_forces.h"
+#include "dem/network_stiffness.h"
 
 #include <Eigen/Core>
 
@@ -50,91 +51,10 @@ namespace swellcheck::dem
     // Relative residual |K_ff u - f| / |f| the linear elastic test stops at.
     constexpr double linear_solve_tolerance = 1e-12;
 
-    /// A bond's linearised kinematics, compactly: with (u_i, v_i, w_i, u_j,
-    /// v_j, w_j) its particles' displacements and rotations, the normal
-    /// relative displacement is d_n = n.(u_i - u_j) + m_i^n w_i - m_j^n w_j,
-    /// the tangential one the same with t = (-n_y, n_x) and the m^t, and
-    /// gamma = w_j - w_i, at the reference state (edge points coincide).
-    /// 48 bytes a bond: the stiffness matrix is never assembled, conjugate
-    /// gradients apply it bond by bond (an assembled K_ff and full rows took
-    /// 180 MB for a 100000-disk lattice).
-    struct BondRow
-    {
-      double nx, ny, normal_i, normal_j, tangential_i, tangential_j;
-    };
-
-    // The degrees of freedom (u, v, theta of i, then of j) of bond k.
-    std::array<Eigen::Index, 6> bond_dofs(const Bonds &b, const std::size_t k)
-    {
-      const Eigen::Index i = b.i[k], j = b.j[k];
-      return {3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
-    }
-
-    /// The lab-frame offset of particle q's edge point of a bond from its centre.
-    void edge_offset(const Particles &p, const std::uint32_t q, const double ax, const double ay, double &ox,
-                     double &oy)
-    {
-      const double c = std::cos(p.rotation[q]), s = std::sin(p.rotation[q]);
-      ox = 0.5 * p.diameter[q] * (c * ax - s * ay);
-      oy = 0.5 * p.diameter[q] * (s * ax + c * ay);
-    }
-
-    BondRow bond_row(const Particles &p, const Bonds &b, const std::size_t k)
-    {
-      const std::uint32_t i = b.i[k], j = b.j[k];
-      const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i], L = std::hypot(lx, ly);
-      BondRow r;
-      r.nx = lx / L;
-      r.ny = ly / L;
-      double aix, aiy, ajx, ajy;
-      edge_offset(p, i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
-      edge_offset(p, j, b.arm_j_x[k], b.arm_j_y[k], ajx, ajy);
-      const double tx = -r.ny, ty = r.nx;
-      r.normal_i     = -aiy * r.nx + aix * r.ny;
-      r.normal_j     = -ajy * r.nx + ajx * r.ny;
-      r.tangential_i = -aiy * tx + aix * ty;
-      r.tangential_j = -ajy * tx + ajx * ty;
-      return r;
-    }
-
-    /// d_n, d_t and gamma of a bond under the displacements u.
-    void bond_strains(const BondRow &r, const std::array<Eigen::Index, 6> &index, const Eigen::VectorXd &u,
-                      double &d_n, double &d_t, double &gamma)
-    {
-      const double du = u[index[0]] - u[index[3]], dv = u[index[1]] - u[index[4]];
-      const double wi = u[index[2]], wj = u[index[5]];
-      d_n   = r.nx * du + r.ny * dv + r.normal_i * wi - r.normal_j * wj;
-      d_t   = -r.ny * du + r.nx * dv + r.tangential_i * wi - r.tangential_j * wj;
-      gamma = wj - wi;
-    }
-
-    /// y = K u, bond by bond: each adds B^T diag(E_n, E_t, E_gamma) B u.
-    void apply_stiffness(const Bonds &b, const std::vector<BondRow> &rows, const ContactParameters &contact,
-                         const Eigen::VectorXd &u, Eigen::VectorXd &y)
-    {
-      y.setZero();
-      for (std::size_t k = 0; k < b.size(); ++k)
-        {
-          const BondRow &r = rows[k];
-          const auto index = bond_dofs(b, k);
-          double d_n, d_t, gamma;
-          bond_strains(r, index, u, d_n, d_t, gamma);
-          const double f_n = contact.normal_stiffness * d_n, f_t = contact.tangential_stiffness * d_t;
-          const double moment = contact.rotational_stiffness * gamma;
-          const double fx = f_n * r.nx - f_t * r.ny, fy = f_n * r.ny + f_t * r.nx;
-          y[index[0]] += fx;
-          y[index[1]] += fy;
-          y[index[2]] += f_n * r.normal_i + f_t * r.tangential_i - moment;
-          y[index[3]] -= fx;
-          y[index[4]] -= fy;
-          y[index[5]] += moment - f_n * r.normal_j - f_t * r.tangential_j;
-        }
-    }
-
     // The bonds' actions for the displacements u (every degree of freedom),
     // in the reference geometry, with the force on j.
     ElasticTestOutcome bond_actions(const Sample &sample, const ContactParameters &contact,
-                                    const std::vector<BondRow> &rows, const Eigen::VectorXd &u)
+                                    const LinearisedNetwork &network, const Eigen::VectorXd &u)
     {
       const Particles   &p = sample.particles;
       const Bonds       &b = sample.bonds;
@@ -143,10 +63,9 @@ namespace swellcheck::dem
       contacts.reserve(b.size());
       for (std::size_t k = 0; k < b.size(); ++k)
         {
-          const BondRow &r = rows[k];
+          const BondRow &r = network.row(k);
           const std::uint32_t i = b.i[k], j = b.j[k];
-          double d_n, d_t, gamma;
-          bond_strains(r, bond_dofs(b, k), u, d_n, d_t, gamma);
+          const auto [d_n, d_t, gamma] = network.strain(k, u);
           double aix, aiy;
           edge_offset(p, i, b.arm_i_x[k], b.arm_i_y[k], aix, aiy);
           ContactRecord c{};
@@ -182,26 +101,16 @@ namespace swellcheck::dem
     const Eigen::Index dofs = Eigen::Index(3 * n);
     const double cx = sample.centre_x, cy = sample.centre_y;
 
-    // The rows and the stiffness's diagonal (the preconditioner).
-    std::vector<BondRow> rows(b.size());
+    // The linearised network and its diagonal (the preconditioner).
+    const LinearisedNetwork network(p, b, {contact.normal_stiffness, contact.tangential_stiffness,
+                                           contact.rotational_stiffness});
     std::vector<std::size_t> bonds_of(n, 0);
-    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(dofs);
-    const double kn = contact.normal_stiffness, kt = contact.tangential_stiffness;
-    const double kr = contact.rotational_stiffness;
     for (std::size_t k = 0; k < b.size(); ++k)
       {
         ++bonds_of[b.i[k]];
         ++bonds_of[b.j[k]];
-        const BondRow &r = rows[k] = bond_row(p, b, k);
-        const auto index = bond_dofs(b, k);
-        const double xx = kn * r.nx * r.nx + kt * r.ny * r.ny, yy = kn * r.ny * r.ny + kt * r.nx * r.nx;
-        diagonal[index[0]] += xx;
-        diagonal[index[3]] += xx;
-        diagonal[index[1]] += yy;
-        diagonal[index[4]] += yy;
-        diagonal[index[2]] += kn * r.normal_i * r.normal_i + kt * r.tangential_i * r.tangential_i + kr;
-        diagonal[index[5]] += kn * r.normal_j * r.normal_j + kt * r.tangential_j * r.tangential_j + kr;
       }
+    const Eigen::VectorXd diagonal = network.diagonal();
 
     // Held: the boundary ring, particles without a bond, and directions no
     // bond resists. free is 1 on the unknowns, 0 on the held.
@@ -232,7 +141,7 @@ namespace swellcheck::dem
 
     // The imposed displacements on every particle; the free ones are then
     // the unknowns x of K_ff x = -K_fh u_h.
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs), x(dofs), r(dofs), z(dofs), d(dofs), q(dofs);
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs), x = Eigen::VectorXd::Zero(dofs), q(dofs);
     for (std::size_t k = 0; k < n; ++k)
       {
         const double dx = p.x[k] - cx, dy = p.y[k] - cy;
@@ -240,42 +149,25 @@ namespace swellcheck::dem
         u[Eigen::Index(3 * k + 1)] = e.xy * dx + e.yy * dy;
       }
     u = u.cwiseProduct(held);
-    apply_stiffness(b, rows, contact, u, q);
-    r = -q.cwiseProduct(free);
-    // Jacobi-preconditioned conjugate gradients from x = 0, stopped at
-    // |r| < tolerance |f| (Eigen's criterion).
-    x.setZero();
-    const double rhs_norm2 = r.squaredNorm(), threshold = linear_solve_tolerance * linear_solve_tolerance * rhs_norm2;
-    double       residual_norm2 = rhs_norm2;
-    Eigen::Index iterations     = 0;
-    if (rhs_norm2 > 0.0)
-      {
-        z = inverse_diagonal.cwiseProduct(r);
-        d = z;
-        double rz = r.dot(z);
-        while (residual_norm2 >= threshold && iterations < budget)
-          {
-            apply_stiffness(b, rows, contact, d, q);
-            q = q.cwiseProduct(free);
-            const double alpha = rz / d.dot(q);
-            x += alpha * d;
-            r -= alpha * q;
-            residual_norm2 = r.squaredNorm();
-            ++iterations;
-            z = inverse_diagonal.cwiseProduct(r);
-            const double rz_next = r.dot(z);
-            d = z + (rz_next / rz) * d;
-            rz = rz_next;
-          }
-      }
-    const double error = rhs_norm2 > 0.0 ? std::sqrt(residual_norm2 / rhs_norm2) : 0.0;
+    network.apply(u, q);
+    const Eigen::VectorXd f = -q.cwiseProduct(free);
+    // Jacobi-preconditioned conjugate gradients on the free unknowns from x = 0.
+    const ConjugateGradientsOutcome solve = conjugate_gradients(
+      [&](const Eigen::VectorXd &v, Eigen::VectorXd &y) {
+        network.apply(v, y);
+        y = y.cwiseProduct(free);
+      },
+      [&](const Eigen::VectorXd &r, Eigen::VectorXd &z) { z = inverse_diagonal.cwiseProduct(r); }, f, x,
+      linear_solve_tolerance, unsigned(budget));
+    const double error = solve.relative_residual;
+    const unsigned iterations = solve.iterations;
     if (!(error <= linear_solve_tolerance))
       throw std::runtime_error("elastic test: conjugate gradients stopped at a relative residual of " +
                                std::to_string(error) + " after " + std::to_string(iterations) +
                                " iterations (needed " + std::to_string(linear_solve_tolerance) +
                                "): the free particles' bond network has a mechanism");
     u += x;
-    ElasticTestOutcome outcome = bond_actions(sample, contact, rows, u);
+    ElasticTestOutcome outcome = bond_actions(sample, contact, network, u);
     outcome.relaxation.steps   = std::uint64_t(iterations);
     outcome.interior_radius    = interior_radius;
     outcome.held_particles     = held_particles;

@@ -11,4 +11,12 @@ namespace swellcheck::dem
   public:
     using std::runtime_error::runtime_error;
   };
+
+  /// The quasi-static solver found no equilibrium near the current state
+  /// (network_solver.h): the network has lost its stability there.
+  class EquilibriumLost : public NumericalInstability
+  {
+  public:
+    using NumericalInstability::NumericalInstability;
+  };
 } // namespace swellcheck::dem

@@ -31,6 +31,19 @@ namespace swellcheck::dem
                                 "': expected gradient, uniform or single-particle");
   }
 
+  std::string to_string(const IntegrationMethod method)
+  {
+    return method == IntegrationMethod::dynamic ? "dynamic" : "quasi-static";
+  }
+
+  IntegrationMethod integration_method_from_string(const std::string &name)
+  {
+    for (const auto method : {IntegrationMethod::dynamic, IntegrationMethod::quasi_static})
+      if (to_string(method) == name)
+        return method;
+    throw std::invalid_argument("unknown integration method '" + name + "': expected dynamic or quasi-static");
+  }
+
   std::string to_string(const EndCondition condition)
   {
     switch (condition)
@@ -97,6 +110,11 @@ namespace swellcheck::dem
             "> 0");
     require(std::isfinite(p.integration.end_time), "IntegrationParameters::end_time", p.integration.end_time,
             "a finite number");
+    require(p.integration.load_step > 0.0 && std::isfinite(p.integration.load_step),
+            "IntegrationParameters::load_step", p.integration.load_step, "a finite number > 0");
+    require(p.integration.equilibrium_tolerance > 0.0 && p.integration.equilibrium_tolerance < 1.0,
+            "IntegrationParameters::equilibrium_tolerance", p.integration.equilibrium_tolerance,
+            "a fraction of f_n^y in (0, 1)");
     for (const double t : p.integration.snapshot_times)
       require(std::isfinite(t), "IntegrationParameters::snapshot_times", t, "finite times");
   }

@@ -26,6 +26,16 @@ namespace swellcheck::dem
     crack_through  ///< when the crack has run through the sample (or the end time)
   };
 
+  /// How a run advances the load (DESIGN.md: Integration/method).
+  enum class IntegrationMethod
+  {
+    dynamic,     ///< explicit DEM: velocity-Verlet with damping (simulation.cc)
+    quasi_static ///< static equilibrium at each load (network_solver.h), breaks event by event
+  };
+
+  std::string       to_string(IntegrationMethod method);
+  IntegrationMethod integration_method_from_string(const std::string &name);
+
   std::string   to_string(SwellingField field);
   SwellingField swelling_field_from_string(const std::string &name);
   std::string   to_string(EndCondition condition);
@@ -79,6 +89,13 @@ namespace swellcheck::dem
 
   struct IntegrationParameters
   {
+    IntegrationMethod method              = IntegrationMethod::dynamic;
+    /// Quasi-static: the largest load (time) increment between two
+    /// equilibria; breaks are located exactly inside it.
+    double       load_step                = 10.0;
+    /// Quasi-static: equilibrium when every disk's unbalanced force (and
+    /// torque / radius) is below this fraction of f_n^y.
+    double       equilibrium_tolerance    = 1e-9;
     double       time_step_fraction       = 0.5; ///< of the critical time step
     bool         allow_unstable_time_step = false;
     double       end_time                 = 2000.0;

@@ -14,6 +14,8 @@ namespace swellcheck::dem
           return "first break";
         case StopReason::crack_through:
           return "crack through";
+        case StopReason::equilibrium_lost:
+          return "equilibrium lost";
       }
     throw std::logic_error("unhandled StopReason");
   }

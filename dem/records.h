@@ -85,10 +85,27 @@ namespace swellcheck::dem
   {
     end_time,
     first_break,
-    crack_through
+    crack_through,
+    /// Quasi-static only: no equilibrium could be found after a break (the
+    /// network lost its stability); the run ends at the last equilibrium.
+    equilibrium_lost
   };
 
   std::string to_string(StopReason reason);
+
+  /// What the quasi-static solver did (network_solver.h); zeros for a
+  /// dynamic run.
+  struct EquilibriumStatistics
+  {
+    std::uint64_t solves            = 0; ///< equilibrate() calls
+    std::uint64_t newton_iterations = 0;
+    std::uint64_t linear_iterations = 0; ///< conjugate-gradient iterations, all solves
+    std::uint64_t factorisations    = 0;
+    std::uint64_t halvings          = 0; ///< steps halved by the line search
+    std::uint64_t relaxations       = 0; ///< damped relaxations of a stalled iteration
+    double        factorisation_s   = 0.0; ///< wall time spent factorising
+    std::size_t   factor_nonzeros   = 0;   ///< of the last factorisation's L
+  };
 
   struct RunResult
   {
@@ -104,5 +121,7 @@ namespace swellcheck::dem
     /// The single-particle field's swelling particle (its id); -1 for the
     /// other fields. The one place that choice is made is the DEM's.
     std::int64_t             swelling_particle = -1;
+    EquilibriumStatistics    equilibrium; ///< quasi-static runs
+    std::string              stop_detail; ///< why an equilibrium_lost run stopped
   };
 } // namespace swellcheck::dem

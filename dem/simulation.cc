@@ -116,13 +116,10 @@ namespace swellcheck::dem
     has_run_ = true;
     record_series();
     record_due_snapshots();
-    while (!end_condition_reached())
-      {
-        advance_one_step();
-        if (step_ % std::max(1u, parameters_.integration.series_interval) == 0)
-          record_series();
-        record_due_snapshots();
-      }
+    if (parameters_.integration.method == IntegrationMethod::quasi_static)
+      run_quasi_static();
+    else
+      run_dynamic();
     if (result_.series.empty() || result_.series.back().step != step_)
       record_series();
     result_.final_state        = make_snapshot();
@@ -135,13 +132,26 @@ namespace swellcheck::dem
         ? std::int64_t(system_.particles.id[swelling_particle_])
         : -1;
     const EndCondition end     = parameters_.integration.end_condition;
-    if (end == EndCondition::first_break && !result_.breaks.empty())
+    if (!result_.stop_detail.empty())
+      result_.stop_reason = StopReason::equilibrium_lost;
+    else if (end == EndCondition::first_break && !result_.breaks.empty())
       result_.stop_reason = StopReason::first_break;
     else if (end == EndCondition::crack_through && cracks_.through())
       result_.stop_reason = StopReason::crack_through;
     else
       result_.stop_reason = StopReason::end_time;
     return std::move(result_);
+  }
+
+  void Simulation::run_dynamic()
+  {
+    while (!end_condition_reached())
+      {
+        advance_one_step();
+        if (step_ % std::max(1u, parameters_.integration.series_interval) == 0)
+          record_series();
+        record_due_snapshots();
+      }
   }
 
   void Simulation::setup_contacts()
@@ -170,6 +180,9 @@ namespace swellcheck::dem
         throw std::invalid_argument(message.str());
       }
     time_step_ = fraction * critical_time_step_;
+    // Quasi-static: no time step; the load step stands in for it.
+    if (parameters_.integration.method == IntegrationMethod::quasi_static)
+      time_step_ = parameters_.integration.load_step;
   }
 
   void Simulation::advance_one_step()

@@ -16,6 +16,7 @@
 #include "dem/crack_tracker.h"
 #include "dem/energy.h"
 #include "dem/neighbour_grid.h"
+#include "dem/network_solver.h"
 #include "dem/numerical_instability.h"
 #include "dem/parameters.h"
 #include "dem/records.h"
@@ -65,6 +66,38 @@ namespace swellcheck::dem
     std::size_t memory_bytes() const;
 
   private:
+    /// The quasi-static method's state at one load: what a trial load
+    /// starts from and what a rejected trial goes back to.
+    struct LoadState
+    {
+      double time;
+      std::vector<double> x, y, rotation, diameter, swelling_rate, energy_per_diameter;
+      ContactEvaluation evaluation;
+    };
+
+    void run_dynamic();
+    void run_quasi_static();
+    LoadState save_load_state() const;
+    void restore_load_state(const LoadState &state);
+    /// Equilibrium at `time`, the diameters swollen from `start` by the
+    /// trapezoidal rule on the rates; returns the evaluation at rest.
+    ContactEvaluation equilibrium_at(double time, const LoadState &start, NetworkSolver &solver);
+    /// From the state at time_ to the load `target` or to the first load
+    /// at which a bond reaches its yield surface, whichever comes first; true
+    /// if a bond did (the state is then there, the bond not yet broken).
+    bool advance_load(double target, NetworkSolver &solver);
+    /// Breaks, one at a time and re-solving at the same load, every bond at
+    /// or beyond its yield surface (an avalanche), or until the end condition.
+    void break_yielding_bonds(NetworkSolver &solver);
+    /// Books the increment from `from` to the current equilibrium: the
+    /// swelling's work (trapezoidal rule on dU/dD, as the dynamic run) and
+    /// the elastic energies.
+    void book_load_state(const ContactEvaluation &at_rest, const LoadState &from);
+    /// evaluation_ of the current state by the run's law (records and
+    /// series); breaks nothing (every bond is inside its surface here).
+    void refresh_evaluation();
+    std::vector<double> load_targets() const;
+
     void index_particles();
     void choose_swelling_particle();
     void mark_outer_ring();
@@ -104,6 +137,7 @@ namespace swellcheck::dem
     std::uint64_t step_ = 0;
     std::size_t   next_snapshot_ = 0;
     std::vector<double> snapshot_times_;
+    std::vector<double> quasi_static_rates_; ///< s_i at the current load (quasi-static)
 
     bool        has_run_ = false;
     RunObserver observer_;

@@ -54,10 +54,17 @@ namespace swellcheck::pipeline
       {
         throw rundir::InputError(scene.source() + ": " + error.what());
       }
+    const bool dynamic = parameters.integration.method == dem::IntegrationMethod::dynamic;
     // A run of more steps than a machine gets through in an hour or so is
     // refused with the keys that set it.
     const double steps = parameters.integration.end_time / simulation->time_step();
-    if (steps > largest_dem_steps)
+    if (!dynamic && steps > largest_dem_steps)
+      throw rundir::InputError(scene.source() + ": Integration/end time = " + scene.get("Integration", "end time") +
+                               " takes " + std::to_string(static_cast<long long>(std::min(steps, 1e18))) +
+                               " load steps of Integration/load step = " + scene.get("Integration", "load step") +
+                               "; at most " + std::to_string(static_cast<long long>(largest_dem_steps)) +
+                               ": raise the load step");
+    if (dynamic && steps > largest_dem_steps)
       {
         std::ostringstream step;
         step << simulation->time_step();
@@ -75,6 +82,8 @@ namespace swellcheck::pipeline
     // field's largest value; alpha D^exponent with a size exponent), and a
     // bond yields at f_n^y / E_n. A larger step breaks bonds by the step,
     // not by the load (the paper's rate moves about 2e-4 of the range per step).
+    // The quasi-static method locates each break inside its increment.
+    if (dynamic)
     {
       const dem::Particles &p = sample.particles;
       double                largest_rate = 0.0;
@@ -198,15 +207,37 @@ namespace swellcheck::pipeline
       {"snapshot_files_s", snapshot_files.seconds_writing()},
       // The threads the loops ran on: one below dem::parallel_threshold.
       {"threads", dem::run_in_parallel(particles) ? dem::thread_count() : 1u},
-      {"particle_steps_per_second", stepping_s > 0.0 ? particle_steps / stepping_s : 0.0}};
+      {"particle_steps_per_second", stepping_s > 0.0 ? particle_steps / stepping_s : 0.0},
+      {"method", dem::to_string(parameters.integration.method)}};
+    if (parameters.integration.method == dem::IntegrationMethod::quasi_static)
+      info["quasi_static"] = {{"load_step", parameters.integration.load_step},
+                              {"equilibrium_tolerance", parameters.integration.equilibrium_tolerance},
+                              {"equilibria", result.equilibrium.solves},
+                              {"newton_iterations", result.equilibrium.newton_iterations},
+                              {"conjugate_gradient_iterations", result.equilibrium.linear_iterations},
+                              {"factorisations", result.equilibrium.factorisations},
+                              {"factorisation_s", result.equilibrium.factorisation_s},
+                              {"factor_nonzeros", result.equilibrium.factor_nonzeros},
+                              {"line_search_halvings", result.equilibrium.halvings},
+                              {"relaxations", result.equilibrium.relaxations}};
+    if (!result.stop_detail.empty())
+      info["stop_detail"] = result.stop_detail;
     if (result.swelling_particle >= 0)
       info["swelling_particle"] = result.swelling_particle;
     run.directory.write_text("dem/run.json", info.dump(2) + "\n");
-    *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
-             << result.time_step / result.critical_time_step << " of critical), stopped at t = "
-             << result.final_state.time << " (" << dem::to_string(result.stop_reason) << "), "
-             << result.breaks.size() << " broken bonds, " << wall.count() << " s ("
+    if (parameters.integration.method == dem::IntegrationMethod::quasi_static)
+      *run.log << "  dem (quasi-static): " << result.steps << " loads (load step " << result.time_step << "), "
+               << result.equilibrium.solves << " equilibria, " << result.equilibrium.newton_iterations << " Newton and "
+               << result.equilibrium.linear_iterations << " conjugate-gradient iterations, " << result.equilibrium.factorisations
+               << " factorisations";
+    else
+      *run.log << "  dem: " << result.steps << " steps of " << result.time_step << " ("
+               << result.time_step / result.critical_time_step << " of critical)";
+    *run.log << ", stopped at t = " << result.final_state.time << " (" << dem::to_string(result.stop_reason)
+             << "), " << result.breaks.size() << " broken bonds, " << wall.count() << " s ("
              << snapshot_files.seconds_writing() << " s of it writing snapshots)\n";
+    if (!result.stop_detail.empty())
+      *run.log << "  dem: " << result.stop_detail << "\n";
   }
   void use_threads(const unsigned threads)
   {

@@ -27,6 +27,25 @@ namespace swellcheck::pipeline
     return begin_scene_run(scene_name, out, log, "");
   }
 
+  namespace
+  {
+    std::vector<std::string> &overrides_of_process()
+    {
+      static std::vector<std::string> overrides;
+      return overrides;
+    }
+  } // namespace
+
+  void use_scene_overrides(std::vector<std::string> overrides)
+  {
+    overrides_of_process() = std::move(overrides);
+  }
+
+  const std::vector<std::string> &scene_overrides()
+  {
+    return overrides_of_process();
+  }
+
   std::string engine_run_name(const std::string &scene_name, const std::string &engine)
   {
     return engine == "swellcheck" ? scene_name : scene_name + "-" + engine;
@@ -35,7 +54,7 @@ namespace swellcheck::pipeline
   SceneRun begin_scene_run(const std::string &scene_name, const std::filesystem::path &out,
                            std::ostream &log, const std::string &run_suffix)
   {
-    Scene        scene = Scene::load(scene_name);
+    Scene        scene = Scene::load(scene_name, scene_overrides());
     rundir::require_writable_directory(out, "--out");
     rundir::RunDirectory directory(out, scene.name() + run_suffix);
     directory.invalidate_verdicts();
@@ -83,7 +102,7 @@ namespace swellcheck::pipeline
     std::map<std::string, std::string> run_of; // run name -> the scene that gives it
     for (const auto &name : scene_names)
       {
-        const Scene scene = Scene::load(name);
+        const Scene scene = Scene::load(name, scene_overrides());
         const auto [it, added] = run_of.emplace(scene.name(), name);
         if (!added)
           throw rundir::InputError("scenes '" + it->second + "' and '" + name + "' would both write " +

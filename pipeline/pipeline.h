@@ -90,6 +90,11 @@ namespace swellcheck::pipeline
   /// have the same bits for any count (dem/threads.h).
   void use_threads(unsigned threads);
 
+  /// Values set over every scene this process loads for a run (the command
+  /// line's --set Section/key=value, Scene::load); none by default.
+  void use_scene_overrides(std::vector<std::string> overrides);
+  const std::vector<std::string> &scene_overrides();
+
   /// Cores this process may run on.
   unsigned available_cores();
 

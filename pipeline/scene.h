@@ -64,6 +64,11 @@ namespace swellcheck::pipeline
     /// Throws InputError naming the file, the line or key and what was
     /// expected.
     static Scene load(const std::string &name_or_path);
+    /// The same with the values of `overrides` set over the scene's, each
+    /// "Section/key=value" (the command line's --set), before the scene's
+    /// rules are checked; a key the scene has not, or a value outside its
+    /// pattern, is refused naming the override.
+    static Scene load(const std::string &name_or_path, const std::vector<std::string> &overrides);
 
     static const std::vector<BuiltinScene> &builtin_scenes();
     /// Every declared entry, in declaration order.

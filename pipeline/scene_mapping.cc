@@ -48,6 +48,9 @@ namespace swellcheck::pipeline
     out.integration.allow_unstable_time_step =
       p.get_bool({"Integration"}, "allow unstable time step");
     out.integration.end_time = p.get_double({"Integration"}, "end time");
+    out.integration.method   = dem::integration_method_from_string(p.get({"Integration"}, "method"));
+    out.integration.load_step = p.get_double({"Integration"}, "load step");
+    out.integration.equilibrium_tolerance = p.get_double({"Integration"}, "equilibrium tolerance");
     out.integration.end_condition =
       dem::end_condition_from_string(p.get({"Integration"}, "end condition"));
     out.integration.neighbour_skin  = p.get_double({"Integration"}, "neighbour skin");

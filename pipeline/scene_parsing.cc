@@ -190,6 +190,11 @@ namespace swellcheck::pipeline
 
   Scene Scene::load(const std::string &name_or_path)
   {
+    return load(name_or_path, {});
+  }
+
+  Scene Scene::load(const std::string &name_or_path, const std::vector<std::string> &overrides)
+  {
     namespace fs = std::filesystem;
     const auto builtin = std::find_if(Scene::builtin_scenes().begin(), Scene::builtin_scenes().end(),
                                       [&](const BuiltinScene &s) { return s.name == name_or_path; });
@@ -258,6 +263,30 @@ namespace swellcheck::pipeline
       {
         throw rundir::InputError(file + ": " + one_line(error.what()));
       }
+    for (const std::string &item : overrides)
+      {
+        const std::size_t slash = item.find('/'), equals = item.find('=');
+        if (slash == std::string::npos || equals == std::string::npos || slash == 0 || equals < slash + 2)
+          throw rundir::InputError("--set " + rundir::printable(item, 200) +
+                                   ": expected Section/key=value, e.g. Integration/method=quasi-static");
+        const std::string section = item.substr(0, slash), key = item.substr(slash + 1, equals - slash - 1);
+        const std::string value = item.substr(equals + 1);
+        try
+          {
+            scene.prm_->enter_subsection(section);
+            scene.prm_->set(key, value);
+            scene.prm_->leave_subsection();
+          }
+        catch (const dealii::ExceptionBase &error)
+          {
+            throw rundir::InputError("--set " + rundir::printable(item, 200) + ": " + section + "/" + key +
+                                     " is not a scene key, or '" + rundir::printable(value, 100) +
+                                     "' is not one of its values (swellcheck params SCENE lists them): " +
+                                     deal_ii_message(error));
+          }
+      }
+    if (!overrides.empty())
+      file += " with --set";
     refuse_keys_without_effect(scene, file);
     // The modules' own rules, at once: a scene that a stage would refuse
     // is refused before the first stage writes anything.

@@ -114,6 +114,17 @@ namespace swellcheck::pipeline
           "(`swellcheck study adequacy`).");
 
     // --- Integration: the DEM time stepping.
+    entry("Integration", "method", dem::to_string(dem.integration.method), Patterns::Selection("dynamic|quasi-static"),
+          "dynamic: explicit DEM (velocity-Verlet, damping); quasi-static: the bonded network's static "
+          "equilibrium solved directly at each load, bonds broken one event at a time (no inertia, "
+          "no damping; broken bonds and new contacts repel without friction).");
+    entry("Integration", "load step", text(dem.integration.load_step), Patterns::Double(1e-12, 1e12),
+          "Quasi-static: largest time (load) increment between two equilibria; a break is located "
+          "exactly inside it, so it sets the series' resolution, not the breaks'.");
+    entry("Integration", "equilibrium tolerance", text(dem.integration.equilibrium_tolerance),
+          Patterns::Double(1e-15, 0.1),
+          "Quasi-static: largest unbalanced force (and torque / radius) on a disk at equilibrium, as a "
+          "fraction of Contact/normal yield force.");
     entry("Integration", "time step fraction", text(dem.integration.time_step_fraction), Patterns::Double(1e-9, 100.0),
           "Time step as a fraction of the critical one (above 1 is refused unless allowed). "
           "0.5: its error on E and R(t) is below 1e-4, `swellcheck study work-precision`.");

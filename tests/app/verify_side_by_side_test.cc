@@ -77,3 +77,33 @@ namespace swellcheck::app
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "parallel" / "checks.xml"));
   }
 } // namespace swellcheck::app
+
+namespace swellcheck::app
+{
+  TEST(VerifyQuasiStatic, ScenesRunByTheQuasiStaticMethodPassAndSaySo)
+  {
+    // --set reaches every scene, in this process and in the side-by-side
+    // children: each run's used.prm, run.json and verdict say which method.
+    testing::ScratchDirectory dir;
+    const auto run = run_binary("verify small-swelling uniform --set Integration/method=quasi-static --jobs 2 --out " +
+                                dir.path().string());
+    EXPECT_EQ(run.status, 0) << run.output;
+    for (const char *scene : {"small-swelling", "uniform"})
+      {
+        const auto info = nlohmann::json::parse(testing::read_file(dir.path() / scene / "dem/run.json"));
+        EXPECT_EQ(info.at("method"), "quasi-static") << scene;
+        EXPECT_GT(info.at("quasi_static").at("equilibria").get<int>(), 0) << scene;
+        EXPECT_NE(testing::read_file(dir.path() / scene / "used.prm").find("set method"), std::string::npos);
+        const auto summary = nlohmann::json::parse(testing::read_file(dir.path() / scene / "summary.json"));
+        EXPECT_EQ(summary.at("verdict"), "pass") << scene;
+      }
+    // A key the scenes do not have, or a value outside its pattern: bad input.
+    const auto unknown = run_binary("verify small-swelling --set Integration/methd=quasi-static --out " +
+                                    dir.path().string());
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.output.find("Integration/methd is not a scene key"), std::string::npos) << unknown.output;
+    const auto wrong = run_binary("dem small-swelling --set Integration/method=static --out " + dir.path().string());
+    EXPECT_EQ(wrong.status, 2);
+    EXPECT_NE(wrong.output.find("does not match"), std::string::npos) << wrong.output;
+  }
+} // namespace swellcheck::app

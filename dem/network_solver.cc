@@ -1,0 +1,380 @@
+#include "dem/network_solver.h"
+
+#include "dem/network_stiffness.h"
+#include "dem/numerical_instability.h"
+#include "dem/static_relaxation.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace swellcheck::dem
+{
+  namespace
+  {
+    // Newton iterations before an equilibrium counts as not reached (a
+    // well-posed increment takes two to five).
+    constexpr unsigned most_newton_iterations = 100;
+    // Each Newton step's linear solve: relative residual, and the
+    // conjugate-gradient iterations allowed on the old factorisation before
+    // a new one is made.
+    constexpr double   linear_tolerance = 1e-8;
+    constexpr unsigned iterations_before_refactorising = 10;
+    // A strength no action reaches: the residual evaluations never break a
+    // bond (the run breaks them, one event at a time). 1e100, not the
+    // largest double, so that its inverse and squares stay normal numbers.
+    constexpr double unbreakable = 1e100;
+    // The line search: the largest rotation of a disk in one step, and the
+    // halvings of a step that does not lower the residual.
+    constexpr double   most_turn     = 0.05;
+    constexpr unsigned most_halvings = 10;
+    // A Newton iteration is stalled when its line search halves the step
+    // this often; after stalled_iterations of them a damped relaxation to
+    // relaxation_tolerance (unbalanced over mean contact force) takes over
+    // for a while, most_relaxations times per equilibrium at most.
+    constexpr unsigned stalled_halvings   = 6;
+    constexpr unsigned stalled_iterations = 3;
+    constexpr unsigned most_relaxations   = 3;
+    constexpr double   relaxation_tolerance = 1e-3;
+    // Passes of a step's contact set (each a linear solve).
+    constexpr unsigned most_contact_passes = 5;
+
+    /// The three momenta of the disks' steps, as unit vectors c_m over the
+    /// unknowns (u, v, w of each disk): c_x.du = sum m du_x (linear momentum
+    /// along x), c_y, and c_r.du = sum (m (r - r_c) x du + I w) (angular
+    /// momentum about the centre of mass r_c), orthonormalised. The dynamic
+    /// run, from rest and without external force, keeps all three at zero:
+    /// its centre of mass stays and it does not turn; a quasi-static step
+    /// keeps them too. (The gradient field is fixed in space, so a drift of
+    /// the sample against it would change the load.)
+    Eigen::Matrix<double, Eigen::Dynamic, 3> momentum_directions(const Particles &p)
+    {
+      const std::size_t n = p.size();
+      double mass = 0.0, cx = 0.0, cy = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          mass += p.mass[k];
+          cx += p.mass[k] * p.x[k];
+          cy += p.mass[k] * p.y[k];
+        }
+      cx /= mass;
+      cy /= mass;
+      Eigen::Matrix<double, Eigen::Dynamic, 3> c = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(3 * n, 3);
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const Eigen::Index d = Eigen::Index(3 * k);
+          c(d, 0)     = p.mass[k];
+          c(d + 1, 1) = p.mass[k];
+          c(d, 2)     = -p.mass[k] * (p.y[k] - cy);
+          c(d + 1, 2) = p.mass[k] * (p.x[k] - cx);
+          c(d + 2, 2) = p.inertia[k];
+        }
+      // Gram-Schmidt (the columns are independent: three different momenta).
+      for (int m = 0; m < 3; ++m)
+        {
+          for (int l = 0; l < m; ++l)
+            c.col(m) -= c.col(l).dot(c.col(m)) * c.col(l);
+          c.col(m).normalize();
+        }
+      return c;
+    }
+  } // namespace
+
+  BondAction bond_action_of(const System &s, const std::size_t k, const BondStiffness &stiffness)
+  {
+    const Particles &p = s.particles;
+    const Bonds &b = s.bonds;
+    const auto end = [&](const std::uint32_t q, const double arm_x, const double arm_y) {
+      return BondEnd{p.x[q], p.y[q], std::cos(p.rotation[q]), std::sin(p.rotation[q]), p.rotation[q],
+                     0.5 * p.diameter[q], arm_x, arm_y};
+    };
+    return evaluate_bond(end(b.i[k], b.arm_i_x[k], b.arm_i_y[k]), end(b.j[k], b.arm_j_x[k], b.arm_j_y[k]),
+                         b.rotation_reference[k], stiffness);
+  }
+
+  MostLoadedBond most_loaded_bond(const System &s, const ContactLaw &law)
+  {
+    const YieldSurface surface(law.strength);
+    MostLoadedBond most;
+    for (std::size_t k = 0; k < s.bonds.size(); ++k)
+      {
+        const double zeta = bond_yield_function(bond_action_of(s, k, law.stiffness), surface);
+        if (!most.found || zeta > most.zeta)
+          most = {k, zeta, true};
+      }
+    return most;
+  }
+
+  struct NetworkSolver::Factorisation
+  {
+    // Eigen's simplicial LDL^T (AMD ordering): no BLAS, so its results do
+    // not depend on a BLAS's threads. (CHOLMOD's supernodal LL^T, measured
+    // on a 3200-disk network: 26 ms a factorisation against 33, but with
+    // Debian's threaded OpenBLAS its bits changed with OPENBLAS_NUM_THREADS.)
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
+  };
+
+  NetworkSolver::NetworkSolver(const ContactParameters &contact, const double force_tolerance)
+    : contact_(contact)
+    , law_at_rest_(make_contact_law(contact))
+    , force_tolerance_(force_tolerance)
+    , shift_(1e-12 * contact.normal_stiffness)
+    , preconditioner_shift_(1e-6 * contact.normal_stiffness)
+  {
+    if (!(force_tolerance > 0.0))
+      throw std::invalid_argument("NetworkSolver: the force tolerance must be > 0");
+    law_at_rest_.damping_ratio = 0.0;
+    law_at_rest_.strength      = {unbreakable, unbreakable, unbreakable};
+  }
+
+  NetworkSolver::~NetworkSolver() = default;
+
+  ContactEvaluation NetworkSolver::equilibrate(System &s, NeighbourGrid &grid)
+  {
+    ++statistics_.solves;
+    Particles &p = s.particles;
+    const std::size_t n = p.size();
+    const Eigen::Index dofs = Eigen::Index(3 * n);
+    Eigen::VectorXd force(dofs), step(dofs);
+    std::vector<BreakRecord> none;
+    const auto factorise = [&](const LinearisedNetwork &network) {
+      const auto start = std::chrono::steady_clock::now();
+      if (!factorisation_)
+        factorisation_ = std::make_unique<Factorisation>();
+      // The pattern changes with the contacts and the breaks: analysed anew.
+      factorisation_->cholesky.compute(network.assemble(preconditioner_shift_));
+      if (factorisation_->cholesky.info() != Eigen::Success)
+        throw NumericalInstability("quasi-static solver: the factorisation of the network's stiffness failed");
+      ++statistics_.factorisations;
+      statistics_.factor_nonzeros = std::size_t(factorisation_->cholesky.matrixL().nestedExpression().nonZeros());
+      statistics_.factorisation_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    // One evaluation of the exact residual: the forces into `force`, the
+    // largest (torques per radius) and the sum of squares, the line search's merit.
+    struct Residual
+    {
+      ContactEvaluation evaluation;
+      double            largest, merit;
+    };
+    const auto evaluate = [&]() {
+      update_frictional_contacts(s, grid);
+      Residual r{evaluate_contacts(s, law_at_rest_, 0.0, 0.0, 0, none), 0.0, 0.0};
+      if (!none.empty())
+        throw std::logic_error("quasi-static solver: a residual evaluation broke a bond");
+      const ParticleLoads &loads = s.loads;
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const double torque_per_radius = loads.torque[k] / (0.5 * p.diameter[k]);
+          force[Eigen::Index(3 * k)]     = loads.fx[k];
+          force[Eigen::Index(3 * k + 1)] = loads.fy[k];
+          force[Eigen::Index(3 * k + 2)] = loads.torque[k];
+          r.largest = std::max({r.largest, std::abs(loads.fx[k]), std::abs(loads.fy[k]), std::abs(torque_per_radius)});
+          r.merit += loads.fx[k] * loads.fx[k] + loads.fy[k] * loads.fy[k] + torque_per_radius * torque_per_radius;
+        }
+      return r;
+    };
+    Residual current = evaluate();
+    std::vector<double> x0, y0, rotation0;
+    unsigned stalled = 0, relaxations = 0;
+    for (unsigned iteration = 0;; ++iteration)
+      {
+        const double largest = current.largest;
+        if (!std::isfinite(largest))
+          throw NumericalInstability("quasi-static solver: the unbalanced forces are no longer finite");
+        if (largest <= force_tolerance_)
+          return current.evaluation;
+        if (iteration == most_newton_iterations)
+          {
+            std::ostringstream message;
+            message << "quasi-static solver: no equilibrium after " << most_newton_iterations
+                    << " Newton iterations (largest unbalanced force " << largest << ", tolerance "
+                    << force_tolerance_ << "): the network may have lost its stability "
+                                           "(Integration/equilibrium tolerance, or the dynamic method)";
+            throw EquilibriumLost(message.str());
+          }
+        ++statistics_.newton_iterations;
+
+        // The contacts' overlaps (< 0: a gap) and normals now, and which
+        // act in the step: the touching ones at first, then those whose
+        // overlap the step leaves positive (a semi-smooth Newton step on
+        // the piecewise-linear repulsion, E_n max(0, overlap): a step that
+        // closes a gap meets the contact instead of passing through it).
+        const FrictionalContacts &c = s.contacts;
+        const double kn = law_at_rest_.stiffness.normal;
+        std::vector<double> overlap(c.size()), normal_x(c.size()), normal_y(c.size());
+        std::vector<char> acting(c.size());
+        for (std::size_t k = 0; k < c.size(); ++k)
+          {
+            const std::uint32_t i = c.i[k], j = c.j[k];
+            const double lx = p.x[j] - p.x[i], ly = p.y[j] - p.y[i], length = std::hypot(lx, ly);
+            overlap[k]  = (1.0 - c.reference_overlap[k]) * 0.5 * (p.diameter[i] + p.diameter[j]) - length;
+            normal_x[k] = lx / length;
+            normal_y[k] = ly / length;
+            acting[k]   = overlap[k] > 0.0;
+          }
+        LinearisedNetwork network(p, s.bonds, law_at_rest_.stiffness);
+        const Eigen::Matrix<double, Eigen::Dynamic, 3> rigid = momentum_directions(p);
+        const double penalty = kn;
+        const auto apply = [&](const Eigen::VectorXd &v, Eigen::VectorXd &y) {
+          network.apply(v, y);
+          y += shift_ * v + penalty * (rigid * (rigid.transpose() * v));
+        };
+        const auto precondition = [&](const Eigen::VectorXd &r, Eigen::VectorXd &z) {
+          z = factorisation_->cholesky.solve(r);
+        };
+        step.setZero();
+        Eigen::VectorXd rhs(dofs);
+        for (unsigned pass = 0; pass < most_contact_passes; ++pass)
+          {
+            network.clear_contacts();
+            rhs = force;
+            for (std::size_t k = 0; k < c.size(); ++k)
+              {
+                const bool touching = overlap[k] > 0.0;
+                if (acting[k])
+                  network.add_contact(c.i[k], c.j[k], normal_x[k], normal_y[k]);
+                if (bool(acting[k]) == touching)
+                  continue;
+                // The model's force E_n (overlap - c.du) differs from the
+                // residual's by E_n overlap c: added for a gap that closes,
+                // removed for a touching contact that opens.
+                const double f = (acting[k] ? 1.0 : -1.0) * kn * overlap[k];
+                const Eigen::Index di = 3 * Eigen::Index(c.i[k]), dj = 3 * Eigen::Index(c.j[k]);
+                rhs[dj] += f * normal_x[k];
+                rhs[dj + 1] += f * normal_y[k];
+                rhs[di] -= f * normal_x[k];
+                rhs[di + 1] -= f * normal_y[k];
+              }
+            network_bytes_ = network.memory_bytes();
+            if (!factorisation_)
+              factorise(network);
+            ConjugateGradientsOutcome solve =
+              conjugate_gradients(apply, precondition, rhs, step, linear_tolerance, iterations_before_refactorising);
+            statistics_.linear_iterations += solve.iterations;
+            if (!(solve.relative_residual <= linear_tolerance))
+              {
+                // The network has drifted from the factorised one: a new one.
+                factorise(network);
+                solve = conjugate_gradients(apply, precondition, rhs, step, linear_tolerance,
+                                            iterations_before_refactorising);
+                statistics_.linear_iterations += solve.iterations;
+              }
+            bool changed = false;
+            for (std::size_t k = 0; k < c.size(); ++k)
+              {
+                const Eigen::Index di = 3 * Eigen::Index(c.i[k]), dj = 3 * Eigen::Index(c.j[k]);
+                const double after = overlap[k] + normal_x[k] * (step[di] - step[dj]) +
+                                     normal_y[k] * (step[di + 1] - step[dj + 1]);
+                if ((after > 0.0) != bool(acting[k]))
+                  {
+                    acting[k] = after > 0.0;
+                    changed   = true;
+                  }
+              }
+            if (!changed)
+              break;
+          }
+        // A step moves no disk by more than a quarter of the neighbour skin
+        // nor turns one by more than 0.05 rad (the linearisation's range:
+        // a step on a mechanism, a loose disk or fragment that the contacts
+        // alone hold, may be far larger), and is halved until the residual
+        // decreases (at most most_halvings times: then taken as it is).
+        double largest_move = 0.0, largest_turn = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            largest_move = std::max(largest_move, std::hypot(step[Eigen::Index(3 * k)], step[Eigen::Index(3 * k + 1)]));
+            largest_turn = std::max(largest_turn, std::abs(step[Eigen::Index(3 * k + 2)]));
+          }
+        double scale = std::min({1.0, 0.25 * grid.skin() / largest_move, most_turn / largest_turn});
+        x0 = p.x;
+        y0 = p.y;
+        rotation0 = p.rotation;
+        for (unsigned halving = 0;; ++halving)
+          {
+            for (std::size_t k = 0; k < n; ++k)
+              {
+                p.x[k]        = x0[k] + scale * step[Eigen::Index(3 * k)];
+                p.y[k]        = y0[k] + scale * step[Eigen::Index(3 * k + 1)];
+                p.rotation[k] = rotation0[k] + scale * step[Eigen::Index(3 * k + 2)];
+              }
+            Residual trial = evaluate();
+            const double energy = current.evaluation.elastic_bond_energy + current.evaluation.elastic_frictional_energy;
+            const double trial_energy = trial.evaluation.elastic_bond_energy + trial.evaluation.elastic_frictional_energy;
+            // The energy decides far from equilibrium (where the residual
+            // may rise along a descent direction: a contact closes), the
+            // residual near it (where the energy's change is round-off).
+            if (trial.merit < current.merit || trial_energy < energy - 1e-12 * std::abs(energy) ||
+                halving == most_halvings)
+              {
+                current = trial;
+                break;
+              }
+            ++statistics_.halvings;
+            scale *= 0.5;
+            if (halving + 1 == stalled_halvings)
+              ++stalled;
+          }
+        // Newton has stalled: the network near a loss of stability (a
+        // fragment that the frictionless contacts barely hold, a chain
+        // that buckles), where the nearest equilibrium is not in reach of
+        // its steps. Damped dynamics find it, as the dynamic method would;
+        // Newton then finishes.
+        if (stalled >= stalled_iterations && relaxations < most_relaxations)
+          {
+            relax(s);
+            ++relaxations;
+            stalled = 0;
+            current = evaluate();
+          }
+      }
+  }
+
+  void NetworkSolver::relax(System &s)
+  {
+    ++statistics_.relaxations;
+    const Particles &p = s.particles;
+    double cx = 0.0, cy = 0.0, radius = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      {
+        cx += p.x[k] / double(p.size());
+        cy += p.y[k] / double(p.size());
+      }
+    for (std::size_t k = 0; k < p.size(); ++k)
+      radius = std::max(radius, std::hypot(p.x[k] - cx, p.y[k] - cy) + 0.5 * p.diameter[k]);
+    RelaxationSettings settings;
+    settings.tolerance = relaxation_tolerance;
+    settings.drag_rate = slow_mode_drag_rate(p, contact_.normal_stiffness, radius);
+    // Damped, and unbreakable: the run breaks bonds, one event at a time.
+    ContactLaw law = law_at_rest_;
+    law.damping_ratio = contact_.damping_ratio;
+    try
+      {
+        relax_to_equilibrium(s, law, contact_, settings, "quasi-static solver (damped relaxation of a stalled Newton iteration)");
+      }
+    catch (const std::runtime_error &error)
+      {
+        throw EquilibriumLost(error.what());
+      }
+    Particles &q = s.particles;
+    std::fill(q.vx.begin(), q.vx.end(), 0.0);
+    std::fill(q.vy.begin(), q.vy.end(), 0.0);
+    std::fill(q.omega.begin(), q.omega.end(), 0.0);
+    s.set_predicted_velocities_to_current();
+  }
+
+  std::size_t NetworkSolver::memory_bytes() const
+  {
+    // L's values and row indices, its column pointers, and the ordering.
+    const std::size_t factor =
+      factorisation_ ? statistics_.factor_nonzeros * (sizeof(double) + sizeof(int)) +
+                         std::size_t(factorisation_->cholesky.rows()) * (3 * sizeof(int) + sizeof(double)) :
+                       0;
+    return factor + network_bytes_;
+  }
+} // namespace swellcheck::dem
