@@ -81,7 +81,10 @@ namespace swellcheck::pipeline
     // Who wrote the DEM files (summary.json's dem_engine; the report names it).
     nlohmann::json dem_engine_json(const rundir::DemEngine &engine)
     {
-      return {{"name", engine.name}, {"version", engine.version}, {"dem_contract", engine.contract}};
+      return {{"name", engine.name},
+              {"version", engine.version},
+              {"dem_contract", engine.contract},
+              {"method", engine.method}};
     }
 
     nlohmann::json read_json_if_exists(const std::filesystem::path &path)

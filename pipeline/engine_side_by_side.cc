@@ -122,6 +122,9 @@ namespace swellcheck::pipeline
     n.engine  = engine != summary.end() && engine->is_object()
                   ? engine->value("name", "swellcheck") + " " + engine->value("version", "")
                   : "swellcheck";
+    // The method, when it is not the dynamic default (two methods of one engine).
+    if (engine != summary.end() && engine->is_object() && engine->value("method", "dynamic") != "dynamic")
+      n.engine += " (" + engine->value("method", "") + ")";
     n.verdict    = summary.value("verdict", "unknown");
     n.yield_rule = run.value("yield_rule", "zeta");
     n.E              = number_in(summary, "fit", "E");
@@ -183,13 +186,27 @@ namespace swellcheck::pipeline
       throw rundir::InputError((other / "sample/sample.json").string() + ": another sample (hash " + hash_of(other) +
                                ") than " + (reference / "sample/sample.json").string() + " (hash " +
                                hash_of(reference) + "): the engines are compared on the same sample only");
-    // The same scene: one used.prm (paper-swelling and paper-shrinkage
-    // share a sample, not a scene).
-    if (rundir::read_text_file(reference / "used.prm") != rundir::read_text_file(other / "used.prm"))
-      throw rundir::InputError((other / "used.prm").string() + ": another scene than " +
-                               (reference / "used.prm").string() + " (the two differ): the engines are compared "
-                               "on the same scene only");
-    const Scene                 scene = Scene::load((reference / "used.prm").string());
+    // The same scene (paper-swelling and paper-shrinkage share a sample,
+    // not a scene), run by either method: every value of the two used.prm
+    // agrees but the method's own (dynamic against quasi-static is the
+    // comparison of the two discrete methods).
+    const Scene scene = Scene::load((reference / "used.prm").string());
+    {
+      const Scene other_scene = Scene::load((other / "used.prm").string());
+      for (const ParameterEntry &entry : Scene::declared_entries())
+        {
+          if (entry.section == "Integration" &&
+              (entry.name == "method" || entry.name == "load step" || entry.name == "equilibrium tolerance"))
+            continue;
+          if (scene.get(entry.section, entry.name) != other_scene.get(entry.section, entry.name))
+            throw rundir::InputError((other / "used.prm").string() + ": another scene than " +
+                                     (reference / "used.prm").string() + " (" + entry.section + "/" + entry.name +
+                                     " = " + rundir::printable(other_scene.get(entry.section, entry.name)) +
+                                     " against " + rundir::printable(scene.get(entry.section, entry.name)) +
+                                     "): the runs are compared on the same scene only (the integration method "
+                                     "may differ)");
+        }
+    }
     const dem::ContactParameters law  = scene.dem_parameters().contact;
     compare::EngineRunNumbers s = read_engine_run(reference);
     compare::EngineRunNumbers o = read_engine_run(other);

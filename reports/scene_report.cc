@@ -471,8 +471,13 @@ namespace swellcheck::reports
       const std::string version = text_at(engine, "version", "");
       return "<p>DEM files written by <b>" + html_escape(text_at(engine, "name", "unknown")) + "</b>" +
              (version.empty() ? std::string() : " " + html_escape(version)) + " (DEM contract " +
-             (engine.contains("dem_contract") ? engine["dem_contract"].dump() : std::string("?")) +
-             ").</p>\n";
+             (engine.contains("dem_contract") ? engine["dem_contract"].dump() : std::string("?")) + "), " +
+             (text_at(engine, "method", "dynamic") == "quasi-static" ?
+                std::string("by the <b>quasi-static</b> method: the bonded network in static equilibrium at "
+                            "each load, breaks located on the yield surface one event at a time (no inertia, "
+                            "no damping; broken bonds repel without friction)") :
+                std::string("by the <b>dynamic</b> method: explicit DEM (velocity-Verlet, viscous damping)")) +
+             ".</p>\n";
     }
 
     // The page's header: scene, verdict, what the scene is (HTML), the units,

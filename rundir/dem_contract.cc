@@ -100,6 +100,10 @@ namespace swellcheck::rundir
     };
     text("engine", engine.name);
     text("engine_version", engine.version);
+    text("method", engine.method);
+    if (engine.method != "dynamic" && engine.method != "quasi-static")
+      throw InputError(path.string() + ": key 'method' must be \"dynamic\" or \"quasi-static\", not \"" +
+                       printable(engine.method, 100) + "\"");
     if (json.contains("dem_contract"))
       {
         if (!json["dem_contract"].is_number_integer())

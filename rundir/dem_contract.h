@@ -34,6 +34,9 @@ namespace swellcheck::rundir
     std::string name;
     std::string version;
     int         contract = dem_contract_version;
+    /// run.json's optional `method`: "dynamic" (explicit DEM, the default)
+    /// or "quasi-static" (static equilibrium at each load).
+    std::string method = "dynamic";
   };
 
   /// dem/run.json's engine; a run.json without the keys is swellcheck's from

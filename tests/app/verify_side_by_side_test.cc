@@ -96,6 +96,10 @@ namespace swellcheck::app
         EXPECT_NE(testing::read_file(dir.path() / scene / "used.prm").find("set method"), std::string::npos);
         const auto summary = nlohmann::json::parse(testing::read_file(dir.path() / scene / "summary.json"));
         EXPECT_EQ(summary.at("verdict"), "pass") << scene;
+        EXPECT_EQ(summary.at("dem_engine").at("method"), "quasi-static") << scene;
+        EXPECT_NE(testing::read_file(dir.path() / scene / "report/index.html").find("by the <b>quasi-static</b> method"),
+                  std::string::npos)
+          << scene;
       }
     // A key the scenes do not have, or a value outside its pattern: bad input.
     const auto unknown = run_binary("verify small-swelling --set Integration/methd=quasi-static --out " +
