@@ -4,6 +4,8 @@
 // observed order of convergence against the finest step.
 #include "reports/html_page.h"
 #include "studies/study_dem_sweeps.h"
+#include "rundir/csv_reader.h"
+#include "rundir/csv_writer.h"
 
 #include <gsl/gsl_fit.h>
 
@@ -56,6 +58,77 @@ namespace swellcheck::studies
           best = &p;
       return best;
     }
+
+    /// A run's R(t) (dem/series.csv) and first break time (NaN if none).
+    struct RunCurve
+    {
+      std::vector<double> t, R;
+      double              first_break = NAN;
+    };
+
+    RunCurve run_curve(const StudyMember &m)
+    {
+      RunCurve c;
+      const auto series = rundir::CsvTable::read(m.directory / "dem" / "series.csv");
+      for (std::size_t k = 0; k < series.rows(); ++k)
+        {
+          c.t.push_back(series.number(k, "t"));
+          c.R.push_back(series.number(k, "R"));
+        }
+      const auto breaks = rundir::CsvTable::read(m.directory / "dem" / "breaks.csv");
+      if (breaks.rows() > 0)
+        c.first_break = breaks.number(0, "t");
+      return c;
+    }
+
+    /// The dynamic run's differences to the quasi-static one, both read on
+    /// the load alpha t (the quasi-static equilibria depend on it alone):
+    /// E, R before the first break (over the quasi-static growth), and
+    /// the load of the first break.
+    struct MethodDifference
+    {
+      double alpha = NAN, E = NAN, R = NAN, first_break = NAN, wall_s = NAN;
+    };
+
+    MethodDifference method_difference(const SweepPoint &dynamic, const StudyMember &quasi_static,
+                                       const double quasi_static_rate)
+    {
+      MethodDifference d;
+      d.alpha  = dynamic.value;
+      d.wall_s = dynamic.member.dem_wall_s;
+      if (!dynamic.member.failure.empty() || !quasi_static.failure.empty())
+        return d;
+      const double E_q = quasi_static.summary.at("fit").value("E", NAN);
+      d.E = std::abs(dynamic.member.summary.at("fit").value("E", NAN) / E_q - 1.0);
+      const RunCurve a = run_curve(dynamic.member), q = run_curve(quasi_static);
+      const double   until = std::min(std::isfinite(a.first_break) ? a.first_break * dynamic.value : INFINITY,
+                                      std::isfinite(q.first_break) ? q.first_break * quasi_static_rate : INFINITY);
+      double largest = 0.0, growth = 0.0;
+      for (std::size_t k = 0; k < a.t.size(); ++k)
+        {
+          const double load = a.t[k] * dynamic.value;
+          if (load > until || load > q.t.back() * quasi_static_rate)
+            break;
+          // The quasi-static R at this load, linearly between its equilibria.
+          const double time = load / quasi_static_rate;
+          const auto   hi   = std::lower_bound(q.t.begin(), q.t.end(), time);
+          if (hi == q.t.begin() || hi == q.t.end())
+            continue;
+          const std::size_t j = std::size_t(hi - q.t.begin());
+          // Rows from the first break on are after its avalanche: not read.
+          if (std::isfinite(q.first_break) && q.t[j] >= q.first_break)
+            continue;
+          const double w = (time - q.t[j - 1]) / (q.t[j] - q.t[j - 1]);
+          const double R_q = (1.0 - w) * q.R[j - 1] + w * q.R[j];
+          largest = std::max(largest, std::abs(a.R[k] - R_q));
+          growth  = std::max(growth, std::abs(R_q - q.R.front()));
+        }
+      if (growth > 0.0)
+        d.R = largest / growth;
+      if (std::isfinite(a.first_break) && std::isfinite(q.first_break))
+        d.first_break = std::abs(a.first_break * dynamic.value / (q.first_break * quasi_static_rate) - 1.0);
+      return d;
+    }
   } // namespace
 
   DemWorkPrecision dem_work_precision(const std::filesystem::path &dir,
@@ -66,6 +139,20 @@ namespace swellcheck::studies
     auto steps = time_step_sweep(dir, 300, {1.0, 0.5, 0.25, 0.125, 0.0625}, log);
     log << "study work-precision: DEM swelling rate (300 disks, to alpha t = 0.006)\n";
     auto rates = swelling_rate_sweep(dir, 300, {1e-4, 3e-5, 1e-5, 3e-6, 1e-6}, log);
+    // The quasi-static limit of the same 300-disk runs: one run by the
+    // quasi-static method (its equilibria depend on alpha t alone), which
+    // every rate's dynamic run tends to.
+    log << "study work-precision: the quasi-static method on the same 300 disks\n";
+    const double quasi_static_rate = 1e-5;
+    const StudyMember quasi_static = run_study_member(
+      dir / "rate-base-300.prm",
+      "subsection Loading\n  set swelling rate = 1e-5\nend\nsubsection Integration\n  set method = quasi-static\n"
+      "  set end time = " + rundir::full_precision(0.006 / quasi_static_rate) +
+        "\n  set load step = 5\nend\nsubsection Output\n  set snapshot interval = 20\nend\n",
+      dir / "runs", "rate-300-quasi-static");
+    std::vector<MethodDifference> differences;
+    for (const auto &p : rates)
+      differences.push_back(method_difference(p, quasi_static, quasi_static_rate));
     log << "study work-precision: DEM sample size (the paper's swelling scene)\n";
     auto size_points = sample_size_sweep(dir, sizes, log);
     for (auto *sweep : {&steps, &rates, &size_points})
@@ -104,6 +191,54 @@ namespace swellcheck::studies
     const std::string self_chart =
       log_log_chart_svg(self_lines, "time step / critical time step",
                     "error against the run at 1/2 the smallest step", "wpdS");
+
+    // The dynamic runs against the quasi-static one: difference against
+    // alpha, and each method's cost.
+    std::map<std::string, std::string> method_lines, method_cost;
+    for (const auto &d : differences)
+      {
+        if (d.E > 0.0)
+          method_lines["E"] += study_number(d.alpha) + " " + study_number(d.E) + "\n";
+        if (d.R > 0.0)
+          method_lines["R(t) before the first break"] += study_number(d.alpha) + " " + study_number(d.R) + "\n";
+        if (d.first_break > 0.0)
+          method_lines["load alpha t of the first break"] +=
+            study_number(d.alpha) + " " + study_number(d.first_break) + "\n";
+        if (d.first_break > 0.0)
+          method_cost["dynamic (one run per alpha)"] += study_number(d.wall_s) + " " + study_number(d.first_break) + "\n";
+      }
+    const std::string method_chart = log_log_chart_svg(
+      method_lines, "swelling rate alpha", "dynamic against quasi-static (relative)", "wpdQ");
+    const std::string method_cost_chart =
+      log_log_chart_svg(method_cost, "DEM wall time (s)", "first-break load, dynamic against quasi-static", "wpdC");
+    // Observed orders between the two slowest rates.
+    const auto order_between = [&](const auto member) -> double {
+      const std::size_t n = differences.size();
+      if (n < 2)
+        return NAN;
+      const MethodDifference &a = differences[n - 2], &b = differences[n - 1];
+      return std::log((a.*member) / (b.*member)) / std::log(a.alpha / b.alpha);
+    };
+    std::string method_text =
+      "Quasi-static limit (300 disks, alpha t to 0.006): the quasi-static method's run took " +
+      study_number(quasi_static.dem_wall_s) + " s" +
+      (quasi_static.failure.empty() ? std::string(quasi_static.pass ? ", its checks pass" : ", its checks fail: " + failed_checks(quasi_static))
+                                    : ", stopped: " + quasi_static.failure) +
+      ". The dynamic runs' differences to it, from the fastest rate to the slowest: E";
+    for (const auto &d : differences)
+      method_text += " " + study_number(d.E);
+    method_text += "; R(t)";
+    for (const auto &d : differences)
+      method_text += " " + study_number(d.R);
+    method_text += "; first-break load";
+    for (const auto &d : differences)
+      method_text += " " + study_number(d.first_break);
+    method_text += ". Observed order in alpha between the two slowest rates: E " +
+                   study_number(order_between(&MethodDifference::E)) + ", R " +
+                   study_number(order_between(&MethodDifference::R)) + ", first break " +
+                   study_number(order_between(&MethodDifference::first_break)) +
+                   " (the lag of damped dynamics is first order in alpha: "
+                   "tests/dem/quasi_static_convergence_test.cc). ";
 
     // Conclusions from the data.
     const double order_E = observed_order(steps, false), order_R = observed_order(steps, true);
@@ -159,6 +294,7 @@ namespace swellcheck::studies
                     best->sweep + " point " +
                     study_number(best->value) + " (" + std::to_string(best->particles) + " disks, " +
                     study_number(best->member.dem_wall_s) + " s).";
+    conclusion += " " + method_text;
     out.conclusion = conclusion;
 
     std::vector<std::vector<std::string>> rows;
@@ -183,7 +319,14 @@ namespace swellcheck::studies
       "predicted strain, before failure: within " + error_range(steps, true) +
       " across the time steps, " + error_range(rates, true) + " across the rates (the fastest "
       "loses the quasi-static agreement) and " + error_range(size_points, true) +
-      " across the sizes.</figcaption></figure><h3>Time step convergence</h3><figure>" +
+      " across the sizes.</figcaption></figure><h3>Dynamic against quasi-static</h3><p>" +
+      reports::html_escape(method_text) + "</p><figure>" + method_chart +
+      "<figcaption>Each rate's dynamic run against the quasi-static method's run of the same sample, "
+      "read on the load alpha t: the dynamic method tends to the quasi-static limit as alpha "
+      "vanishes.</figcaption></figure><figure>" + method_cost_chart +
+      "<figcaption>The dynamic method's cost for each difference (one run per rate); the quasi-static "
+      "run, the limit itself, took " + study_number(quasi_static.dem_wall_s) +
+      " s.</figcaption></figure><h3>Time step convergence</h3><figure>" +
       self_chart + "<figcaption>E and R(t) against the run at half the smallest time step: observed "
       "order " + study_number(order_E) + " (E) and " + study_number(order_R) + " (R).</figcaption></figure>" +
       reports::html_table({"sweep", "value", "disks", "E error", "R error", "E vs finest", "R vs finest",
