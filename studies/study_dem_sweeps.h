@@ -57,9 +57,18 @@ namespace swellcheck::studies
   /// The DEM part of `study work-precision` (study_work_precision_dem.cc):
   /// the three sweeps, their report section (charts, captions, table) and
   /// the conclusion in words.
+  /// A dynamic run of the rate sweep against the quasi-static method's run
+  /// of the same sample, read on the load alpha t: relative differences.
+  struct MethodDifference
+  {
+    double alpha = NAN, E = NAN, R = NAN, first_break = NAN, wall_s = NAN;
+  };
+
   struct DemWorkPrecision
   {
     std::vector<SweepPoint> points;
+    std::vector<MethodDifference> against_quasi_static; ///< the rate sweep's, fastest first
+    double                  quasi_static_wall_s = NAN;
     std::string             section, conclusion;
   };
   DemWorkPrecision dem_work_precision(const std::filesystem::path &dir,

@@ -182,6 +182,12 @@ namespace swellcheck::studies
 
     const DemWorkPrecision dem = dem_work_precision(out / "study" / "work-precision", sizes, log);
     study.write("dem.csv", [&](std::ostream &o) { write_sweep_csv(o, dem.points); });
+    study.write("dem_vs_quasi_static.csv", [&](std::ostream &o) {
+      rundir::CsvWriter csv(o, {"alpha", "E_difference", "R_difference", "first_break_load_difference",
+                                "dynamic_wall_s", "quasi_static_wall_s"});
+      for (const auto &d : dem.against_quasi_static)
+        csv.row({d.alpha, d.E, d.R, d.first_break, d.wall_s, dem.quasi_static_wall_s});
+    });
     const std::string body = "<h1>Work-precision: accuracy against cost</h1>" + continuum_section +
                              dem.section;
     study.write_text("index.html", reports::html_page("swellcheck study: work-precision", body));

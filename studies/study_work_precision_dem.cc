@@ -85,11 +85,6 @@ namespace swellcheck::studies
     /// the load alpha t (the quasi-static equilibria depend on it alone):
     /// E, R before the first break (over the quasi-static growth), and
     /// the load of the first break.
-    struct MethodDifference
-    {
-      double alpha = NAN, E = NAN, R = NAN, first_break = NAN, wall_s = NAN;
-    };
-
     MethodDifference method_difference(const SweepPoint &dynamic, const StudyMember &quasi_static,
                                        const double quasi_static_rate)
     {
@@ -296,6 +291,8 @@ namespace swellcheck::studies
                     study_number(best->member.dem_wall_s) + " s).";
     conclusion += " " + method_text;
     out.conclusion = conclusion;
+    out.against_quasi_static = differences;
+    out.quasi_static_wall_s  = quasi_static.dem_wall_s;
 
     std::vector<std::vector<std::string>> rows;
     for (const auto &p : out.points)

@@ -85,8 +85,17 @@ namespace swellcheck::studies
       ++svgs;
     for (auto at = html.find("<figcaption>"); at != std::string::npos; at = html.find("<figcaption>", at + 1))
       ++captions;
-    EXPECT_EQ(svgs, 5u);
-    EXPECT_EQ(captions, 5u) << "every chart has its caption";
+    EXPECT_EQ(svgs, 7u);
+    EXPECT_EQ(captions, 7u) << "every chart has its caption";
+    // The rate sweep's dynamic runs against the quasi-static run: from the
+    // fastest rate (1e-4) to the slowest (1e-6) they close in on it.
+    const auto methods = rundir::CsvTable::read(dir / "study/work-precision/dem_vs_quasi_static.csv");
+    ASSERT_EQ(methods.rows(), 5u);
+    EXPECT_LT(methods.number(4, "E_difference"), 0.01 * methods.number(0, "E_difference"));
+    EXPECT_LT(methods.number(4, "R_difference"), 0.01 * methods.number(0, "R_difference"));
+    EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-3 * methods.number(0, "first_break_load_difference"));
+    EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-4);
+    EXPECT_NE(html.find("Quasi-static limit"), std::string::npos);
     EXPECT_NE(html.find("The cheapest setting reaching"), std::string::npos);
     EXPECT_NE(html.find("observed order"), std::string::npos);
   }
