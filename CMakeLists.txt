@@ -21,6 +21,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(OpenMP REQUIRED)
+# OpenMPI (Debian's, which deal.II links too): study members over ranks.
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Git QUIET)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -17,7 +17,7 @@ packages=(
   libdeal.ii-dev libsundials-dev libgsl-dev libeigen3-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev gnuplot-nox chromium
-  yade tidy
+  yade tidy openmpi-bin libopenmpi-dev
 )
 
 say() { printf 'swellcheck.sh: %s\n' "$*" >&2; }

@@ -253,6 +253,7 @@ namespace swellcheck::app
     study->add_option("NAME", study_name, "Study")->required()->check(CLI::IsMember(study_names()));
     study->add_option("--out", study_out, "Run directory")->capture_default_str();
     add_threads_option(study, threads);
+    add_set_option(study);
     // Read whole, so that an empty item ("300,,1133", which CLI11's
     // delimiter drops) is refused instead of ignored; Sample/particles' range.
     std::string           study_sizes_text;

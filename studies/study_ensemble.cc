@@ -16,6 +16,7 @@
 #include "pipeline/pipeline.h"
 #include "rundir/run_directory.h"
 #include "studies/studies.h"
+#include "studies/study_ranks.h"
 #include "studies/study_runs.h"
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include <cmath>
+#include <exception>
 #include <map>
 #include <tuple>
 #include <ostream>
@@ -65,6 +67,40 @@ namespace swellcheck::studies
         << " samples (prepare, dem, compare each; the paper's swelling scene)\n";
     const auto base = out / "study" / "ensemble" / "base.prm";
     write_study_base(base, "paper-swelling", "subsection Output\n  set write vtu = false\nend\n");
+    // Each rank runs its share of the members (study_ranks.h); rank 0 then
+    // reads them all back, in order, and writes the study.
+    const StudyRanks ranks = study_ranks();
+    if (ranks.size > 1 && ranks.is_root())
+      log << "study ensemble: members over " << ranks.size << " MPI ranks (member k on rank k mod "
+          << ranks.size << ")\n";
+    const auto member_name = [](const unsigned particles, const unsigned seed) {
+      return "swelling-" + std::to_string(particles) + "-seed-" + std::to_string(seed);
+    };
+    std::exception_ptr stopped; // why this rank could not run its share
+    try
+      {
+        std::size_t index = 0;
+        for (const unsigned particles : sizes)
+          for (const unsigned seed : seeds)
+            if (ranks.runs(index++))
+              // The paper's swelling scene with another sample (prepared by
+              // the sample stage; none is embedded for these).
+              run_study_member(base, "subsection Sample\n  set particles = " + std::to_string(particles) +
+                                       "\n  set seed = " + std::to_string(seed) + "\nend\n",
+                               runs, member_name(particles, seed));
+      }
+    catch (const std::exception &)
+      {
+        stopped = std::current_exception();
+      }
+    const bool every_rank_ran = all_ranks(!stopped);
+    wait_for_every_rank();
+    if (stopped)
+      std::rethrow_exception(stopped);
+    if (!ranks.is_root())
+      return rundir::exit_status::success;
+    if (!every_rank_ran)
+      throw std::runtime_error("study ensemble: another rank stopped (its message is in its output)");
     std::size_t index = 0;
     for (const unsigned particles : sizes)
       for (const unsigned seed : seeds)
@@ -73,13 +109,8 @@ namespace swellcheck::studies
           Member m;
           m.particles = particles;
           m.seed      = seed;
-          const std::string name = "swelling-" + std::to_string(particles) + "-seed-" + std::to_string(seed);
-          // The paper's swelling scene with another sample (prepared by the
-          // sample stage; none is embedded for these).
-          const StudyMember run = run_study_member(
-            base, "subsection Sample\n  set particles = " + std::to_string(particles) +
-                    "\n  set seed = " + std::to_string(seed) + "\nend\n",
-            runs, name);
+          const std::string name = member_name(particles, seed);
+          const StudyMember run = read_study_member(runs, name);
           if (!run.failure.empty())
             throw std::runtime_error("study ensemble: " + name + ": " + run.failure);
           m.pass = run.pass;

@@ -71,6 +71,32 @@ namespace swellcheck::studies
       {
         member.failure = error.what();
       }
+    // The member's record, for a study whose members ran on other ranks
+    // (study_ranks.h): what the run itself cannot say afterwards.
+    std::filesystem::create_directories(member.directory);
+    rundir::write_file_atomically(member.directory / "study_member.json", [&](std::ostream &o) {
+      o << nlohmann::json{{"pass", member.pass},
+                          {"dem_wall_s", member.dem_wall_s},
+                          {"failure", member.failure},
+                          {"instability", member.instability}}
+             .dump(2)
+        << '\n';
+    });
+    return member;
+  }
+
+  StudyMember read_study_member(const std::filesystem::path &runs, const std::string &name)
+  {
+    StudyMember member;
+    member.name      = name;
+    member.directory = runs / name;
+    const auto record = nlohmann::json::parse(rundir::read_text_file(member.directory / "study_member.json"));
+    member.pass        = record.at("pass").get<bool>();
+    member.dem_wall_s  = record.at("dem_wall_s").get<double>();
+    member.failure     = record.at("failure").get<std::string>();
+    member.instability = record.at("instability").get<bool>();
+    if (std::filesystem::exists(member.directory / "summary.json"))
+      member.summary = nlohmann::json::parse(rundir::read_text_file(member.directory / "summary.json"));
     return member;
   }
 

@@ -37,9 +37,14 @@ namespace swellcheck::studies
   /// instability, a stage that throws) is a member with `failure` set, not
   /// an exception: in a sweep a failure is data.
   /// With `mutation`, the run is that wrong model (pipeline/mutation.h).
+  /// The member's record (pass, DEM wall time, failure) is written to
+  /// RUNS/NAME/study_member.json, for read_study_member.
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
                                const std::filesystem::path &runs, const std::string &name,
                                const pipeline::Mutation *mutation = nullptr);
+  /// A member that run_study_member ran, here or on another rank
+  /// (study_ranks.h), read back from RUNS/NAME/.
+  StudyMember read_study_member(const std::filesystem::path &runs, const std::string &name);
 
   /// The largest deviation of the DEM radius from the continuum's
   /// parameter-free prediction before failure, over the predicted strain
