@@ -138,6 +138,10 @@ namespace swellcheck::dem
     std::size_t   next_snapshot_ = 0;
     std::vector<double> snapshot_times_;
     std::vector<double> quasi_static_rates_; ///< s_i at the current load (quasi-static)
+    /// Quasi-static: the positions at the start of the last increment, from
+    /// which the next one's are extrapolated (its Newton iteration's start).
+    std::vector<double> previous_x_, previous_y_, previous_rotation_;
+    double previous_time_ = -1.0; ///< < 0: none yet
 
     bool        has_run_ = false;
     RunObserver observer_;

@@ -91,7 +91,10 @@ namespace swellcheck::dem
   {
     Particles &p = system_.particles;
     const double dt = time - start.time;
-    std::vector<double> used = start.swelling_rate; // the end rates the diameters are swollen with
+    // The end rates the diameters are swollen with: first those of the
+    // positions the iteration starts from.
+    std::vector<double> used;
+    compute_swelling_rates(p, parameters_.loading, frame_, swelling_particle_, used);
     for (unsigned pass = 0;; ++pass)
       {
         for (std::size_t k = 0; k < p.size(); ++k)
@@ -132,6 +135,24 @@ namespace swellcheck::dem
   {
     const LoadState start = save_load_state();
     const MostLoadedBond at_start = most_loaded_bond(system_, law_);
+    // The equilibrium path is nearly linear in the load: Newton starts from
+    // the positions extrapolated along the last increment (it then needs
+    // about half the iterations; the equilibrium is the residual's alone).
+    Particles &p = system_.particles;
+    if (previous_time_ >= 0.0 && time_ > previous_time_)
+      {
+        const double factor = (target - time_) / (time_ - previous_time_);
+        for (std::size_t k = 0; k < p.size(); ++k)
+          {
+            p.x[k] += factor * (p.x[k] - previous_x_[k]);
+            p.y[k] += factor * (p.y[k] - previous_y_[k]);
+            p.rotation[k] += factor * (p.rotation[k] - previous_rotation_[k]);
+          }
+      }
+    previous_x_        = start.x;
+    previous_y_        = start.y;
+    previous_rotation_ = start.rotation;
+    previous_time_     = start.time;
     ContactEvaluation at_rest = equilibrium_at(target, start, solver);
     MostLoadedBond most = most_loaded_bond(system_, law_);
     if (!most.found || most.zeta < -zeta_margin)
@@ -263,6 +284,8 @@ namespace swellcheck::dem
                 if (advance_load(target, solver))
                   {
                     break_yielding_bonds(solver);
+                    // The avalanche's jump is not the path's slope.
+                    previous_time_ = -1.0;
                     compute_swelling_rates(p, parameters_.loading, frame_, swelling_particle_,
                                            quasi_static_rates_);
                   }
