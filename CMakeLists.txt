@@ -21,6 +21,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(OpenMP REQUIRED)
+# METIS (Debian's): the fill-reducing ordering of the quasi-static network
+# solver's sparse factorisation (dem/network_solver.cc).
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+add_library(swellcheck_metis INTERFACE)
+target_include_directories(swellcheck_metis SYSTEM INTERFACE ${METIS_INCLUDE_DIR})
+target_link_libraries(swellcheck_metis INTERFACE ${METIS_LIBRARY})
 # OpenMPI (Debian's, which deal.II links too): study members over ranks.
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Git QUIET)

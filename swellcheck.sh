@@ -14,7 +14,7 @@ build="${SWELLCHECK_BUILD_DIR:-$here/build}"
 
 packages=(
   cmake g++ make pkg-config git
-  libdeal.ii-dev libsundials-dev libgsl-dev libeigen3-dev
+  libdeal.ii-dev libsundials-dev libgsl-dev libeigen3-dev libmetis-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev gnuplot-nox chromium
   yade tidy openmpi-bin libopenmpi-dev

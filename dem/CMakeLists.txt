@@ -25,7 +25,8 @@ swellcheck_add_library(swellcheck_dem
   time_step.cc
   velocity_verlet.cc
   yield_surface.cc
-  PUBLIC Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
+  PUBLIC Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX
+  PRIVATE swellcheck_metis)
 # sqrt and friends need not set errno: lets the inner loop inline them.
 target_compile_options(swellcheck_dem PRIVATE -fno-math-errno)
 # Without AVX (the portable build) GCC notes that a 256-bit vector passed by

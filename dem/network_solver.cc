@@ -4,6 +4,8 @@
 #include "dem/numerical_instability.h"
 #include "dem/static_relaxation.h"
 
+#include <iostream> // Eigen 3.4's MetisSupport uses std::cerr without including it
+#include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -112,11 +114,12 @@ namespace swellcheck::dem
 
   struct NetworkSolver::Factorisation
   {
-    // Eigen's simplicial LDL^T (AMD ordering): no BLAS, so its results do
-    // not depend on a BLAS's threads. (CHOLMOD's supernodal LL^T, measured
+    // Eigen's simplicial LDL^T in METIS's nested-dissection order (on a
+    // 100000-disk lattice 37.0 M entries in L and 8.4 s against AMD's 46.3 M
+    // and 14.8 s): no BLAS, so its results do not depend on a BLAS's threads. (CHOLMOD's supernodal LL^T, measured
     // on a 3200-disk network: 26 ms a factorisation against 33, but with
     // Debian's threaded OpenBLAS its bits changed with OPENBLAS_NUM_THREADS.)
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> cholesky;
   };
 
   NetworkSolver::NetworkSolver(const ContactParameters &contact, const double force_tolerance)

@@ -13,7 +13,7 @@
 // size f / (E L) ~ 1e-3 here: each Newton step gains about three digits.
 //
 // The steps are solved by conjugate gradients preconditioned by a sparse
-// Cholesky (LDL^T) factorisation of K + shift I, made once and kept while
+// Cholesky (LDL^T, METIS ordering) factorisation of K + shift I, made once and kept while
 // the network changes: a broken bond changes K by a rank-3 term, a contact
 // that closes or opens by a rank-1 term, so the old factorisation stays an
 // excellent preconditioner (a few iterations per change); a new one is made
