@@ -21,8 +21,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <map>
@@ -45,6 +47,23 @@ namespace swellcheck::studies
     {
       double mean = NAN, low = NAN, high = NAN;
     };
+
+    std::string trend_sentence(const std::string &quantity, const SizeTrend &t, const double target)
+    {
+      if (!std::isfinite(t.per_decade))
+        return "The " + quantity + "'s trend needs three values over two sizes at least.";
+      std::string text = "A fit of the " + quantity + " against log10 N over the " + std::to_string(t.points) +
+                         " samples: " + study_number(t.per_decade) + " per decade of N [" +
+                         study_number(t.per_decade_low) + ", " + study_number(t.per_decade_high) + "]";
+      if (std::isfinite(t.size_at_target))
+        text += "; if it held, the paper's " + study_number(target) + " would be reached at N = " +
+                study_number(t.size_at_target) + " disks (an extrapolation; a saturating trend would reach it later or never).";
+      else if (t.per_decade_low <= 0.0 && t.per_decade_high >= 0.0)
+        text += ": no significant trend at these sizes.";
+      else
+        text += ": it falls with N.";
+      return text;
+    }
 
     // Mean and Student-t 95% interval of independent samples.
     Statistic statistic(const std::vector<double> &values)
@@ -245,6 +264,31 @@ namespace swellcheck::studies
                       study_number(compare::paper::strength_ratio) + " and " +
                       study_number(compare::paper::force_ratio) + ").";
       }
+    // The trend with the size, from every member.
+    std::vector<double> member_sizes, member_ratios, member_forces;
+    for (const auto &m : members)
+      {
+        member_sizes.push_back(double(m.particles));
+        member_ratios.push_back(m.ratio);
+        member_forces.push_back(m.force_ratio);
+      }
+    const SizeTrend ratio_trend = size_trend(member_sizes, member_ratios, compare::paper::strength_ratio);
+    const SizeTrend force_trend = size_trend(member_sizes, member_forces, compare::paper::force_ratio);
+    const std::string trend_text = trend_sentence("strength ratio", ratio_trend, compare::paper::strength_ratio) +
+                                   " " + trend_sentence("force ratio", force_trend, compare::paper::force_ratio);
+    size_effect += " " + trend_text;
+    const auto trend_json = [](const SizeTrend &t) {
+      return nlohmann::json{{"intercept", t.intercept},
+                            {"per_decade", t.per_decade},
+                            {"per_decade_ci95", {t.per_decade_low, t.per_decade_high}},
+                            {"size_at_paper_value", t.size_at_target},
+                            {"samples", t.points}};
+    };
+    study.write_text("trend.json", nlohmann::json{{"model", "value = intercept + per_decade log10(N)"},
+                                                  {"strength_ratio", trend_json(ratio_trend)},
+                                                  {"force_ratio", trend_json(force_trend)}}
+                                       .dump(2) +
+                                     "\n");
     std::vector<std::vector<std::string>> rows;
     for (const auto &m : members)
       rows.push_back({std::to_string(m.particles), std::to_string(m.seed), study_number(m.ratio),
@@ -267,7 +311,8 @@ namespace swellcheck::studies
                  rows) +
       reproduction_html;
     study.write_text("index.html", reports::html_page("swellcheck study: ensemble", body));
-    log << "study ensemble: " << conclusion << "\n  wrote " << study.path("index.html").string() << '\n';
+    log << "study ensemble: " << conclusion << "\nstudy ensemble: " << trend_text << "\n  wrote "
+        << study.path("index.html").string() << '\n';
     return rundir::exit_status::success;
   }
 } // namespace swellcheck::studies

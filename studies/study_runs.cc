@@ -10,6 +10,9 @@
 #include "rundir/run_directory.h"
 #include "pipeline/scene.h"
 
+#include <gsl/gsl_fit.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -98,6 +101,30 @@ namespace swellcheck::studies
     if (std::filesystem::exists(member.directory / "summary.json"))
       member.summary = nlohmann::json::parse(rundir::read_text_file(member.directory / "summary.json"));
     return member;
+  }
+
+  SizeTrend size_trend(const std::vector<double> &sizes, const std::vector<double> &values, const double target)
+  {
+    SizeTrend t;
+    std::vector<double> x, y;
+    for (std::size_t k = 0; k < sizes.size(); ++k)
+      if (std::isfinite(values[k]))
+        {
+          x.push_back(std::log10(sizes[k]));
+          y.push_back(values[k]);
+        }
+    t.points = x.size();
+    if (x.size() < 3 || *std::min_element(x.begin(), x.end()) == *std::max_element(x.begin(), x.end()))
+      return t;
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    t.intercept       = c0;
+    t.per_decade      = c1;
+    t.per_decade_low  = c1 - 1.96 * std::sqrt(cov11);
+    t.per_decade_high = c1 + 1.96 * std::sqrt(cov11);
+    if (t.per_decade_low > 0.0)
+      t.size_at_target = std::pow(10.0, (target - c0) / c1);
+    return t;
   }
 
   double radius_error_over_strain(const StudyMember &member)

@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <vector>
 #include <map>
 #include <string>
 
@@ -58,6 +60,19 @@ namespace swellcheck::studies
 
   /// |E fitted (rate-exact) / E of the sample's own elastic test - 1|.
   double modulus_error(const StudyMember &member);
+
+  /// A size trend y = a + b log10(N), least squares over every member's
+  /// value (not the means; non-finite values left out), with b's 95%
+  /// interval (1.96 standard errors) and the size at which y would reach
+  /// `target` if the trend held (NaN unless b is significantly positive).
+  /// Fewer than three values or a single size: every field NaN.
+  struct SizeTrend
+  {
+    double intercept = NAN, per_decade = NAN, per_decade_low = NAN, per_decade_high = NAN;
+    double size_at_target = NAN;
+    std::size_t points = 0;
+  };
+  SizeTrend size_trend(const std::vector<double> &sizes, const std::vector<double> &values, double target);
 
   /// A number on a study page or in its log: 3 significant digits.
   std::string study_number(double value);

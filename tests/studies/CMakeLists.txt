@@ -10,3 +10,6 @@ swellcheck_add_gtest(NAME studies_mpi_tests LABELS mpi
   SOURCES mpi_test.cc
   LIBRARIES swellcheck_app nlohmann_json::nlohmann_json)
 add_dependencies(studies_mpi_tests swellcheck)
+swellcheck_add_gtest(NAME studies_unit_tests LABELS unit
+  SOURCES size_trend_test.cc
+  LIBRARIES swellcheck_studies)

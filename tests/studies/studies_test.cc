@@ -210,6 +210,11 @@ namespace swellcheck::studies
     // Two seeds give two samples.
     EXPECT_NE(table.number(0, "E_independent"), table.number(1, "E_independent"));
     EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("<svg"), std::string::npos);
+    // One size: the size trend is not fitted, and the page says why.
+    const auto trend = nlohmann::json::parse(read_file(dir / "study/ensemble/trend.json"));
+    EXPECT_TRUE(trend["strength_ratio"]["per_decade"].is_null());
+    EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("needs three values over two sizes"),
+              std::string::npos);
   }
 
   TEST(Study, AdequacyOnTheSmallScene)
