@@ -6,12 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace swellcheck::testing
@@ -61,6 +63,23 @@ namespace swellcheck::testing
     result.status = app::run_command_line(static_cast<int>(argv.size()), argv.data(), out, err);
     result.out    = out.str();
     result.err    = err.str();
+    return result;
+  }
+
+  /// Runs a shell command (another process: the real binary, mpirun),
+  /// standard output and error together in `out`.
+  inline CommandResult run_shell(const std::string &command)
+  {
+    CommandResult result;
+    std::FILE *pipe = ::popen((command + " 2>&1").c_str(), "r");
+    if (!pipe)
+      return result;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+      result.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
   }
 

@@ -19,26 +19,9 @@ namespace swellcheck::app
   {
     using testing::ScratchDirectory;
 
-    struct Run
+    testing::CommandResult run_binary(const std::string &arguments)
     {
-      int         status = -1;
-      std::string output;
-    };
-
-    Run run_binary(const std::string &arguments)
-    {
-      const std::string command = std::string(SWELLCHECK_BINARY_DIR) + "/app/swellcheck " + arguments + " 2>&1";
-      Run run;
-      std::FILE *pipe = ::popen(command.c_str(), "r");
-      if (!pipe)
-        return run;
-      char buffer[4096];
-      std::size_t n;
-      while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-        run.output.append(buffer, n);
-      const int status = ::pclose(pipe);
-      run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      return run;
+      return testing::run_shell(std::string(SWELLCHECK_BINARY_DIR) + "/app/swellcheck " + arguments);
     }
 
     /// The checks of a scene's summary.json: name -> (passed, value).
@@ -58,13 +41,13 @@ namespace swellcheck::app
     const auto one_by_one = run_binary("verify small-swelling uniform --jobs 1 --out " + (dir / "serial").string());
     const auto side_by_side =
       run_binary("verify small-swelling uniform --jobs 2 --out " + (dir / "parallel").string());
-    EXPECT_EQ(side_by_side.status, one_by_one.status) << side_by_side.output;
-    EXPECT_NE(side_by_side.output.find("2 side by side"), std::string::npos) << side_by_side.output;
+    EXPECT_EQ(side_by_side.status, one_by_one.status) << side_by_side.out;
+    EXPECT_NE(side_by_side.out.find("2 side by side"), std::string::npos) << side_by_side.out;
     // Each scene's progress, relayed in the scenes' order.
-    const auto first = side_by_side.output.find("[1/2 small-swelling] dem");
-    const auto second = side_by_side.output.find("[2/2 uniform] dem");
-    ASSERT_NE(first, std::string::npos) << side_by_side.output;
-    ASSERT_NE(second, std::string::npos) << side_by_side.output;
+    const auto first = side_by_side.out.find("[1/2 small-swelling] dem");
+    const auto second = side_by_side.out.find("[2/2 uniform] dem");
+    ASSERT_NE(first, std::string::npos) << side_by_side.out;
+    ASSERT_NE(second, std::string::npos) << side_by_side.out;
     EXPECT_LT(first, second);
     for (const char *scene : {"small-swelling", "uniform"})
       {
@@ -87,7 +70,7 @@ namespace swellcheck::app
     testing::ScratchDirectory dir;
     const auto run = run_binary("verify small-swelling uniform --set Integration/method=quasi-static --jobs 2 --out " +
                                 dir.path().string());
-    EXPECT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(run.status, 0) << run.out;
     for (const char *scene : {"small-swelling", "uniform"})
       {
         const auto info = nlohmann::json::parse(testing::read_file(dir.path() / scene / "dem/run.json"));
@@ -105,9 +88,9 @@ namespace swellcheck::app
     const auto unknown = run_binary("verify small-swelling --set Integration/methd=quasi-static --out " +
                                     dir.path().string());
     EXPECT_EQ(unknown.status, 2);
-    EXPECT_NE(unknown.output.find("Integration/methd is not a scene key"), std::string::npos) << unknown.output;
+    EXPECT_NE(unknown.out.find("Integration/methd is not a scene key"), std::string::npos) << unknown.out;
     const auto wrong = run_binary("dem small-swelling --set Integration/method=static --out " + dir.path().string());
     EXPECT_EQ(wrong.status, 2);
-    EXPECT_NE(wrong.output.find("does not match"), std::string::npos) << wrong.output;
+    EXPECT_NE(wrong.out.find("does not match"), std::string::npos) << wrong.out;
   }
 } // namespace swellcheck::app

@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -17,27 +15,6 @@ namespace swellcheck::studies
 {
   namespace
   {
-    struct CommandRun
-    {
-      int         status = -1;
-      std::string output;
-    };
-
-    CommandRun run_command(const std::string &command)
-    {
-      CommandRun run;
-      std::FILE *pipe = ::popen((command + " 2>&1").c_str(), "r");
-      if (!pipe)
-        return run;
-      char buffer[4096];
-      std::size_t n;
-      while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-        run.output.append(buffer, n);
-      const int status = ::pclose(pipe);
-      run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      return run;
-    }
-
     nlohmann::json without_timing(const std::filesystem::path &summary)
     {
       auto json = nlohmann::json::parse(testing::read_file(summary));
@@ -48,18 +25,18 @@ namespace swellcheck::studies
 
   TEST(StudyRanks, TwoRanksGiveTheSerialEnsembleBitForBit)
   {
-    if (run_command("command -v mpirun").status != 0)
+    if (testing::run_shell("command -v mpirun").status != 0)
       GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
     const testing::ScratchDirectory dir;
     const std::string binary = std::string(SWELLCHECK_BINARY_DIR) + "/app/swellcheck";
     const std::string study  = " study ensemble --sizes 300 --threads 1 --out ";
-    const CommandRun serial = run_command(binary + study + (dir.path() / "serial").string());
-    ASSERT_EQ(serial.status, 0) << serial.output;
+    const testing::CommandResult serial = testing::run_shell(binary + study + (dir.path() / "serial").string());
+    ASSERT_EQ(serial.status, 0) << serial.out;
     // Root may run mpirun only when it says so; two ranks on any machine.
-    const CommandRun ranks = run_command("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+    const testing::CommandResult ranks = testing::run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
                                   "--oversubscribe " + binary + study + (dir.path() / "ranks").string());
-    ASSERT_EQ(ranks.status, 0) << ranks.output;
-    EXPECT_NE(ranks.output.find("members over 2 MPI ranks"), std::string::npos) << ranks.output;
+    ASSERT_EQ(ranks.status, 0) << ranks.out;
+    EXPECT_NE(ranks.out.find("members over 2 MPI ranks"), std::string::npos) << ranks.out;
     const auto ensemble = [&](const char *run) {
       return testing::read_file(dir.path() / run / "study/ensemble/ensemble.csv");
     };
