@@ -111,7 +111,7 @@ endfunction()
 # configuration if a source or header of FOLDER includes a header of a
 # project folder that is not FOLDER itself or one of MAY_INCLUDE (a folder
 # higher in the order, or a sibling it must not know).
-set(SWELLCHECK_FOLDERS dem continuum compare rundir reports pipeline studies app)
+set(SWELLCHECK_FOLDERS dem distributed continuum compare rundir reports pipeline studies app)
 function(swellcheck_layer folder)
   cmake_parse_arguments(ARG "" "" "MAY_INCLUDE" ${ARGN})
   string(REPLACE ";" ", " allowed "${ARG_MAY_INCLUDE}")

@@ -90,8 +90,8 @@ namespace swellcheck::dem
     }
   } // namespace
 
-  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample, const ContactParameters &contact,
-                                                 const HomogeneousStrain &e, const double boundary_width)
+  LinearElasticTestProblem linear_elastic_test_problem(const Sample &sample, const LinearisedNetwork &network,
+                                                       const HomogeneousStrain &e, const double boundary_width)
   {
     if (!(boundary_width > 0.0) || !(boundary_width < sample.initial_radius))
       throw std::invalid_argument("elastic test: the boundary width must lie in (0, R0)");
@@ -100,10 +100,6 @@ namespace swellcheck::dem
     const std::size_t n = p.size();
     const Eigen::Index dofs = Eigen::Index(3 * n);
     const double cx = sample.centre_x, cy = sample.centre_y;
-
-    // The linearised network and its diagonal (the preconditioner).
-    const LinearisedNetwork network(p, b, {contact.normal_stiffness, contact.tangential_stiffness,
-                                           contact.rotational_stiffness});
     std::vector<std::size_t> bonds_of(n, 0);
     for (std::size_t k = 0; k < b.size(); ++k)
       {
@@ -113,42 +109,63 @@ namespace swellcheck::dem
     const Eigen::VectorXd diagonal = network.diagonal();
 
     // Held: the boundary ring, particles without a bond, and directions no
-    // bond resists. free is 1 on the unknowns, 0 on the held.
-    const double    interior_radius = sample.initial_radius - boundary_width;
-    std::size_t     held_particles  = 0;
-    Eigen::VectorXd free = Eigen::VectorXd::Ones(dofs);
+    // bond resists.
+    LinearElasticTestProblem problem;
+    problem.interior_radius = sample.initial_radius - boundary_width;
+    problem.free.assign(std::size_t(dofs), 1);
+    problem.imposed.assign(std::size_t(dofs), 0.0);
     for (std::size_t q = 0; q < n; ++q)
-      if (std::hypot(p.x[q] - cx, p.y[q] - cy) > interior_radius || bonds_of[q] == 0)
+      if (std::hypot(p.x[q] - cx, p.y[q] - cy) > problem.interior_radius || bonds_of[q] == 0)
         {
-          free.segment(Eigen::Index(3 * q), 3).setZero();
-          ++held_particles;
+          for (int c = 0; c < 3; ++c)
+            problem.free[3 * q + std::size_t(c)] = 0;
+          ++problem.held_particles;
         }
     const double largest_diagonal = dofs ? diagonal.maxCoeff() : 0.0;
-    double       free_count       = 0.0;
-    Eigen::VectorXd inverse_diagonal = Eigen::VectorXd::Zero(dofs); // Jacobi preconditioner, 0 where held
+    for (Eigen::Index d = 0; d < dofs; ++d)
+      if (diagonal[d] <= 1e-12 * largest_diagonal)
+        problem.free[std::size_t(d)] = 0;
+    // The imposed displacements (the affine strain; no rotation) on the held.
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const double dx = p.x[k] - cx, dy = p.y[k] - cy;
+        if (!problem.free[3 * k])
+          problem.imposed[3 * k] = e.xx * dx + e.xy * dy;
+        if (!problem.free[3 * k + 1])
+          problem.imposed[3 * k + 1] = e.xy * dx + e.yy * dy;
+      }
+    return problem;
+  }
+
+  ElasticTestOutcome linear_strained_equilibrium(const Sample &sample, const ContactParameters &contact,
+                                                 const HomogeneousStrain &e, const double boundary_width)
+  {
+    const Particles &p = sample.particles;
+    const Bonds     &b = sample.bonds;
+    const std::size_t n = p.size();
+    const Eigen::Index dofs = Eigen::Index(3 * n);
+    const LinearisedNetwork network(p, b, {contact.normal_stiffness, contact.tangential_stiffness,
+                                           contact.rotational_stiffness});
+    const LinearElasticTestProblem problem = linear_elastic_test_problem(sample, network, e, boundary_width);
+    const double interior_radius = problem.interior_radius;
+    const std::size_t held_particles = problem.held_particles;
+    const Eigen::VectorXd diagonal = network.diagonal();
+    Eigen::VectorXd free(dofs), inverse_diagonal = Eigen::VectorXd::Zero(dofs); // Jacobi, 0 where held
+    double free_count = 0.0;
     for (Eigen::Index d = 0; d < dofs; ++d)
       {
-        if (diagonal[d] <= 1e-12 * largest_diagonal)
-          free[d] = 0.0;
+        free[d] = problem.free[std::size_t(d)] ? 1.0 : 0.0;
         if (free[d] != 0.0)
           {
             inverse_diagonal[d] = 1.0 / diagonal[d];
             free_count += 1.0;
           }
       }
-    const Eigen::VectorXd held = Eigen::VectorXd::Ones(dofs) - free;
     const auto budget = Eigen::Index(1000 + 100 * std::sqrt(free_count));
 
-    // The imposed displacements on every particle; the free ones are then
-    // the unknowns x of K_ff x = -K_fh u_h.
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs), x = Eigen::VectorXd::Zero(dofs), q(dofs);
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        const double dx = p.x[k] - cx, dy = p.y[k] - cy;
-        u[Eigen::Index(3 * k)]     = e.xx * dx + e.xy * dy;
-        u[Eigen::Index(3 * k + 1)] = e.xy * dx + e.yy * dy;
-      }
-    u = u.cwiseProduct(held);
+    // The imposed displacements on the held; the free ones are then the
+    // unknowns x of K_ff x = -K_fh u_h.
+    Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(problem.imposed.data(), dofs), x = Eigen::VectorXd::Zero(dofs), q(dofs);
     network.apply(u, q);
     const Eigen::VectorXd f = -q.cwiseProduct(free);
     // Jacobi-preconditioned conjugate gradients on the free unknowns from x = 0.

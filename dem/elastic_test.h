@@ -9,6 +9,8 @@
 #include "dem/sample.h"
 #include "dem/static_relaxation.h"
 
+#include <vector>
+
 namespace swellcheck::dem
 {
   struct HomogeneousStrain
@@ -45,6 +47,25 @@ namespace swellcheck::dem
   /// (a rotation when E_t = E_gamma = 0: diagonal below 1e-12 of the largest) is held at zero. The contacts come
   /// back in the reference geometry, with the force on j.
   /// relaxation.steps: the iterations.
+  class LinearisedNetwork;
+
+  /// The linear elastic test's problem over the unknowns (u, v, theta of
+  /// each particle): which are free, and the displacement imposed on the
+  /// held ones (the affine strain on the positions, no rotation). Held: the
+  /// particles with r > R0 - boundary_width, those without a bond, and any
+  /// unknown no bond resists (diagonal below 1e-12 of the largest). One
+  /// definition for every solver of the test (the matrix-free one below,
+  /// the distributed one of distributed/).
+  struct LinearElasticTestProblem
+  {
+    std::vector<char>   free;
+    std::vector<double> imposed;
+    double              interior_radius = 0.0;
+    std::size_t         held_particles  = 0;
+  };
+  LinearElasticTestProblem linear_elastic_test_problem(const Sample &sample, const LinearisedNetwork &network,
+                                                       const HomogeneousStrain &strain, double boundary_width);
+
   ElasticTestOutcome linear_strained_equilibrium(const Sample &sample,
                                                  const ContactParameters &contact,
                                                  const HomogeneousStrain &strain,

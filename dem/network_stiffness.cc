@@ -144,24 +144,32 @@ namespace swellcheck::dem
     return d;
   }
 
+  void LinearisedNetwork::bond_block(const std::size_t b, std::array<Eigen::Index, 6> &dofs,
+                                     std::array<double, 36> &block) const
+  {
+    const std::array<double, 3> k = {stiffness_.normal, stiffness_.tangential, stiffness_.rotational};
+    const auto rows = bond_matrix(rows_[b]);
+    dofs = pair_dofs(i_[b], j_[b]);
+    for (int a = 0; a < 6; ++a)
+      for (int c = 0; c < 6; ++c)
+        block[std::size_t(6 * a + c)] =
+          k[0] * rows[0][a] * rows[0][c] + k[1] * rows[1][a] * rows[1][c] + k[2] * rows[2][a] * rows[2][c];
+  }
+
   Eigen::SparseMatrix<double> LinearisedNetwork::assemble(const double shift) const
   {
     const Eigen::Index dofs = Eigen::Index(3 * particles_);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(36 * rows_.size() + 16 * contact_i_.size() + std::size_t(dofs));
-    const std::array<double, 3> k = {stiffness_.normal, stiffness_.tangential, stiffness_.rotational};
+    std::array<Eigen::Index, 6> index;
+    std::array<double, 36>      block;
     for (std::size_t b = 0; b < rows_.size(); ++b)
       {
-        const auto rows = bond_matrix(rows_[b]);
-        const auto index = pair_dofs(i_[b], j_[b]);
+        bond_block(b, index, block);
         for (int a = 0; a < 6; ++a)
           for (int c = 0; c < 6; ++c)
-            {
-              const double value =
-                k[0] * rows[0][a] * rows[0][c] + k[1] * rows[1][a] * rows[1][c] + k[2] * rows[2][a] * rows[2][c];
-              if (value != 0.0)
-                entries.emplace_back(index[a], index[c], value);
-            }
+            if (block[std::size_t(6 * a + c)] != 0.0)
+              entries.emplace_back(index[a], index[c], block[std::size_t(6 * a + c)]);
       }
     for (std::size_t c = 0; c < contact_i_.size(); ++c)
       {

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -73,6 +74,10 @@ namespace swellcheck::dem
 
     /// The diagonal of K.
     Eigen::VectorXd diagonal() const;
+
+    /// Bond k's unknowns (u, v, theta of i, then of j) and its 6 x 6 block
+    /// of K, row-major.
+    void bond_block(std::size_t k, std::array<Eigen::Index, 6> &dofs, std::array<double, 36> &block) const;
 
     /// K + shift I, assembled (lower and upper triangles).
     Eigen::SparseMatrix<double> assemble(double shift) const;
