@@ -17,7 +17,7 @@ packages=(
   libdeal.ii-dev libsundials-dev libgsl-dev libeigen3-dev libmetis-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev gnuplot-nox chromium
-  yade tidy openmpi-bin libopenmpi-dev
+  yade tidy openmpi-bin libopenmpi-dev petsc-dev
 )
 
 say() { printf 'swellcheck.sh: %s\n' "$*" >&2; }
