@@ -23,10 +23,11 @@ namespace swellcheck::dem
     // well-posed increment takes two to five).
     constexpr unsigned most_newton_iterations = 100;
     // Each Newton step's linear solve: relative residual, and the
-    // conjugate-gradient iterations allowed on the old factorisation before
-    // a new one is made.
+    // iterations after which a solve counts as failed (a new factorisation
+    // then, and the solve again).
     constexpr double   linear_tolerance = 1e-8;
-    constexpr unsigned iterations_before_refactorising = 10;
+    constexpr unsigned most_linear_iterations   = 200;
+    constexpr unsigned refactorising_iterations = 10;
     // A strength no action reaches: the residual evaluations never break a
     // bond (the run breaks them, one event at a time). 1e100, not the
     // largest double, so that its inverse and squares stay normal numbers.
@@ -120,6 +121,7 @@ namespace swellcheck::dem
     // on a 3200-disk network: 26 ms a factorisation against 33, but with
     // Debian's threaded OpenBLAS its bits changed with OPENBLAS_NUM_THREADS.)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> cholesky;
+    std::vector<std::uint64_t> pattern; ///< the sorted pairs of the analysed pattern
   };
 
   NetworkSolver::NetworkSolver(const ContactParameters &contact, const double force_tolerance)
@@ -149,12 +151,29 @@ namespace swellcheck::dem
       const auto start = std::chrono::steady_clock::now();
       if (!factorisation_)
         factorisation_ = std::make_unique<Factorisation>();
-      // The pattern changes with the contacts and the breaks: analysed anew.
-      factorisation_->cholesky.compute(network.assemble(preconditioner_shift_));
+      // The pattern is that of the bonds and candidate pairs (a broken
+      // bond's pair stays a candidate): the analysis (METIS's ordering, the
+      // elimination tree) is kept until the neighbour list changes them.
+      std::vector<std::uint64_t> pairs;
+      pairs.reserve(s.bonds.size() + s.contacts.size());
+      for (std::size_t k = 0; k < s.bonds.size(); ++k)
+        pairs.push_back(pair_key(s.bonds.i[k], s.bonds.j[k]));
+      for (std::size_t k = 0; k < s.contacts.size(); ++k)
+        pairs.push_back(pair_key(s.contacts.i[k], s.contacts.j[k]));
+      std::sort(pairs.begin(), pairs.end());
+      const Eigen::SparseMatrix<double> matrix = network.assemble(preconditioner_shift_);
+      if (pairs != factorisation_->pattern)
+        {
+          factorisation_->cholesky.analyzePattern(matrix);
+          factorisation_->pattern = std::move(pairs);
+          ++statistics_.analyses;
+        }
+      factorisation_->cholesky.factorize(matrix);
       if (factorisation_->cholesky.info() != Eigen::Success)
         throw NumericalInstability("quasi-static solver: the factorisation of the network's stiffness failed");
       ++statistics_.factorisations;
       statistics_.factor_nonzeros = std::size_t(factorisation_->cholesky.matrixL().nestedExpression().nonZeros());
+
       statistics_.factorisation_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
@@ -242,6 +261,8 @@ namespace swellcheck::dem
                 const bool touching = overlap[k] > 0.0;
                 if (acting[k])
                   network.add_contact(c.i[k], c.j[k], normal_x[k], normal_y[k]);
+                else
+                  network.add_pattern_pair(c.i[k], c.j[k]);
                 if (bool(acting[k]) == touching)
                   continue;
                 // The model's force E_n (overlap - c.du) differs from the
@@ -255,19 +276,27 @@ namespace swellcheck::dem
                 rhs[di + 1] -= f * normal_y[k];
               }
             network_bytes_ = network.memory_bytes();
-            if (!factorisation_)
+            // A new factorisation when the last solve on the old one took
+            // more than refactorising_iterations (each break since adds about
+            // three); counts, not timings, so that the bits do not depend on
+            // the machine. (Measured: a budget of 10 spent before each new
+            // factorisation, then the solve again, wasted it at every one;
+            // a threshold of 20 halved the factorisations but added 70% of
+            // iterations; a threshold from the factorisation's operation
+            // count overrated it against the memory-bound solves.)
+            if (!factorisation_ || last_linear_iterations_ > refactorising_iterations)
               factorise(network);
             ConjugateGradientsOutcome solve =
-              conjugate_gradients(apply, precondition, rhs, step, linear_tolerance, iterations_before_refactorising);
+              conjugate_gradients(apply, precondition, rhs, step, linear_tolerance, most_linear_iterations);
             statistics_.linear_iterations += solve.iterations;
             if (!(solve.relative_residual <= linear_tolerance))
               {
-                // The network has drifted from the factorised one: a new one.
+                // The network has drifted far from the factorised one.
                 factorise(network);
-                solve = conjugate_gradients(apply, precondition, rhs, step, linear_tolerance,
-                                            iterations_before_refactorising);
+                solve = conjugate_gradients(apply, precondition, rhs, step, linear_tolerance, most_linear_iterations);
                 statistics_.linear_iterations += solve.iterations;
               }
+            last_linear_iterations_ = solve.iterations;
             bool changed = false;
             for (std::size_t k = 0; k < c.size(); ++k)
               {

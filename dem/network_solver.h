@@ -17,7 +17,8 @@
 // the network changes: a broken bond changes K by a rank-3 term, a contact
 // that closes or opens by a rank-1 term, so the old factorisation stays an
 // excellent preconditioner (a few iterations per change); a new one is made
-// when the iterations grow past a budget.
+// when a solve on it takes more than 10 iterations; its analysis (the
+// ordering) is kept while the pattern of bonds and candidate pairs stays.
 //
 // The rigid-body modes: the residual of a rotation-invariant law has no
 // component along them, but K's own near-null mode is a rigid rotation only
@@ -103,5 +104,6 @@ namespace swellcheck::dem
     std::unique_ptr<Factorisation> factorisation_;
     EquilibriumStatistics statistics_;
     std::size_t network_bytes_ = 0;
+    unsigned    last_linear_iterations_ = 0; ///< of the last solve
   };
 } // namespace swellcheck::dem

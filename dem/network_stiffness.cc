@@ -71,8 +71,16 @@ namespace swellcheck::dem
     contact_ny_.push_back(ny);
   }
 
+  void LinearisedNetwork::add_pattern_pair(const std::uint32_t i, const std::uint32_t j)
+  {
+    pattern_i_.push_back(i);
+    pattern_j_.push_back(j);
+  }
+
   void LinearisedNetwork::clear_contacts()
   {
+    pattern_i_.clear();
+    pattern_j_.clear();
     contact_i_.clear();
     contact_j_.clear();
     contact_nx_.clear();
@@ -160,25 +168,38 @@ namespace swellcheck::dem
   {
     const Eigen::Index dofs = Eigen::Index(3 * particles_);
     std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(36 * rows_.size() + 16 * contact_i_.size() + std::size_t(dofs));
+    entries.reserve(36 * (rows_.size() + contact_i_.size() + pattern_i_.size()) + std::size_t(dofs));
     std::array<Eigen::Index, 6> index;
     std::array<double, 36>      block;
+    const auto add_block = [&]() {
+      for (int a = 0; a < 6; ++a)
+        for (int c = 0; c < 6; ++c)
+          entries.emplace_back(index[std::size_t(a)], index[std::size_t(c)], block[std::size_t(6 * a + c)]);
+    };
     for (std::size_t b = 0; b < rows_.size(); ++b)
       {
         bond_block(b, index, block);
-        for (int a = 0; a < 6; ++a)
-          for (int c = 0; c < 6; ++c)
-            if (block[std::size_t(6 * a + c)] != 0.0)
-              entries.emplace_back(index[a], index[c], block[std::size_t(6 * a + c)]);
+        add_block();
       }
+    // A contact's normal spring on the translations (positions 0, 1 of i and
+    // 3, 4 of j in the pair's block); zeros elsewhere in the block.
     for (std::size_t c = 0; c < contact_i_.size(); ++c)
       {
-        const Eigen::Index i = 3 * Eigen::Index(contact_i_[c]), j = 3 * Eigen::Index(contact_j_[c]);
-        const std::array<Eigen::Index, 4> index = {i, i + 1, j, j + 1};
+        index = pair_dofs(contact_i_[c], contact_j_[c]);
+        block.fill(0.0);
+        const std::array<int, 4> at = {0, 1, 3, 4};
         const std::array<double, 4> row = {contact_nx_[c], contact_ny_[c], -contact_nx_[c], -contact_ny_[c]};
         for (int a = 0; a < 4; ++a)
           for (int m = 0; m < 4; ++m)
-            entries.emplace_back(index[a], index[m], stiffness_.normal * row[a] * row[m]);
+            block[std::size_t(6 * at[std::size_t(a)] + at[std::size_t(m)])] =
+              stiffness_.normal * row[std::size_t(a)] * row[std::size_t(m)];
+        add_block();
+      }
+    for (std::size_t c = 0; c < pattern_i_.size(); ++c)
+      {
+        index = pair_dofs(pattern_i_[c], pattern_j_[c]);
+        block.fill(0.0);
+        add_block();
       }
     for (Eigen::Index d = 0; d < dofs; ++d)
       entries.emplace_back(d, d, shift);

@@ -59,11 +59,19 @@ namespace swellcheck::dem
     /// A frictionless contact between i and j (unit normal n from i to j),
     /// stiffness E_n on its overlap.
     void add_contact(std::uint32_t i, std::uint32_t j, double nx, double ny);
-    /// Removes every contact (the bonds stay).
+    /// A pair in the assembled matrix's pattern without stiffness (a
+    /// candidate contact that does not act): its 6 x 6 block is stored as
+    /// zeros, so that the pattern of bonds and candidate pairs stays the
+    /// same while contacts close and open and bonds break (a broken bond's
+    /// pair becomes a candidate), and a factorisation's analysis can be kept.
+    void add_pattern_pair(std::uint32_t i, std::uint32_t j);
+
+    /// Removes every contact and pattern pair (the bonds stay).
     void clear_contacts();
 
     std::size_t particles() const { return particles_; }
     std::size_t bonds() const { return rows_.size(); }
+    std::size_t contacts() const { return contact_i_.size(); }
     const BondRow &row(std::size_t k) const { return rows_[k]; }
 
     /// d_n, d_t and gamma of bond k under the unknowns u.
@@ -79,7 +87,9 @@ namespace swellcheck::dem
     /// of K, row-major.
     void bond_block(std::size_t k, std::array<Eigen::Index, 6> &dofs, std::array<double, 36> &block) const;
 
-    /// K + shift I, assembled (lower and upper triangles).
+    /// K + shift I, assembled (lower and upper triangles), every pair's whole
+    /// 6 x 6 block stored (zeros included): the pattern depends on the pairs
+    /// only, never on the values.
     Eigen::SparseMatrix<double> assemble(double shift) const;
 
     std::size_t memory_bytes() const;
@@ -91,6 +101,7 @@ namespace swellcheck::dem
     std::vector<BondRow> rows_;
     std::vector<std::uint32_t> contact_i_, contact_j_;
     std::vector<double> contact_nx_, contact_ny_;
+    std::vector<std::uint32_t> pattern_i_, pattern_j_;
   };
 
   struct ConjugateGradientsOutcome

@@ -101,6 +101,7 @@ namespace swellcheck::dem
     std::uint64_t newton_iterations = 0;
     std::uint64_t linear_iterations = 0; ///< conjugate-gradient iterations, all solves
     std::uint64_t factorisations    = 0;
+    std::uint64_t analyses          = 0; ///< of the pattern (ordering): when the pairs changed
     std::uint64_t halvings          = 0; ///< steps halved by the line search
     std::uint64_t relaxations       = 0; ///< damped relaxations of a stalled iteration
     double        factorisation_s   = 0.0; ///< wall time spent factorising

@@ -216,6 +216,7 @@ namespace swellcheck::pipeline
                               {"newton_iterations", result.equilibrium.newton_iterations},
                               {"conjugate_gradient_iterations", result.equilibrium.linear_iterations},
                               {"factorisations", result.equilibrium.factorisations},
+                              {"pattern_analyses", result.equilibrium.analyses},
                               {"factorisation_s", result.equilibrium.factorisation_s},
                               {"factor_nonzeros", result.equilibrium.factor_nonzeros},
                               {"line_search_halvings", result.equilibrium.halvings},

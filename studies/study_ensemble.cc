@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <map>
 #include <tuple>
 #include <ostream>
@@ -276,7 +277,26 @@ namespace swellcheck::studies
     const SizeTrend force_trend = size_trend(member_sizes, member_forces, compare::paper::force_ratio);
     const std::string trend_text = trend_sentence("strength ratio", ratio_trend, compare::paper::strength_ratio) +
                                    " " + trend_sentence("force ratio", force_trend, compare::paper::force_ratio);
-    size_effect += " " + trend_text;
+    // Does it saturate? The change of the mean between the two largest
+    // sizes, with the two 95% half-widths in quadrature.
+    std::string saturation;
+    if (by_size.size() >= 3)
+      {
+        const auto last = std::prev(by_size.end()), before = std::prev(last);
+        const Statistic &a = before->second.ratio, &b = last->second.ratio;
+        const double change = b.mean - a.mean;
+        const double half = std::hypot(0.5 * (a.high - a.low), 0.5 * (b.high - b.low));
+        const double decades = std::log10(double(last->first) / double(before->first));
+        saturation = "From " + std::to_string(before->first) + " to " + std::to_string(last->first) +
+                     " disks the mean strength ratio changes by " + study_number(change) + " [" +
+                     study_number(change - half) + ", " + study_number(change + half) + "] (" +
+                     study_number(change / decades) + " per decade): " +
+                     (change - half > 0.0 ? "it still rises." :
+                                            "no significant rise at the largest sizes, so the logarithmic fit "
+                                            "over all sizes overstates the trend there (it may saturate below "
+                                            "the paper's " + study_number(compare::paper::strength_ratio) + ").");
+      }
+    size_effect += " " + trend_text + (saturation.empty() ? "" : " " + saturation);
     const auto trend_json = [](const SizeTrend &t) {
       return nlohmann::json{{"intercept", t.intercept},
                             {"per_decade", t.per_decade},
@@ -311,8 +331,8 @@ namespace swellcheck::studies
                  rows) +
       reproduction_html;
     study.write_text("index.html", reports::html_page("swellcheck study: ensemble", body));
-    log << "study ensemble: " << conclusion << "\nstudy ensemble: " << trend_text << "\n  wrote "
-        << study.path("index.html").string() << '\n';
+    log << "study ensemble: " << conclusion << "\nstudy ensemble: " << trend_text
+        << (saturation.empty() ? "" : " " + saturation) << "\n  wrote " << study.path("index.html").string() << '\n';
     return rundir::exit_status::success;
   }
 } // namespace swellcheck::studies
