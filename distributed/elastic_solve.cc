@@ -106,6 +106,7 @@ namespace swellcheck::distributed
     check(MatCreateAIJ(PETSC_COMM_WORLD, row_end - row_begin, row_end - row_begin, dofs, dofs, 0,
                        diagonal_nonzeros.data(), 0, off_diagonal_nonzeros.data(), &K),
           "MatCreateAIJ");
+    check(MatSetBlockSize(K, 3), "MatSetBlockSize"); // (u, v, theta) of a particle
     // Each rank adds its own rows of every bond that touches its particles.
     std::array<Eigen::Index, 6> index;
     std::array<double, 36>      block;
@@ -143,6 +144,44 @@ namespace swellcheck::distributed
     check(VecSet(rhs, 0.0), "VecSet");
     check(MatZeroRowsColumns(K, PetscInt(held.size()), held.data(), 1.0, u, rhs), "MatZeroRowsColumns");
     out.assembly_s = slowest(seconds_since(assembly_start));
+
+    // GAMG's near-null space: the three rigid motions of the disks (along
+    // x, along y, turning about the centre with every disk), which its
+    // coarse spaces must represent to stay an elasticity preconditioner.
+    {
+      Vec modes[3];
+      for (int m = 0; m < 3; ++m)
+        check(MatCreateVecs(K, &modes[m], nullptr), "MatCreateVecs");
+      for (PetscInt q = first; q < last; ++q)
+        {
+          const double rx = p.x[std::size_t(q)] - sample.centre_x, ry = p.y[std::size_t(q)] - sample.centre_y;
+          const PetscInt d = 3 * q;
+          check(VecSetValue(modes[0], d, 1.0, INSERT_VALUES), "VecSetValue");
+          check(VecSetValue(modes[1], d + 1, 1.0, INSERT_VALUES), "VecSetValue");
+          check(VecSetValue(modes[2], d, -ry, INSERT_VALUES), "VecSetValue");
+          check(VecSetValue(modes[2], d + 1, rx, INSERT_VALUES), "VecSetValue");
+          check(VecSetValue(modes[2], d + 2, 1.0, INSERT_VALUES), "VecSetValue");
+        }
+      for (int m = 0; m < 3; ++m)
+        {
+          check(VecAssemblyBegin(modes[m]), "VecAssemblyBegin");
+          check(VecAssemblyEnd(modes[m]), "VecAssemblyEnd");
+        }
+      // MatNullSpaceCreate asks for orthonormal vectors.
+      check(VecNormalize(modes[0], nullptr), "VecNormalize");
+      check(VecNormalize(modes[1], nullptr), "VecNormalize");
+      PetscScalar projections[2];
+      check(VecMDot(modes[2], 2, modes, projections), "VecMDot");
+      for (int m = 0; m < 2; ++m)
+        check(VecAXPY(modes[2], -projections[m], modes[m]), "VecAXPY");
+      check(VecNormalize(modes[2], nullptr), "VecNormalize");
+      MatNullSpace near_null;
+      check(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_FALSE, 3, modes, &near_null), "MatNullSpaceCreate");
+      check(MatSetNearNullSpace(K, near_null), "MatSetNearNullSpace");
+      MatNullSpaceDestroy(&near_null);
+      for (int m = 0; m < 3; ++m)
+        VecDestroy(&modes[m]);
+    }
 
     const auto setup_start = std::chrono::steady_clock::now();
     KSP ksp;
