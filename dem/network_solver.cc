@@ -7,6 +7,7 @@
 #include <iostream> // Eigen 3.4's MetisSupport uses std::cerr without including it
 #include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>
@@ -122,6 +123,42 @@ namespace swellcheck::dem
     // Debian's threaded OpenBLAS its bits changed with OPENBLAS_NUM_THREADS.)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> cholesky;
     std::vector<std::uint64_t> pattern; ///< the sorted pairs of the analysed pattern
+
+    // The bonds the factorised matrix holds (sorted keys), with their scaled
+    // rows then, so that the bonds broken since can be taken out of it
+    // exactly: M_now = M - U U^T, U the broken bonds' scaled rows (three
+    // columns a bond), solved by Woodbury's identity
+    //   M_now^-1 = M^-1 + Z (I - U^T Z)^-1 U^T M^-1,  Z = M^-1 U.
+    std::vector<std::uint64_t> bond_keys;
+    std::vector<std::array<Eigen::Index, 6>> bond_dofs;
+    std::vector<std::array<std::array<double, 6>, 3>> bond_rows;
+    std::vector<char>   removed;        ///< per bond_keys entry: taken out
+    std::vector<std::size_t> taken_out; ///< their indices, in order
+    Eigen::MatrixXd     Z;              ///< M^-1 U, a column per row of a broken bond
+    Eigen::PartialPivLU<Eigen::MatrixXd> capacitance; ///< of I - U^T Z
+
+    /// U^T v.
+    Eigen::VectorXd transposed_times(const Eigen::VectorXd &v) const
+    {
+      Eigen::VectorXd w(Eigen::Index(3 * taken_out.size()));
+      for (std::size_t b = 0; b < taken_out.size(); ++b)
+        for (int m = 0; m < 3; ++m)
+          {
+            double sum = 0.0;
+            for (int a = 0; a < 6; ++a)
+              sum += bond_rows[taken_out[b]][std::size_t(m)][std::size_t(a)] * v[bond_dofs[taken_out[b]][std::size_t(a)]];
+            w[Eigen::Index(3 * b) + m] = sum;
+          }
+      return w;
+    }
+
+    /// M_now^-1 r.
+    void solve(const Eigen::VectorXd &r, Eigen::VectorXd &z) const
+    {
+      z = cholesky.solve(r);
+      if (!taken_out.empty())
+        z += Z * capacitance.solve(transposed_times(z));
+    }
   };
 
   NetworkSolver::NetworkSolver(const ContactParameters &contact, const double force_tolerance)
@@ -173,6 +210,25 @@ namespace swellcheck::dem
         throw NumericalInstability("quasi-static solver: the factorisation of the network's stiffness failed");
       ++statistics_.factorisations;
       statistics_.factor_nonzeros = std::size_t(factorisation_->cholesky.matrixL().nestedExpression().nonZeros());
+      // Its bonds, sorted by pair, with their rows.
+      Factorisation &f = *factorisation_;
+      std::vector<std::size_t> order(network.bonds());
+      for (std::size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+      std::sort(order.begin(), order.end(), [&](const std::size_t a, const std::size_t b) {
+        return pair_key(s.bonds.i[a], s.bonds.j[a]) < pair_key(s.bonds.i[b], s.bonds.j[b]);
+      });
+      f.bond_keys.resize(order.size());
+      f.bond_dofs.resize(order.size());
+      f.bond_rows.resize(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k)
+        {
+          f.bond_keys[k] = pair_key(s.bonds.i[order[k]], s.bonds.j[order[k]]);
+          network.bond_scaled_rows(order[k], f.bond_dofs[k], f.bond_rows[k]);
+        }
+      f.removed.assign(order.size(), 0);
+      f.taken_out.clear();
+      f.Z.resize(0, 0);
 
       statistics_.factorisation_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -248,7 +304,7 @@ namespace swellcheck::dem
           y += shift_ * v + penalty * (rigid * (rigid.transpose() * v));
         };
         const auto precondition = [&](const Eigen::VectorXd &r, Eigen::VectorXd &z) {
-          z = factorisation_->cholesky.solve(r);
+          factorisation_->solve(r, z);
         };
         step.setZero();
         Eigen::VectorXd rhs(dofs);
@@ -284,8 +340,10 @@ namespace swellcheck::dem
             // a threshold of 20 halved the factorisations but added 70% of
             // iterations; a threshold from the factorisation's operation
             // count overrated it against the memory-bound solves.)
-            if (!factorisation_ || last_linear_iterations_ > refactorising_iterations)
+            if (!factorisation_ || last_linear_iterations_ > refactorising_iterations ||
+                broken_since_factorisation(s) > most_bonds_taken_out(n))
               factorise(network);
+            take_out_broken_bonds(s);
             ConjugateGradientsOutcome solve =
               conjugate_gradients(apply, precondition, rhs, step, linear_tolerance, most_linear_iterations);
             statistics_.linear_iterations += solve.iterations;
@@ -398,6 +456,64 @@ namespace swellcheck::dem
     std::fill(q.vy.begin(), q.vy.end(), 0.0);
     std::fill(q.omega.begin(), q.omega.end(), 0.0);
     s.set_predicted_velocities_to_current();
+  }
+
+  std::size_t NetworkSolver::most_bonds_taken_out(const std::size_t particles)
+  {
+    // Z's columns: at most 30 bonds, and at most 64 MB.
+    return std::max<std::size_t>(1, std::min<std::size_t>(30, std::size_t(64e6) / (72 * std::max<std::size_t>(1, particles))));
+  }
+
+  std::size_t NetworkSolver::broken_since_factorisation(const System &s) const
+  {
+    return factorisation_ ? factorisation_->bond_keys.size() - s.bonds.size() : 0;
+  }
+
+  void NetworkSolver::take_out_broken_bonds(const System &s)
+  {
+    Factorisation &f = *factorisation_;
+    if (f.bond_keys.size() == s.bonds.size())
+      return; // none broken since
+    // Bonds only break between factorisations: those of then not in the
+    // system now.
+    std::vector<std::uint64_t> now(s.bonds.size());
+    for (std::size_t k = 0; k < s.bonds.size(); ++k)
+      now[k] = pair_key(s.bonds.i[k], s.bonds.j[k]);
+    std::sort(now.begin(), now.end());
+    const std::size_t before = f.taken_out.size();
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < f.bond_keys.size(); ++k)
+      {
+        while (at < now.size() && now[at] < f.bond_keys[k])
+          ++at;
+        const bool present = at < now.size() && now[at] == f.bond_keys[k];
+        if (!present && !f.removed[k])
+          {
+            f.removed[k] = 1;
+            f.taken_out.push_back(k);
+          }
+      }
+    if (f.taken_out.size() == before)
+      return;
+    // Z's new columns, M^-1 u for each row of each newly broken bond.
+    const Eigen::Index dofs = f.cholesky.rows();
+    const Eigen::Index columns = Eigen::Index(3 * f.taken_out.size());
+    f.Z.conservativeResize(dofs, columns);
+    Eigen::VectorXd u(dofs);
+    for (std::size_t b = before; b < f.taken_out.size(); ++b)
+      for (int m = 0; m < 3; ++m)
+        {
+          u.setZero();
+          for (int a = 0; a < 6; ++a)
+            u[f.bond_dofs[f.taken_out[b]][std::size_t(a)]] += f.bond_rows[f.taken_out[b]][std::size_t(m)][std::size_t(a)];
+          f.Z.col(Eigen::Index(3 * b) + m) = f.cholesky.solve(u);
+        }
+    // I - U^T Z.
+    Eigen::MatrixXd C = Eigen::MatrixXd::Identity(columns, columns);
+    for (Eigen::Index c = 0; c < columns; ++c)
+      C.col(c) -= f.transposed_times(f.Z.col(c));
+    f.capacitance.compute(C);
+    statistics_.bonds_taken_out += f.taken_out.size() - before;
   }
 
   std::size_t NetworkSolver::memory_bytes() const

@@ -13,12 +13,15 @@
 // size f / (E L) ~ 1e-3 here: each Newton step gains about three digits.
 //
 // The steps are solved by conjugate gradients preconditioned by a sparse
-// Cholesky (LDL^T, METIS ordering) factorisation of K + shift I, made once and kept while
-// the network changes: a broken bond changes K by a rank-3 term, a contact
-// that closes or opens by a rank-1 term, so the old factorisation stays an
-// excellent preconditioner (a few iterations per change); a new one is made
-// when a solve on it takes more than 10 iterations; its analysis (the
-// ordering) is kept while the pattern of bonds and candidate pairs stays.
+// Cholesky (LDL^T, METIS ordering) factorisation M of K + shift I, kept while
+// the network changes. A broken bond changes K by a rank-3 term: the bonds
+// broken since the factorisation are taken out of it exactly by Woodbury's
+// identity (M - U U^T)^-1 = M^-1 + Z (I - U^T Z)^-1 U^T M^-1, Z = M^-1 U, U
+// their scaled rows, three solves a bond, up to 30 bonds; a contact that
+// closes or opens, and the geometry's drift, are left to the iterations. A
+// new factorisation is made when a solve takes more than 10 iterations or
+// more bonds have broken; its analysis (the ordering) is kept while the
+// pattern of bonds and candidate pairs stays.
 //
 // The rigid-body modes: the residual of a rotation-invariant law has no
 // component along them, but K's own near-null mode is a rigid rotation only
@@ -96,6 +99,10 @@ namespace swellcheck::dem
   private:
     struct Factorisation;
     void relax(System &system);
+    /// The bonds broken since the factorisation, taken out of it (Woodbury).
+    void take_out_broken_bonds(const System &system);
+    std::size_t broken_since_factorisation(const System &system) const;
+    static std::size_t most_bonds_taken_out(std::size_t particles);
     ContactParameters contact_;
     ContactLaw law_at_rest_; ///< the run's stiffnesses, no damping, no rupture
     double     force_tolerance_;

@@ -152,6 +152,17 @@ namespace swellcheck::dem
     return d;
   }
 
+  void LinearisedNetwork::bond_scaled_rows(const std::size_t b, std::array<Eigen::Index, 6> &dofs,
+                                           std::array<std::array<double, 6>, 3> &rows) const
+  {
+    const std::array<double, 3> k = {stiffness_.normal, stiffness_.tangential, stiffness_.rotational};
+    const auto plain = bond_matrix(rows_[b]);
+    dofs = pair_dofs(i_[b], j_[b]);
+    for (int m = 0; m < 3; ++m)
+      for (int a = 0; a < 6; ++a)
+        rows[std::size_t(m)][std::size_t(a)] = std::sqrt(k[std::size_t(m)]) * plain[std::size_t(m)][std::size_t(a)];
+  }
+
   void LinearisedNetwork::bond_block(const std::size_t b, std::array<Eigen::Index, 6> &dofs,
                                      std::array<double, 36> &block) const
   {

@@ -83,6 +83,12 @@ namespace swellcheck::dem
     /// The diagonal of K.
     Eigen::VectorXd diagonal() const;
 
+    /// Bond k's unknowns (u, v, theta of i, then of j) and its three scaled
+    /// rows: sqrt(E_m) times B's row m (normal, tangential, rotational), so
+    /// that its block of K is the sum over m of row_m row_m^T.
+    void bond_scaled_rows(std::size_t k, std::array<Eigen::Index, 6> &dofs,
+                          std::array<std::array<double, 6>, 3> &rows) const;
+
     /// Bond k's unknowns (u, v, theta of i, then of j) and its 6 x 6 block
     /// of K, row-major.
     void bond_block(std::size_t k, std::array<Eigen::Index, 6> &dofs, std::array<double, 36> &block) const;

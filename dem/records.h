@@ -102,6 +102,7 @@ namespace swellcheck::dem
     std::uint64_t linear_iterations = 0; ///< conjugate-gradient iterations, all solves
     std::uint64_t factorisations    = 0;
     std::uint64_t analyses          = 0; ///< of the pattern (ordering): when the pairs changed
+    std::uint64_t bonds_taken_out   = 0; ///< broken bonds removed from a factorisation (Woodbury)
     std::uint64_t halvings          = 0; ///< steps halved by the line search
     std::uint64_t relaxations       = 0; ///< damped relaxations of a stalled iteration
     double        factorisation_s   = 0.0; ///< wall time spent factorising

@@ -217,6 +217,7 @@ namespace swellcheck::pipeline
                               {"conjugate_gradient_iterations", result.equilibrium.linear_iterations},
                               {"factorisations", result.equilibrium.factorisations},
                               {"pattern_analyses", result.equilibrium.analyses},
+                              {"bonds_taken_out_of_factorisations", result.equilibrium.bonds_taken_out},
                               {"factorisation_s", result.equilibrium.factorisation_s},
                               {"factor_nonzeros", result.equilibrium.factor_nonzeros},
                               {"line_search_halvings", result.equilibrium.halvings},
