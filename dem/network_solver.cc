@@ -188,16 +188,13 @@ namespace swellcheck::dem
       const auto start = std::chrono::steady_clock::now();
       if (!factorisation_)
         factorisation_ = std::make_unique<Factorisation>();
-      // The pattern is that of the bonds and candidate pairs (a broken
-      // bond's pair stays a candidate): the analysis (METIS's ordering, the
-      // elimination tree) is kept until the neighbour list changes them.
-      std::vector<std::uint64_t> pairs;
-      pairs.reserve(s.bonds.size() + s.contacts.size());
-      for (std::size_t k = 0; k < s.bonds.size(); ++k)
-        pairs.push_back(pair_key(s.bonds.i[k], s.bonds.j[k]));
-      for (std::size_t k = 0; k < s.contacts.size(); ++k)
-        pairs.push_back(pair_key(s.contacts.i[k], s.contacts.j[k]));
-      std::sort(pairs.begin(), pairs.end());
+      // The pattern is that of the bonds, the acting contacts and the
+      // broken bonds' pairs (kept as zeros when they do not act, so that a
+      // break leaves the pattern as it was): the analysis (METIS's ordering,
+      // the elimination tree) is kept until a contact starts or stops acting.
+      // (All candidate pairs in the pattern kept it longer but grew L by 65%
+      // on a 20000-disk sample.)
+      std::vector<std::uint64_t> pairs = network.pattern_keys();
       const Eigen::SparseMatrix<double> matrix = network.assemble(preconditioner_shift_);
       if (pairs != factorisation_->pattern)
         {
@@ -317,7 +314,7 @@ namespace swellcheck::dem
                 const bool touching = overlap[k] > 0.0;
                 if (acting[k])
                   network.add_contact(c.i[k], c.j[k], normal_x[k], normal_y[k]);
-                else
+                else if (c.broken_bond[k])
                   network.add_pattern_pair(c.i[k], c.j[k]);
                 if (bool(acting[k]) == touching)
                   continue;

@@ -1,5 +1,6 @@
 #include "dem/network_stiffness.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -75,6 +76,20 @@ namespace swellcheck::dem
   {
     pattern_i_.push_back(i);
     pattern_j_.push_back(j);
+  }
+
+  std::vector<std::uint64_t> LinearisedNetwork::pattern_keys() const
+  {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(i_.size() + contact_i_.size() + pattern_i_.size());
+    for (std::size_t k = 0; k < i_.size(); ++k)
+      keys.push_back(pair_key(i_[k], j_[k]));
+    for (std::size_t k = 0; k < contact_i_.size(); ++k)
+      keys.push_back(pair_key(contact_i_[k], contact_j_[k]));
+    for (std::size_t k = 0; k < pattern_i_.size(); ++k)
+      keys.push_back(pair_key(pattern_i_[k], pattern_j_[k]));
+    std::sort(keys.begin(), keys.end());
+    return keys;
   }
 
   void LinearisedNetwork::clear_contacts()

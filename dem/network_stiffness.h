@@ -59,12 +59,16 @@ namespace swellcheck::dem
     /// A frictionless contact between i and j (unit normal n from i to j),
     /// stiffness E_n on its overlap.
     void add_contact(std::uint32_t i, std::uint32_t j, double nx, double ny);
-    /// A pair in the assembled matrix's pattern without stiffness (a
-    /// candidate contact that does not act): its 6 x 6 block is stored as
-    /// zeros, so that the pattern of bonds and candidate pairs stays the
-    /// same while contacts close and open and bonds break (a broken bond's
-    /// pair becomes a candidate), and a factorisation's analysis can be kept.
+    /// A pair in the assembled matrix's pattern without stiffness (a broken
+    /// bond's contact that does not act): its 6 x 6 block is stored as
+    /// zeros, so that a break leaves the pattern as it was and a
+    /// factorisation's analysis can be kept.
     void add_pattern_pair(std::uint32_t i, std::uint32_t j);
+
+    /// The sorted pair keys (frictional_contacts.h's pair_key) of the bonds,
+    /// contacts and pattern pairs: what the assembled matrix's pattern is
+    /// made of.
+    std::vector<std::uint64_t> pattern_keys() const;
 
     /// Removes every contact and pattern pair (the bonds stay).
     void clear_contacts();
