@@ -21,7 +21,7 @@
 // closes or opens, and the geometry's drift, are left to the iterations. A
 // new factorisation is made when a solve takes more than 10 iterations or
 // more bonds have broken; its analysis (the ordering) is kept while the
-// pattern of bonds and candidate pairs stays.
+// pattern of bonds, acting contacts and broken bonds' pairs stays.
 //
 // The rigid-body modes: the residual of a rotation-invariant law has no
 // component along them, but K's own near-null mode is a rigid rotation only
