@@ -328,7 +328,6 @@ namespace swellcheck::dem
                 rhs[di] -= f * normal_x[k];
                 rhs[di + 1] -= f * normal_y[k];
               }
-            network_bytes_ = network.memory_bytes();
             // A new factorisation when the last solve on the old one took
             // more than refactorising_iterations (each break since adds about
             // three); counts, not timings, so that the bits do not depend on
@@ -511,15 +510,5 @@ namespace swellcheck::dem
       C.col(c) -= f.transposed_times(f.Z.col(c));
     f.capacitance.compute(C);
     statistics_.bonds_taken_out += f.taken_out.size() - before;
-  }
-
-  std::size_t NetworkSolver::memory_bytes() const
-  {
-    // L's values and row indices, its column pointers, and the ordering.
-    const std::size_t factor =
-      factorisation_ ? statistics_.factor_nonzeros * (sizeof(double) + sizeof(int)) +
-                         std::size_t(factorisation_->cholesky.rows()) * (3 * sizeof(int) + sizeof(double)) :
-                       0;
-    return factor + network_bytes_;
   }
 } // namespace swellcheck::dem

@@ -93,9 +93,6 @@ namespace swellcheck::dem
 
     const EquilibriumStatistics &statistics() const { return statistics_; }
 
-    /// Heap bytes of the factorisation and the linearised network.
-    std::size_t memory_bytes() const;
-
   private:
     struct Factorisation;
     void relax(System &system);
@@ -110,7 +107,6 @@ namespace swellcheck::dem
     double     preconditioner_shift_; ///< on the diagonal of the factorised one
     std::unique_ptr<Factorisation> factorisation_;
     EquilibriumStatistics statistics_;
-    std::size_t network_bytes_ = 0;
     unsigned    last_linear_iterations_ = 0; ///< of the last solve
   };
 } // namespace swellcheck::dem

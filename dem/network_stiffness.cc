@@ -233,10 +233,4 @@ namespace swellcheck::dem
     matrix.setFromTriplets(entries.begin(), entries.end());
     return matrix;
   }
-
-  std::size_t LinearisedNetwork::memory_bytes() const
-  {
-    return (i_.capacity() + j_.capacity() + contact_i_.capacity() + contact_j_.capacity()) * sizeof(std::uint32_t) +
-           rows_.capacity() * sizeof(BondRow) + (contact_nx_.capacity() + contact_ny_.capacity()) * sizeof(double);
-  }
 } // namespace swellcheck::dem

@@ -102,8 +102,6 @@ namespace swellcheck::dem
     /// only, never on the values.
     Eigen::SparseMatrix<double> assemble(double shift) const;
 
-    std::size_t memory_bytes() const;
-
   private:
     std::size_t particles_;
     BondStiffness stiffness_;
