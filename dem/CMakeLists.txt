@@ -18,6 +18,7 @@ swellcheck_add_library(swellcheck_dem
   sample_preparation.cc
   simulation.cc
   simulation_quasi_static.cc
+  spatial_order.cc
   static_relaxation.cc
   swelling.cc
   system.cc

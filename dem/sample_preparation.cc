@@ -3,6 +3,7 @@
 #include "dem/contact_forces.h"
 #include "dem/front_packing.h"
 #include "dem/neighbour_grid.h"
+#include "dem/spatial_order.h"
 #include "dem/static_relaxation.h"
 #include "dem/system.h"
 #include "dem/threads.h"
@@ -180,11 +181,15 @@ namespace swellcheck::dem
       }
     else
       place_at_random(diameters, std::sqrt(total * mean_area / (placement_solid_fraction * pi)), rng.get());
+    // In Z-order of their places for the compaction's contact loop (the
+    // random placement puts them largest first, anywhere): ids follow.
+    p = reordered(p, z_order(p));
+    std::iota(p.id.begin(), p.id.end(), std::uint64_t(0));
     // The gravity that gives the compaction overlap at the centre:
     // pressure ~ phi rho g R, contact force ~ pressure D_mean = E_n overlap.
-    const double R_packed = std::sqrt(total * mean_area / (packed_solid_fraction * pi));
+    packed_radius_ = std::sqrt(total * mean_area / (packed_solid_fraction * pi));
     body_force_ = compaction_overlap * d_min * contact_parameters_.normal_stiffness /
-                  (packed_solid_fraction * sp.density * R_packed * d_mean);
+                  (packed_solid_fraction * sp.density * packed_radius_ * d_mean);
   }
 
   void SamplePreparation::place_at_random(std::vector<double> diameters, const double placement_radius,
@@ -240,10 +245,11 @@ namespace swellcheck::dem
     PreparationStage run_stage(System &system, const ContactLaw &law,
                                const ContactParameters &contact, const double body_force,
                                const double drag_rate, const double tolerance, const double d_min,
-                               const std::string &name)
+                               const std::string &name, const double centre_of_mass_drag_rate = 0.0)
     {
       RelaxationSettings settings;
       settings.drag_rate          = drag_rate;
+      settings.centre_of_mass_drag_rate = centre_of_mass_drag_rate;
       settings.time_step_fraction = time_step_fraction;
       settings.tolerance          = tolerance;
       settings.skin               = 0.2 * d_min;
@@ -269,9 +275,18 @@ namespace swellcheck::dem
     // 12 times the steps, solid fraction 0.823 against 0.841). After a
     // front placement too: the dense packing must still rearrange to its
     // jammed state, and the drag made that 6.7 times slower at 4000 disks.
+    // The body force is a fixed central field: the assembly as a whole
+    // oscillates in it about the centre (a disk of radius R displaced by
+    // delta feels -M g delta / R: angular frequency sqrt(g / R)), a rigid
+    // mode the contact damping does not reach (4000 disks, random start:
+    // its velocity was all the kinetic energy left in the last 2000
+    // steps). A drag on the centre-of-mass velocity alone, critical for
+    // that mode, takes it out and no relative motion (1133 / 4000 disks:
+    // 13800 / 24550 compaction steps against 16550 / 25300).
+    const double centre_of_mass_drag = 2.0 * std::sqrt(body_force_ / packed_radius_);
     result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_, 0.0,
                                        compaction_tolerance, sample_parameters_.minimum_diameter,
-                                       "compaction"));
+                                       "compaction", centre_of_mass_drag));
     sample_.particles = std::move(system.particles);
   }
 

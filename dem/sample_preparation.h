@@ -110,5 +110,6 @@ namespace swellcheck::dem
     Sample            sample_;
     PreparedSample    result_;
     double            body_force_ = 0.0; ///< g of stage 2 (per unit mass)
+    double            packed_radius_ = 0.0; ///< the compacted assembly's radius, estimated
   };
 } // namespace swellcheck::dem

@@ -27,6 +27,13 @@ namespace swellcheck::dem
         if (!(settings_.drag_rate >= 0.0) || !std::isfinite(settings_.drag_rate))
           throw std::invalid_argument("RelaxationSettings::drag_rate: expected a finite rate >= 0, got " +
                                       std::to_string(settings_.drag_rate));
+        if (!(settings_.centre_of_mass_drag_rate >= 0.0) || !std::isfinite(settings_.centre_of_mass_drag_rate))
+          throw std::invalid_argument(
+            "RelaxationSettings::centre_of_mass_drag_rate: expected a finite rate >= 0, got " +
+            std::to_string(settings_.centre_of_mass_drag_rate));
+        free_.assign(system_.particles.size(), 1);
+        for (const std::uint32_t k : settings_.held)
+          free_[k] = 0;
         // Held particles at rest before the work arrays take the predicted
         // velocities from the current ones.
         for (const std::uint32_t k : settings_.held)
@@ -35,10 +42,11 @@ namespace swellcheck::dem
         refresh_contacts();
         ContactParameters damped = contact;
         damped.damping_ratio     = law.damping_ratio;
-        // The drag adds its rate to every mode's damping rate.
+        // The drags add their rates to the modes' damping rates.
         const FrequencyBounds bounds = frequency_bounds(system_, damped);
         time_step_ = settings_.time_step_fraction *
-                     stable_time_step(bounds.stiffness, bounds.damping + settings_.drag_rate);
+                     stable_time_step(bounds.stiffness, bounds.damping + settings_.drag_rate +
+                                                          settings_.centre_of_mass_drag_rate);
         evaluate(nullptr);
         add_drag();
       }
@@ -115,6 +123,7 @@ namespace swellcheck::dem
 
       void add_drag()
       {
+        add_centre_of_mass_drag();
         if (settings_.drag_rate == 0.0)
           return;
         const Particles &p = system_.particles;
@@ -128,7 +137,34 @@ namespace swellcheck::dem
         zero_held_loads();
       }
 
+      void add_centre_of_mass_drag()
+      {
+        const double rate = settings_.centre_of_mass_drag_rate;
+        if (rate == 0.0)
+          return;
+        const Particles &p = system_.particles;
+        ParticleLoads   &l = system_.loads;
+        double           mass = 0.0, px = 0.0, py = 0.0;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          if (free_[k])
+            {
+              mass += p.mass[k];
+              px += p.mass[k] * system_.vx_predicted[k];
+              py += p.mass[k] * system_.vy_predicted[k];
+            }
+        if (!(mass > 0.0))
+          return;
+        const double ax = rate * px / mass, ay = rate * py / mass;
+        for (std::size_t k = 0; k < p.size(); ++k)
+          if (free_[k])
+            {
+              l.fx[k] -= ax * p.mass[k];
+              l.fy[k] -= ay * p.mass[k];
+            }
+      }
+
       System                   &system_;
+      std::vector<char>         free_; ///< 1 for a free particle, 0 for a held one
       const ContactLaw         &law_;
       const RelaxationSettings &settings_;
       NeighbourGrid             grid_;

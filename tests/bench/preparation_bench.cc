@@ -44,5 +44,6 @@ namespace
 BENCHMARK(SamplePreparationOfNDisks)
   ->ArgsProduct({{300, 1133, 4000}, {0, 1}})
   ->Args({20000, 0})
+  ->Args({20000, 1})
   ->Unit(benchmark::kSecond)
   ->Iterations(1);

@@ -11,6 +11,7 @@
 //   ensemble, adequacy: small runs of each; a sample that cannot be prepared
 //     is a stopped point of the size sweep.
 #include "rundir/csv_reader.h"
+
 #include "rundir/errors.h"
 #include "studies/studies.h"
 #include "studies/study_dem_sweeps.h"
@@ -20,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -88,10 +90,19 @@ namespace swellcheck::studies
     EXPECT_EQ(svgs, 7u);
     EXPECT_EQ(captions, 7u) << "every chart has its caption";
     // The rate sweep's dynamic runs against the quasi-static run: from the
-    // fastest rate (1e-4) to the slowest (1e-6) they close in on it.
+    // fastest rate (1e-4) to the slowest (1e-6) they close in on it. E's
+    // difference at the fast rates is a fit to a run far from equilibrium,
+    // small or large by chance (6e-4 at 1e-4 and 3e-2 at 3e-5 on one
+    // sample): the slowest rate's is the smallest and 1% of the largest.
     const auto methods = rundir::CsvTable::read(dir / "study/work-precision/dem_vs_quasi_static.csv");
     ASSERT_EQ(methods.rows(), 5u);
-    EXPECT_LT(methods.number(4, "E_difference"), 0.01 * methods.number(0, "E_difference"));
+    double largest_E_difference = 0.0;
+    for (std::size_t r = 0; r < 4; ++r)
+      {
+        EXPECT_LT(methods.number(4, "E_difference"), methods.number(r, "E_difference")) << r;
+        largest_E_difference = std::max(largest_E_difference, methods.number(r, "E_difference"));
+      }
+    EXPECT_LT(methods.number(4, "E_difference"), 0.01 * largest_E_difference);
     EXPECT_LT(methods.number(4, "R_difference"), 0.01 * methods.number(0, "R_difference"));
     EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-3 * methods.number(0, "first_break_load_difference"));
     EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-4);
