@@ -245,11 +245,11 @@ namespace swellcheck::dem
     PreparationStage run_stage(System &system, const ContactLaw &law,
                                const ContactParameters &contact, const double body_force,
                                const double drag_rate, const double tolerance, const double d_min,
-                               const std::string &name, const double centre_of_mass_drag_rate = 0.0)
+                               const std::string &name, const double rigid_motion_drag_rate = 0.0)
     {
       RelaxationSettings settings;
       settings.drag_rate          = drag_rate;
-      settings.centre_of_mass_drag_rate = centre_of_mass_drag_rate;
+      settings.rigid_motion_drag_rate = rigid_motion_drag_rate;
       settings.time_step_fraction = time_step_fraction;
       settings.tolerance          = tolerance;
       settings.skin               = 0.2 * d_min;
@@ -280,13 +280,13 @@ namespace swellcheck::dem
     // delta feels -M g delta / R: angular frequency sqrt(g / R)), a rigid
     // mode the contact damping does not reach (4000 disks, random start:
     // its velocity was all the kinetic energy left in the last 2000
-    // steps). A drag on the centre-of-mass velocity alone, critical for
-    // that mode, takes it out and no relative motion (1133 / 4000 disks:
-    // 13800 / 24550 compaction steps against 16550 / 25300).
-    const double centre_of_mass_drag = 2.0 * std::sqrt(body_force_ / packed_radius_);
+    // steps). A drag on the rigid motion alone (translation and spin about
+    // the centre of mass), critical for that mode, takes it out and no
+    // relative motion.
+    const double rigid_motion_drag = 2.0 * std::sqrt(body_force_ / packed_radius_);
     result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_, 0.0,
                                        compaction_tolerance, sample_parameters_.minimum_diameter,
-                                       "compaction", centre_of_mass_drag));
+                                       "compaction", rigid_motion_drag));
     sample_.particles = std::move(system.particles);
   }
 

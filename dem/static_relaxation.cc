@@ -27,10 +27,10 @@ namespace swellcheck::dem
         if (!(settings_.drag_rate >= 0.0) || !std::isfinite(settings_.drag_rate))
           throw std::invalid_argument("RelaxationSettings::drag_rate: expected a finite rate >= 0, got " +
                                       std::to_string(settings_.drag_rate));
-        if (!(settings_.centre_of_mass_drag_rate >= 0.0) || !std::isfinite(settings_.centre_of_mass_drag_rate))
+        if (!(settings_.rigid_motion_drag_rate >= 0.0) || !std::isfinite(settings_.rigid_motion_drag_rate))
           throw std::invalid_argument(
-            "RelaxationSettings::centre_of_mass_drag_rate: expected a finite rate >= 0, got " +
-            std::to_string(settings_.centre_of_mass_drag_rate));
+            "RelaxationSettings::rigid_motion_drag_rate: expected a finite rate >= 0, got " +
+            std::to_string(settings_.rigid_motion_drag_rate));
         free_.assign(system_.particles.size(), 1);
         for (const std::uint32_t k : settings_.held)
           free_[k] = 0;
@@ -46,7 +46,7 @@ namespace swellcheck::dem
         const FrequencyBounds bounds = frequency_bounds(system_, damped);
         time_step_ = settings_.time_step_fraction *
                      stable_time_step(bounds.stiffness, bounds.damping + settings_.drag_rate +
-                                                          settings_.centre_of_mass_drag_rate);
+                                                          settings_.rigid_motion_drag_rate);
         evaluate(nullptr);
         add_drag();
       }
@@ -104,13 +104,22 @@ namespace swellcheck::dem
           throw std::logic_error("static relaxation: a bond broke");
         Particles &p = system_.particles;
         if (settings_.body_force != 0.0)
-          for (std::size_t k = 0; k < p.size(); ++k)
-            {
-              const double dx = p.x[k] - settings_.centre_x, dy = p.y[k] - settings_.centre_y;
-              const double r  = std::max(std::hypot(dx, dy), 0.5 * p.diameter[k]);
-              system_.loads.fx[k] -= p.mass[k] * settings_.body_force * dx / r;
-              system_.loads.fy[k] -= p.mass[k] * settings_.body_force * dy / r;
-            }
+          {
+            // sqrt, not hypot: the centres are far from overflow, and the
+            // loop vectorises (hypot's calls were 5% of a compaction).
+            const double g = settings_.body_force, cx = settings_.centre_x, cy = settings_.centre_y;
+            const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+            const double *__restrict D = p.diameter.data(), *__restrict m = p.mass.data();
+            double *__restrict fx = system_.loads.fx.data(), *__restrict fy = system_.loads.fy.data();
+            for (std::size_t k = 0; k < p.size(); ++k)
+              {
+                const double dx = x[k] - cx, dy = y[k] - cy;
+                const double r  = std::sqrt(std::max(dx * dx + dy * dy, 0.25 * D[k] * D[k]));
+                const double a  = m[k] * g / r;
+                fx[k] -= a * dx;
+                fy[k] -= a * dy;
+              }
+          }
         zero_held_loads();
       }
 
@@ -123,7 +132,7 @@ namespace swellcheck::dem
 
       void add_drag()
       {
-        add_centre_of_mass_drag();
+        add_rigid_motion_drag();
         if (settings_.drag_rate == 0.0)
           return;
         const Particles &p = system_.particles;
@@ -137,30 +146,48 @@ namespace swellcheck::dem
         zero_held_loads();
       }
 
-      void add_centre_of_mass_drag()
+      void add_rigid_motion_drag()
       {
-        const double rate = settings_.centre_of_mass_drag_rate;
+        const double rate = settings_.rigid_motion_drag_rate;
         if (rate == 0.0)
           return;
         const Particles &p = system_.particles;
         ParticleLoads   &l = system_.loads;
-        double           mass = 0.0, px = 0.0, py = 0.0;
-        for (std::size_t k = 0; k < p.size(); ++k)
-          if (free_[k])
-            {
-              mass += p.mass[k];
-              px += p.mass[k] * system_.vx_predicted[k];
-              py += p.mass[k] * system_.vy_predicted[k];
-            }
+        const std::size_t n = p.size();
+        const double *__restrict vx = system_.vx_predicted.data(), *__restrict vy = system_.vy_predicted.data();
+        const double *__restrict w = system_.omega_predicted.data();
+        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        const double *__restrict m = p.mass.data(), *__restrict I = p.inertia.data();
+        const char *__restrict is_free = free_.data();
+        // Moments about the origin in one pass; those about the centre of
+        // mass follow (L_c = L_0 - M c x V, J_c = J_0 - M |c|^2).
+        double mass = 0.0, mx = 0.0, my = 0.0, px = 0.0, py = 0.0, L0 = 0.0, J0 = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            const double mk = is_free[k] ? m[k] : 0.0, Ik = is_free[k] ? I[k] : 0.0;
+            mass += mk;
+            mx += mk * x[k];
+            my += mk * y[k];
+            px += mk * vx[k];
+            py += mk * vy[k];
+            L0 += mk * (x[k] * vy[k] - y[k] * vx[k]) + Ik * w[k];
+            J0 += mk * (x[k] * x[k] + y[k] * y[k]) + Ik;
+          }
         if (!(mass > 0.0))
           return;
+        const double cx = mx / mass, cy = my / mass;
+        const double angular_momentum = L0 - (cx * py - cy * px);
+        const double inertia          = J0 - mass * (cx * cx + cy * cy);
         const double ax = rate * px / mass, ay = rate * py / mass;
-        for (std::size_t k = 0; k < p.size(); ++k)
-          if (free_[k])
-            {
-              l.fx[k] -= ax * p.mass[k];
-              l.fy[k] -= ay * p.mass[k];
-            }
+        const double spin = inertia > 0.0 ? rate * angular_momentum / inertia : 0.0;
+        double *__restrict fx = l.fx.data(), *__restrict fy = l.fy.data(), *__restrict torque = l.torque.data();
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            const double on = is_free[k] ? 1.0 : 0.0;
+            fx[k] -= on * m[k] * (ax - spin * (y[k] - cy));
+            fy[k] -= on * m[k] * (ay + spin * (x[k] - cx));
+            torque[k] -= on * I[k] * spin;
+          }
       }
 
       System                   &system_;

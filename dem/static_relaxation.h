@@ -32,14 +32,17 @@ namespace swellcheck::dem
     /// w^2 / w_max, so the relaxation's step count would grow as the number
     /// of disks instead of its square root.
     double drag_rate = 0.0;
-    /// Drag on the free particles' centre-of-mass velocity alone: every free
-    /// particle takes a force -centre_of_mass_drag_rate m V, V the mass-
-    /// weighted mean of their predicted velocities, 1/time; 0 for none. A
-    /// uniform acceleration, it changes no relative motion: it damps only
-    /// the rigid translation of the assembly, which neither the contact
-    /// damping nor the equilibrium reaches (in the compaction's fixed
-    /// central field the assembly oscillates as a whole about the centre).
-    double centre_of_mass_drag_rate = 0.0;
+    /// Drag on the free particles' rigid motion alone, 1/time; 0 for none:
+    /// their centre-of-mass velocity V and their rigid spin Omega about the
+    /// centre of mass (angular momentum, the disks' own spins included, over
+    /// the moment of inertia) decay at this rate. Every free particle takes
+    /// the force -rate m (V + Omega z x r) and the torque -rate I Omega, r
+    /// from the centre of mass: the acceleration field of a rigid body, so
+    /// no disk moves relative to the others. It damps the modes neither the
+    /// contact damping nor the equilibrium reaches (in the compaction's
+    /// fixed central field the assembly oscillates as a whole about the
+    /// centre, and a drag on its translation alone would leave it turning).
+    double rigid_motion_drag_rate = 0.0;
     /// A body force per unit mass of this magnitude towards (centre_x,
     /// centre_y); 0 for none.
     double body_force = 0.0;

@@ -1,7 +1,7 @@
 # DEM test suites, one executable per label.
 swellcheck_add_gtest(NAME dem_unit_tests LABELS unit
   SOURCES parameters_test.cc bond_law_test.cc friction_law_test.cc two_disk_dynamics_test.cc
-    simulation_test.cc neighbour_grid_test.cc
+    simulation_test.cc neighbour_grid_test.cc spatial_order_test.cc
   LIBRARIES swellcheck_dem)
 swellcheck_add_gtest(NAME dem_property_tests LABELS property
   SOURCES homothety_test.cc single_particle_test.cc conservation_test.cc crack_test.cc

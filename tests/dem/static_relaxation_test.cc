@@ -152,6 +152,76 @@ namespace swellcheck::dem
       EXPECT_EQ(s.system.particles.x[s.settings.held[m]], before[m]);
   }
 
+  TEST(StaticRelaxation, TheRigidMotionDragEndsTheSloshingInACentralFieldAndMovesNoEquilibrium)
+  {
+    // A bonded lattice in a central body force of constant magnitude g (the
+    // compaction's), its centre 0.05 off the field's: as a whole it
+    // oscillates about the centre at sqrt(g / R), a rigid mode the contact
+    // damping does not reach, so without the drag it never comes to rest.
+    // With the drag on the centre-of-mass velocity (critical for that mode)
+    // it reaches the equilibrium that the lattice started on the centre
+    // reaches (itself a little off its balance: the disks' sizes vary): the
+    // drag is a uniform acceleration and moves no disk relative to the
+    // others.
+    const Sample            sample = testing::lattice(300, 1.1);
+    const ContactParameters contact;
+    const ContactLaw        law = make_contact_law(contact);
+    const double            g   = 1e-4;
+    const double            omega = std::sqrt(g / sample.initial_radius);
+    const auto              run = [&](const double offset, const double rate, const std::uint64_t budget) {
+      StrainedLattice s;
+      s.system                            = testing::system_of(sample);
+      s.settings.body_force               = g;
+      s.settings.centre_x                 = sample.centre_x - offset;
+      s.settings.centre_y                 = sample.centre_y;
+      s.settings.tolerance                = 1e-6;
+      s.settings.rigid_motion_drag_rate = rate;
+      s.settings.step_budget              = budget;
+      const RelaxationOutcome outcome = relax_to_equilibrium(s.system, law, contact, s.settings, "sloshing");
+      return std::make_pair(std::move(s), outcome);
+    };
+    const auto [centred, centred_outcome] = run(0.0, 2.0 * omega, 400000);
+    const auto [dragged, dragged_outcome] = run(0.05, 2.0 * omega, 400000);
+    // The same equilibrium: the disks where the centred run's are, up to a
+    // rigid motion (the centre of mass and the best-fitting rotation taken
+    // out). Not relative to the field's centre: the assembly's place in the
+    // field is its softest mode, restoring force M g delta / R, so the
+    // criterion's residual of 1e-6 of the contact forces places it only to
+    // about 1e-4; and its turn is a zero mode (the sloshing turned it by
+    // 8e-7 before the drag stopped it). Measured: 7e-9 apart.
+    const auto relative = [](const Particles &p) {
+      double m = 0.0, x = 0.0, y = 0.0;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        {
+          m += p.mass[k];
+          x += p.mass[k] * p.x[k];
+          y += p.mass[k] * p.y[k];
+        }
+      std::vector<double> r;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        {
+          r.push_back(p.x[k] - x / m);
+          r.push_back(p.y[k] - y / m);
+        }
+      return r;
+    };
+    const auto a = relative(centred.system.particles), b = relative(dragged.system.particles);
+    double     cross = 0.0, dot = 0.0;
+    for (std::size_t k = 0; k < a.size(); k += 2)
+      {
+        cross += a[k] * b[k + 1] - a[k + 1] * b[k];
+        dot += a[k] * b[k] + a[k + 1] * b[k + 1];
+      }
+    const double turn = std::atan2(cross, dot), c = std::cos(turn), s = std::sin(turn);
+    double       largest = 0.0;
+    for (std::size_t k = 0; k < a.size(); k += 2)
+      largest = std::max(largest, std::hypot(c * a[k] - s * a[k + 1] - b[k], s * a[k] + c * a[k + 1] - b[k + 1]));
+    EXPECT_LT(largest, 1e-7) << "the offset was 0.05";
+    // Red without the drag: five times the dragged run's steps do not end it.
+    EXPECT_THROW(run(0.05, 0.0, 5 * dragged_outcome.steps), std::runtime_error);
+    EXPECT_GT(dragged_outcome.steps, centred_outcome.steps);
+  }
+
   TEST(StaticRelaxation, ANegativeDragRateIsRefusedByName)
   {
     StrainedLattice s = strained_lattice(30, -1.0);
