@@ -280,10 +280,15 @@ namespace swellcheck::dem
     // delta feels -M g delta / R: angular frequency sqrt(g / R)), a rigid
     // mode the contact damping does not reach (4000 disks, random start:
     // its velocity was all the kinetic energy left in the last 2000
-    // steps). A drag on the rigid motion alone (translation and spin about
-    // the centre of mass), critical for that mode, takes it out and no
-    // relative motion.
-    const double rigid_motion_drag = 2.0 * std::sqrt(body_force_ / packed_radius_);
+    // steps). After the front placement, which has no fall, a drag on the
+    // rigid motion alone (translation and spin about the centre of mass),
+    // critical for that mode, takes it out and no relative motion: 25425
+    // against 27150 compaction steps at 4000 disks, 52450 against 57700 at
+    // 20000 (means over 4 and 3 seeds). Not after the random placement:
+    // there it cost steps (35660 against 29325 at 4000 disks, 4 seeds).
+    const double rigid_motion_drag = sample_parameters_.placement == Placement::front ?
+                                       2.0 * std::sqrt(body_force_ / packed_radius_) :
+                                       0.0;
     result_.stages.push_back(run_stage(system, law, contact_parameters_, body_force_, 0.0,
                                        compaction_tolerance, sample_parameters_.minimum_diameter,
                                        "compaction", rigid_motion_drag));

@@ -9,7 +9,11 @@
 //   2. compact:            a centripetal body force (constant magnitude g
 //                          towards the centre) packs them into a round,
 //                          non-cohesive, frictional assembly (mu = Sample/
-//                          compaction friction) in static equilibrium;
+//                          compaction friction) in static equilibrium
+//                          (after a front placement a drag on the rigid
+//                          motion alone damps the assembly's oscillation as
+//                          a whole in that field); the disks are taken in
+//                          Z-order (spatial_order.h);
 //   3. cut_circle:         keep the N disks nearest the centre: R0 is the
 //                          radius of the cut circle;
 //   4. switch_on_bonds:    every touching pair is bonded, with the touching

@@ -91,18 +91,20 @@ namespace swellcheck::studies
     EXPECT_EQ(captions, 7u) << "every chart has its caption";
     // The rate sweep's dynamic runs against the quasi-static run: from the
     // fastest rate (1e-4) to the slowest (1e-6) they close in on it. E's
-    // difference at the fast rates is a fit to a run far from equilibrium,
-    // small or large by chance (6e-4 at 1e-4 and 3e-2 at 3e-5 on one
-    // sample): the slowest rate's is the smallest and 1% of the largest.
+    // difference falls to the fit's own scatter (1e-5 to 2e-4 on three
+    // samples) at the two slowest rates, and is small or large by chance
+    // at the fast ones (a fit to a run far from equilibrium: 6e-4 at 1e-4
+    // and 3e-2 at 3e-5 on one sample): against the fast rates' largest,
+    // both slow ones below a tenth and the smaller of them below 1%.
     const auto methods = rundir::CsvTable::read(dir / "study/work-precision/dem_vs_quasi_static.csv");
     ASSERT_EQ(methods.rows(), 5u);
-    double largest_E_difference = 0.0;
-    for (std::size_t r = 0; r < 4; ++r)
-      {
-        EXPECT_LT(methods.number(4, "E_difference"), methods.number(r, "E_difference")) << r;
-        largest_E_difference = std::max(largest_E_difference, methods.number(r, "E_difference"));
-      }
-    EXPECT_LT(methods.number(4, "E_difference"), 0.01 * largest_E_difference);
+    double largest_fast_E = 0.0;
+    for (std::size_t r = 0; r < 3; ++r)
+      largest_fast_E = std::max(largest_fast_E, methods.number(r, "E_difference"));
+    EXPECT_LT(methods.number(3, "E_difference"), 0.1 * largest_fast_E);
+    EXPECT_LT(methods.number(4, "E_difference"), 0.1 * largest_fast_E);
+    EXPECT_LT(std::min(methods.number(3, "E_difference"), methods.number(4, "E_difference")),
+              0.01 * largest_fast_E);
     EXPECT_LT(methods.number(4, "R_difference"), 0.01 * methods.number(0, "R_difference"));
     EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-3 * methods.number(0, "first_break_load_difference"));
     EXPECT_LT(methods.number(4, "first_break_load_difference"), 1e-4);
