@@ -24,6 +24,16 @@ namespace swellcheck::compare
        "discrete model has no continuum to be compared with: a failed check of the model, not bad "
        "input.",
        "gradient"},
+      {"sample.reference_force_free", "", K::at_most, "0", "1e-9",
+       "Largest bond tension at t = 0 (dem/series.csv's first row) over f_n^y: the paper's sample "
+       "starts with the normal force exactly zero at all contacts, its reference state the "
+       "prepared one reset; round-off leaves about 1e-13 of f_n^y, and 1e-9 is a millionth of a "
+       "break. A reference state that carries forces (disks moved after bonding, bonds made with "
+       "a prestress) adds a residual stress field no continuum here has, and breaks bonds early "
+       "or late by chance. The elastic tension, not the snapshot's forces: those hold the "
+       "damping of the swelling that starts at t = 0 (YADE's hook applies it at once: 1.6e-3 of "
+       "f_n^y on small-swelling). Fails as not measured without a row at t = 0.",
+       "gradient"},
       {"radius.max_relative_error", "", K::at_most, "0",
        "10% of the predicted radial strain R_pred/R0 - 1 at the last snapshot before the first break",
        "Max over the snapshots before the first break of |R/R(0) - 1/(1 - 2 alpha t/3)| / prediction. "

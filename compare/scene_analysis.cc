@@ -78,6 +78,7 @@ namespace swellcheck::compare
       locate_sigma_tt_zero_crossing();
       follow_growth_of_tension();
       analyse_failure();
+      check_reference_state();
       check_radius();
       check_symmetry();
       check_modulus();
@@ -234,6 +235,15 @@ namespace swellcheck::compare
 
     // The checks: references, tolerance rules and their reasoning are in
     // compare/check_table.cc; here only the numbers.
+
+    /// The reference state carries no force.
+    void check_reference_state()
+    {
+      const double value = in.reference_max_tensile_force / in.normal_yield_force;
+      out.checks.push_back(make_table_check("sample.reference_force_free", value, 0.0, 1e-9));
+      if (!std::isfinite(value))
+        out.checks.back().reason = "dem/series.csv has no row at t = 0";
+    }
 
     /// R(t) against its parameter-free prediction.
     void check_radius()

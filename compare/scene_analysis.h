@@ -63,6 +63,9 @@ namespace swellcheck::compare
     /// run had no tension): what a run that never broke says.
     double run_end_time             = 0.0;
     double expected_first_break_time = NAN;
+    /// The largest bond tension at t = 0 (dem/series.csv's first row, NaN
+    /// if it is not at t = 0): the reference state's.
+    double reference_max_tensile_force = NAN;
   };
 
   /// One DEM profile.

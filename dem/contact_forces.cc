@@ -24,8 +24,20 @@ namespace swellcheck::dem
 
   namespace
   {
-    void evaluate_frictional(System &s, const std::size_t k, const ContactLaw &law,
-                             const double time_step, ContactEvaluation &e,
+    /// evaluate_frictional's sums over a block of contacts.
+    struct FrictionalSums
+    {
+      double        elastic_frictional_energy = 0.0;
+      double        damping_power             = 0.0;
+      double        friction_dissipation      = 0.0;
+      std::uint64_t touching_contacts         = 0;
+    };
+
+    /// Contact k's action: advances its tangential history, adds to `sums`,
+    /// appends its record, and returns whether it touches, with its loads
+    /// on its two particles in `out`.
+    bool evaluate_frictional(System &s, const std::size_t k, const ContactLaw &law,
+                             const double time_step, FrictionalSums &sums, FrictionalLoad &out,
                              std::vector<ContactRecord> *records)
     {
       const Particles &p = s.particles;
@@ -39,7 +51,7 @@ namespace swellcheck::dem
       double &history = s.contacts.tangential_displacement[k];
       const double length_squared = lx * lx + ly * ly;
       if (length_squared >= reach * reach && history == 0.0)
-        return; // the common case: a candidate that does not touch
+        return false; // the common case: a candidate that does not touch
       const double length = std::sqrt(length_squared);
       const double nx = lx / length, ny = ly / length, tx = -ny, ty = nx;
       const double overlap = reach - length;
@@ -62,32 +74,82 @@ namespace swellcheck::dem
       const FrictionalAction a = evaluate_frictional_contact(
         overlap, overlap_rate, sliding_rate * time_step, history, damping, law.friction);
       history = a.tangential_displacement;
-      e.friction_dissipation += a.dissipated;
+      sums.friction_dissipation += a.dissipated;
       if (!a.touching)
-        return;
-      ++e.touching_contacts;
-      e.elastic_frictional_energy += a.energy;
+        return false;
+      ++sums.touching_contacts;
+      sums.elastic_frictional_energy += a.energy;
 
       const double fx = a.normal_force * nx + a.tangential_force * tx;
       const double fy = a.normal_force * ny + a.tangential_force * ty;
-      ParticleLoads &loads = s.loads;
-      loads.fx[j] += fx;
-      loads.fy[j] += fy;
-      loads.fx[i] -= fx;
-      loads.fy[i] -= fy;
-      // Arms along n: only f_t has a moment, about both centres.
-      loads.torque[j] -= arm_j * a.tangential_force;
-      loads.torque[i] -= arm_i * a.tangential_force;
-      // U_n = E_n overlap^2 / 2 and d(overlap)/dD = (1 - reference)/2.
-      loads.energy_per_diameter[i] += 0.5 * unloaded * a.elastic_normal_force;
-      loads.energy_per_diameter[j] += 0.5 * unloaded * a.elastic_normal_force;
+      // Arms along n: only f_t has a moment, about both centres. U_n = E_n
+      // overlap^2 / 2 and d(overlap)/dD = (1 - reference)/2.
+      out = {fx, fy, arm_i * a.tangential_force, arm_j * a.tangential_force,
+             0.5 * unloaded * a.elastic_normal_force};
       const double damping_force = a.normal_force - a.elastic_normal_force;
-      e.damping_power += damping_force * ((s.vx_predicted[j] - s.vx_predicted[i]) * nx +
-                                          (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
+      sums.damping_power += damping_force * ((s.vx_predicted[j] - s.vx_predicted[i]) * nx +
+                                             (s.vy_predicted[j] - s.vy_predicted[i]) * ny);
       if (records)
         records->push_back({p.id[i], p.id[j], false, a.elastic_normal_force, a.tangential_force, 0.0,
                             std::numeric_limits<double>::quiet_NaN(), fx, fy,
                             p.x[i] + arm_i * nx, p.y[i] + arm_i * ny, lx, ly});
+      return true;
+    }
+
+    /// Contact k's loads added to its particles' (+ on j, - on i; both
+    /// torques -), in the order a loop over the contacts adds them.
+    void add_frictional_load(ParticleLoads &loads, const std::uint32_t i, const std::uint32_t j,
+                             const FrictionalLoad &f)
+    {
+      loads.fx[j] += f.fx;
+      loads.fy[j] += f.fy;
+      loads.fx[i] -= f.fx;
+      loads.fy[i] -= f.fy;
+      loads.torque[j] -= f.torque_j;
+      loads.torque[i] -= f.torque_i;
+      loads.energy_per_diameter[i] += f.energy_per_diameter;
+      loads.energy_per_diameter[j] += f.energy_per_diameter;
+    }
+
+    void add_sums(ContactEvaluation &e, const FrictionalSums &sums)
+    {
+      e.friction_dissipation += sums.friction_dissipation;
+      e.touching_contacts += sums.touching_contacts;
+      e.elastic_frictional_energy += sums.elastic_frictional_energy;
+      e.damping_power += sums.damping_power;
+    }
+
+    /// Adds each particle's frictional loads, in ascending contact order
+    /// (the order of a serial loop over the contacts), to its loads.
+    void gather_frictional_loads(const FrictionalContacts &c, ParticleLoads &loads, const std::size_t particle)
+    {
+      const std::uint32_t *const entries = c.incidence.entries.data();
+      double fx = loads.fx[particle], fy = loads.fy[particle], torque = loads.torque[particle];
+      double energy = loads.energy_per_diameter[particle];
+      for (std::uint32_t m = c.incidence.offsets[particle]; m < c.incidence.offsets[particle + 1]; ++m)
+        {
+          const std::uint32_t k = entries[m] >> 1;
+          if (!c.acting[k])
+            continue;
+          const FrictionalLoad &f = c.load[k];
+          if (entries[m] & 1u)
+            {
+              fx += f.fx;
+              fy += f.fy;
+              torque -= f.torque_j;
+            }
+          else
+            {
+              fx -= f.fx;
+              fy -= f.fy;
+              torque -= f.torque_i;
+            }
+          energy += f.energy_per_diameter;
+        }
+      loads.fx[particle]                  = fx;
+      loads.fy[particle]                  = fy;
+      loads.torque[particle]              = torque;
+      loads.energy_per_diameter[particle] = energy;
     }
     /// Candidates of [begin, end) that may act (acting[k - begin] != 0): the
     /// test that opens evaluate_frictional, over many candidates at once so
@@ -493,21 +555,56 @@ namespace swellcheck::dem
     if (!b.incidence.valid_for(n))
       b.incidence.build(b.i, b.j, n);
 
-    std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
-    std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
-    const std::size_t existing_contacts = s.contacts.size();
-    constexpr std::size_t candidate_block = 64;
-    for (std::size_t first = 0; first < existing_contacts; first += candidate_block)
+    // The frictional contacts by blocks of a fixed size: each block's
+    // contacts' loads and sums on its own (on the DEM's threads), the sums
+    // added in block order and the loads gathered particle by particle in
+    // contact order: the same bits for any thread count, and the same loads
+    // as a serial loop over the contacts.
+    FrictionalContacts &c = s.contacts;
+    const std::size_t existing_contacts = c.size();
+    const std::size_t contact_blocks = reduction_blocks(existing_contacts);
+    c.load.resize(existing_contacts);
+    c.acting.resize(existing_contacts);
+    std::vector<FrictionalSums> contact_sums(contact_blocks);
+    std::vector<std::vector<ContactRecord>> block_records(records ? contact_blocks : 0);
+    const auto contact_block = [&](const std::size_t block) {
+      const std::size_t begin = block * reduction_block;
+      const std::size_t end   = std::min(existing_contacts, begin + reduction_block);
+      std::vector<ContactRecord> *out = records ? &block_records[block] : nullptr;
+      constexpr std::size_t candidate_block = 64;
+      for (std::size_t first = begin; first < end; first += candidate_block)
+        {
+          const std::size_t last = std::min(end, first + candidate_block);
+          flag_acting_candidates(first, last, c.i.data(), c.j.data(), p.x.data(), p.y.data(), p.diameter.data(),
+                                 c.reference_overlap.data(), c.tangential_displacement.data(),
+                                 c.acting.data() + first);
+          for (std::size_t k = first; k < last; ++k)
+            if (c.acting[k])
+              c.acting[k] = evaluate_frictional(s, k, law, time_step, contact_sums[block], c.load[k], out);
+        }
+    };
+    if (run_in_parallel(n))
       {
-        const std::size_t last = std::min(existing_contacts, first + candidate_block);
-        unsigned char acting[candidate_block];
-        flag_acting_candidates(first, last, s.contacts.i.data(), s.contacts.j.data(), p.x.data(), p.y.data(),
-                               p.diameter.data(), s.contacts.reference_overlap.data(),
-                               s.contacts.tangential_displacement.data(), acting);
-        for (std::size_t k = first; k < last; ++k)
-          if (acting[k - first])
-            evaluate_frictional(s, k, law, time_step, e, friction_out);
+        const long long count = (long long)contact_blocks;
+#pragma omp parallel for schedule(static)
+        for (long long block = 0; block < count; ++block)
+          contact_block(std::size_t(block));
       }
+    else
+      for (std::size_t block = 0; block < contact_blocks; ++block)
+        contact_block(block);
+    for (const FrictionalSums &sums : contact_sums)
+      add_sums(e, sums);
+    if (existing_contacts > 0)
+      {
+        if (!c.incidence.valid_for(n))
+          c.incidence.build(c.i, c.j, n);
+        for_each_index(n, [&](const std::size_t k) { gather_frictional_loads(c, loads, k); });
+      }
+    std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
+    for (auto &block : block_records)
+      frictional_records.insert(frictional_records.end(), block.begin(), block.end());
+    std::vector<ContactRecord> *friction_out = records ? &frictional_records : nullptr;
 
     const bool damped = law.damping_ratio > 0.0;
     const YieldSurface surface(law.strength);
@@ -591,9 +688,12 @@ namespace swellcheck::dem
       convert_broken_bond(s, broken[m], broken_normal_displacement[m]);
     for (std::size_t k = first_new_contact; k < s.contacts.size(); ++k)
       {
-        const double before = e.elastic_frictional_energy;
-        evaluate_frictional(s, k, law, 0.0, e, friction_out);
-        e.breaking_release -= e.elastic_frictional_energy - before;
+        FrictionalSums sums;
+        FrictionalLoad load;
+        if (evaluate_frictional(s, k, law, 0.0, sums, load, friction_out))
+          add_frictional_load(loads, s.contacts.i[k], s.contacts.j[k], load);
+        add_sums(e, sums);
+        e.breaking_release -= sums.elastic_frictional_energy;
       }
     if (records)
       records->insert(records->end(), frictional_records.begin(), frictional_records.end());

@@ -14,6 +14,7 @@ namespace swellcheck::dem
     tangential_displacement.push_back(displacement);
     reference_overlap.push_back(overlap_fraction);
     broken_bond.push_back(from_broken_bond ? 1 : 0);
+    incidence.current = false;
   }
 
   void FrictionalContacts::replace(const std::vector<std::uint64_t> &sorted_keys)

@@ -14,6 +14,8 @@
 // with the neighbour list.
 #pragma once
 
+#include "dem/incidence.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -26,12 +28,26 @@ namespace swellcheck::dem
     return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
   }
 
+  /// A touching contact's loads on its particles (evaluate_contacts' work).
+  struct FrictionalLoad
+  {
+    double fx, fy;              ///< on j (on i the opposite)
+    double torque_i, torque_j;  ///< subtracted from each particle's torque
+    double energy_per_diameter; ///< added to both particles'
+  };
+
   struct FrictionalContacts
   {
     std::vector<std::uint32_t> i, j;             ///< local indices, i < j
     std::vector<double> tangential_displacement; ///< xi
     std::vector<double> reference_overlap;       ///< per (r_i + r_j); 0 unless a broken bond
     std::vector<std::uint8_t> broken_bond;       ///< 1: kept for good
+
+    /// evaluate_contacts' work arrays: each contact's loads, whether it
+    /// touched, and the particles' incidence (rebuilt when the pairs change).
+    std::vector<FrictionalLoad> load;
+    std::vector<unsigned char>  acting;
+    Incidence                   incidence;
 
     std::size_t size() const { return i.size(); }
 

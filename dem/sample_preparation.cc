@@ -6,7 +6,6 @@
 #include "dem/spatial_order.h"
 #include "dem/static_relaxation.h"
 #include "dem/system.h"
-#include "dem/threads.h"
 
 #include <gsl/gsl_rng.h>
 
@@ -36,10 +35,15 @@ namespace swellcheck::dem
     // relaxations need only be stable, not accurate.
     constexpr double time_step_fraction = 0.9;
     // Contact damping during preparation: its dynamics are not the physics
-    // under study, only their end state. The critical step shrinks fast with
-    // the damping (at 0.7 it is a third of the one at 0.3), and 0.3 relaxes
-    // the 1133 disks in less wall time (13 s against 16 s, same statistics).
-    constexpr double preparation_damping_ratio = 0.3;
+    // under study, only their end state. The critical step shrinks with the
+    // damping, and the slow modes it barely reaches are the drags' work:
+    // 0.1 takes 18550 compaction and 1800 relaxation steps at 4000 disks
+    // (front placement, means over 4 seeds) against 25425 and 4100 at 0.3
+    // and 31490 and 6600 at 0.5, with the same statistics (solid fraction
+    // 0.839, coordination 3.771 / 3.769 / 3.762); random placement 19390
+    // and 1750 against 29325 and 4200 (0.8378 and 3.769 against 0.8359 and
+    // 3.759); 20000 disks, front: 38650 and 3800 against 44700 and 8950.
+    constexpr double preparation_damping_ratio = 0.1;
     // Unbalanced-force criterion of the compaction (the relaxation uses
     // Sample/equilibrium tolerance).
     constexpr double compaction_tolerance = 1e-3;
@@ -263,11 +267,6 @@ namespace swellcheck::dem
 
   void SamplePreparation::compact()
   {
-    // One thread: the compaction has no bonds, and the frictional loop
-    // that is its work runs on one thread; the few short parallel loops
-    // left cost more than they save (4000 disks: 12.0 s on 2 threads, 9.7
-    // s on one, SamplePreparation benchmark).
-    const ThreadLimit one_thread(1);
     System system;
     system.particles = std::move(sample_.particles);
     const ContactLaw law = preparation_law(contact_parameters_, sample_parameters_.compaction_friction);

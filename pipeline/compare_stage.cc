@@ -406,6 +406,8 @@ namespace swellcheck::pipeline
       return continuum::paper_radius(unit, t) / unit.initial_radius;
     };
     const auto tensile_series = rundir::tensile_force_series(dir / "dem");
+    if (!tensile_series.empty() && tensile_series.front().first == 0.0)
+      in.reference_max_tensile_force = tensile_series.front().second.strongest;
     if (std::isfinite(first_break))
       in.tensile_forces_at_failure = rundir::tensile_forces_before(tensile_series, first_break);
     if (mutation && mutation->compare)

@@ -1,6 +1,7 @@
 // The DEM's results do not depend on its thread count (dem/threads.h): a
 // run on one thread and the same run on two agree in every bit, through
 // ruptures and the frictional contacts they leave.
+#include "dem/sample_preparation.h"
 #include "dem/simulation.h"
 #include "dem/threads.h"
 #include "test_samples.h"
@@ -93,5 +94,29 @@ namespace swellcheck::dem
           }
         expect_same_bits(fa, fb, "contact forces");
       }
+  }
+
+  TEST(Threads, ASamplePreparedOnOneAndTwoThreadsHasTheSameBits)
+  {
+    // The compaction's frictional contacts by blocks on the threads, their
+    // loads gathered particle by particle: the same sample in every bit.
+    SampleParameters sample;
+    sample.particles = 3200;
+    sample.placement = Placement::front;
+    const auto prepare = [&](const unsigned threads) {
+      set_thread_count(threads);
+      PreparedSample prepared = SamplePreparation(sample, ContactParameters{}).run();
+      set_thread_count(0);
+      return prepared;
+    };
+    const PreparedSample one = prepare(1), two = prepare(2);
+    ASSERT_GE(one.sample.particles.size(), parallel_threshold);
+    expect_same_bits(one.sample.particles.x, two.sample.particles.x, "x");
+    expect_same_bits(one.sample.particles.y, two.sample.particles.y, "y");
+    ASSERT_EQ(one.sample.bonds.size(), two.sample.bonds.size());
+    EXPECT_EQ(one.sample.bonds.i, two.sample.bonds.i);
+    EXPECT_EQ(one.sample.bonds.j, two.sample.bonds.j);
+    for (std::size_t k = 0; k < one.stages.size(); ++k)
+      EXPECT_EQ(one.stages[k].steps, two.stages[k].steps) << one.stages[k].name;
   }
 } // namespace swellcheck::dem
