@@ -37,11 +37,11 @@ namespace swellcheck::dem
     // Contact damping during preparation: its dynamics are not the physics
     // under study, only their end state. The critical step shrinks with the
     // damping, and the slow modes it barely reaches are the drags' work:
-    // 0.1 takes 18550 compaction and 1800 relaxation steps at 4000 disks
+    // 0.1 takes 18740 compaction and 1800 relaxation steps at 4000 disks
     // (front placement, means over 4 seeds) against 25425 and 4100 at 0.3
     // and 31490 and 6600 at 0.5, with the same statistics (solid fraction
-    // 0.839, coordination 3.771 / 3.769 / 3.762); random placement 19390
-    // and 1750 against 29325 and 4200 (0.8378 and 3.769 against 0.8359 and
+    // 0.839, coordination 3.769 / 3.769 / 3.762); random placement 19525
+    // and 1765 against 29325 and 4200 (0.8376 and 3.756 against 0.8359 and
     // 3.759); 20000 disks, front: 38650 and 3800 against 44700 and 8950.
     constexpr double preparation_damping_ratio = 0.1;
     // Unbalanced-force criterion of the compaction (the relaxation uses
