@@ -1,5 +1,6 @@
 #include "dem/static_relaxation.h"
 
+#include "dem/threads.h"
 #include "dem/time_step.h"
 #include "dem/velocity_verlet.h"
 
@@ -111,14 +112,16 @@ namespace swellcheck::dem
             const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
             const double *__restrict D = p.diameter.data(), *__restrict m = p.mass.data();
             double *__restrict fx = system_.loads.fx.data(), *__restrict fy = system_.loads.fy.data();
-            for (std::size_t k = 0; k < p.size(); ++k)
-              {
-                const double dx = x[k] - cx, dy = y[k] - cy;
-                const double r  = std::sqrt(std::max(dx * dx + dy * dy, 0.25 * D[k] * D[k]));
-                const double a  = m[k] * g / r;
-                fx[k] -= a * dx;
-                fy[k] -= a * dy;
-              }
+            for_each_range(p.size(), [&](const std::size_t begin, const std::size_t end) {
+              for (std::size_t k = begin; k < end; ++k)
+                {
+                  const double dx = x[k] - cx, dy = y[k] - cy;
+                  const double r  = std::sqrt(std::max(dx * dx + dy * dy, 0.25 * D[k] * D[k]));
+                  const double a  = m[k] * g / r;
+                  fx[k] -= a * dx;
+                  fy[k] -= a * dy;
+                }
+            });
           }
         zero_held_loads();
       }
@@ -135,14 +138,17 @@ namespace swellcheck::dem
         add_rigid_motion_drag();
         if (settings_.drag_rate == 0.0)
           return;
-        const Particles &p = system_.particles;
-        ParticleLoads   &l = system_.loads;
-        for (std::size_t k = 0; k < p.size(); ++k)
-          {
-            l.fx[k] -= settings_.drag_rate * p.mass[k] * system_.vx_predicted[k];
-            l.fy[k] -= settings_.drag_rate * p.mass[k] * system_.vy_predicted[k];
-            l.torque[k] -= settings_.drag_rate * p.inertia[k] * system_.omega_predicted[k];
-          }
+        const Particles &p    = system_.particles;
+        ParticleLoads   &l    = system_.loads;
+        const double     rate = settings_.drag_rate;
+        for_each_range(p.size(), [&](const std::size_t begin, const std::size_t end) {
+          for (std::size_t k = begin; k < end; ++k)
+            {
+              l.fx[k] -= rate * p.mass[k] * system_.vx_predicted[k];
+              l.fy[k] -= rate * p.mass[k] * system_.vy_predicted[k];
+              l.torque[k] -= rate * p.inertia[k] * system_.omega_predicted[k];
+            }
+        });
         zero_held_loads();
       }
 
@@ -159,19 +165,52 @@ namespace swellcheck::dem
         const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
         const double *__restrict m = p.mass.data(), *__restrict I = p.inertia.data();
         const char *__restrict is_free = free_.data();
-        // Moments about the origin in one pass; those about the centre of
-        // mass follow (L_c = L_0 - M c x V, J_c = J_0 - M |c|^2).
-        double mass = 0.0, mx = 0.0, my = 0.0, px = 0.0, py = 0.0, L0 = 0.0, J0 = 0.0;
-        for (std::size_t k = 0; k < n; ++k)
+        // Moments about the origin in one pass, by blocks of a fixed size
+        // added in block order (the same bits for any thread count); those
+        // about the centre of mass follow (L_c = L_0 - M c x V, J_c = J_0 -
+        // M |c|^2).
+        struct Moments
+        {
+          double mass = 0.0, mx = 0.0, my = 0.0, px = 0.0, py = 0.0, L0 = 0.0, J0 = 0.0;
+        };
+        const std::size_t    blocks = reduction_blocks(n);
+        std::vector<Moments> partial(blocks);
+        const auto           block_moments = [&](const std::size_t block) {
+          Moments           b;
+          const std::size_t end = std::min(n, (block + 1) * reduction_block);
+          for (std::size_t k = block * reduction_block; k < end; ++k)
+            {
+              const double mk = is_free[k] ? m[k] : 0.0, Ik = is_free[k] ? I[k] : 0.0;
+              b.mass += mk;
+              b.mx += mk * x[k];
+              b.my += mk * y[k];
+              b.px += mk * vx[k];
+              b.py += mk * vy[k];
+              b.L0 += mk * (x[k] * vy[k] - y[k] * vx[k]) + Ik * w[k];
+              b.J0 += mk * (x[k] * x[k] + y[k] * y[k]) + Ik;
+            }
+          partial[block] = b;
+        };
+        if (run_in_parallel(n))
           {
-            const double mk = is_free[k] ? m[k] : 0.0, Ik = is_free[k] ? I[k] : 0.0;
-            mass += mk;
-            mx += mk * x[k];
-            my += mk * y[k];
-            px += mk * vx[k];
-            py += mk * vy[k];
-            L0 += mk * (x[k] * vy[k] - y[k] * vx[k]) + Ik * w[k];
-            J0 += mk * (x[k] * x[k] + y[k] * y[k]) + Ik;
+            const long long count = (long long)blocks;
+#pragma omp parallel for schedule(static)
+            for (long long block = 0; block < count; ++block)
+              block_moments(std::size_t(block));
+          }
+        else
+          for (std::size_t block = 0; block < blocks; ++block)
+            block_moments(block);
+        double mass = 0.0, mx = 0.0, my = 0.0, px = 0.0, py = 0.0, L0 = 0.0, J0 = 0.0;
+        for (const Moments &b : partial)
+          {
+            mass += b.mass;
+            mx += b.mx;
+            my += b.my;
+            px += b.px;
+            py += b.py;
+            L0 += b.L0;
+            J0 += b.J0;
           }
         if (!(mass > 0.0))
           return;
@@ -181,13 +220,15 @@ namespace swellcheck::dem
         const double ax = rate * px / mass, ay = rate * py / mass;
         const double spin = inertia > 0.0 ? rate * angular_momentum / inertia : 0.0;
         double *__restrict fx = l.fx.data(), *__restrict fy = l.fy.data(), *__restrict torque = l.torque.data();
-        for (std::size_t k = 0; k < n; ++k)
-          {
-            const double on = is_free[k] ? 1.0 : 0.0;
-            fx[k] -= on * m[k] * (ax - spin * (y[k] - cy));
-            fy[k] -= on * m[k] * (ay + spin * (x[k] - cx));
-            torque[k] -= on * I[k] * spin;
-          }
+        for_each_range(n, [&](const std::size_t begin, const std::size_t end) {
+          for (std::size_t k = begin; k < end; ++k)
+            {
+              const double on = is_free[k] ? 1.0 : 0.0;
+              fx[k] -= on * m[k] * (ax - spin * (y[k] - cy));
+              fy[k] -= on * m[k] * (ay + spin * (x[k] - cx));
+              torque[k] -= on * I[k] * spin;
+            }
+        });
       }
 
       System                   &system_;
