@@ -119,38 +119,41 @@ namespace swellcheck::dem
       e.damping_power += sums.damping_power;
     }
 
+    /// Contact k's loads into its two slots of the particles' incidence:
+    /// on i the opposite of f and i's torque, on j f and j's torque.
+    void store_frictional_load(FrictionalContacts &c, const std::size_t k, const FrictionalLoad &f)
+    {
+      c.entry_load[c.slot[2 * k]]     = {-f.fx, -f.fy, -f.torque_i, f.energy_per_diameter};
+      c.entry_load[c.slot[2 * k + 1]] = {f.fx, f.fy, -f.torque_j, f.energy_per_diameter};
+    }
+
+    void clear_frictional_load(FrictionalContacts &c, const std::size_t k)
+    {
+      c.entry_load[c.slot[2 * k]]     = {0.0, 0.0, 0.0, 0.0};
+      c.entry_load[c.slot[2 * k + 1]] = {0.0, 0.0, 0.0, 0.0};
+    }
+
     /// Adds each particle's frictional loads, in ascending contact order
-    /// (the order of a serial loop over the contacts), to its loads.
+    /// (the order of a serial loop over the contacts), to its loads: its
+    /// slots are contiguous, those of contacts that do not act hold zeros.
     void gather_frictional_loads(const FrictionalContacts &c, ParticleLoads &loads, const std::size_t particle)
     {
-      const std::uint32_t *const entries = c.incidence.entries.data();
       double fx = loads.fx[particle], fy = loads.fy[particle], torque = loads.torque[particle];
       double energy = loads.energy_per_diameter[particle];
+      const EntryLoad *const slots = c.entry_load.data();
       for (std::uint32_t m = c.incidence.offsets[particle]; m < c.incidence.offsets[particle + 1]; ++m)
         {
-          const std::uint32_t k = entries[m] >> 1;
-          if (!c.acting[k])
-            continue;
-          const FrictionalLoad &f = c.load[k];
-          if (entries[m] & 1u)
-            {
-              fx += f.fx;
-              fy += f.fy;
-              torque -= f.torque_j;
-            }
-          else
-            {
-              fx -= f.fx;
-              fy -= f.fy;
-              torque -= f.torque_i;
-            }
-          energy += f.energy_per_diameter;
+          fx += slots[m].fx;
+          fy += slots[m].fy;
+          torque += slots[m].torque;
+          energy += slots[m].energy_per_diameter;
         }
       loads.fx[particle]                  = fx;
       loads.fy[particle]                  = fy;
       loads.torque[particle]              = torque;
       loads.energy_per_diameter[particle] = energy;
     }
+
     /// Candidates of [begin, end) that may act (acting[k - begin] != 0): the
     /// test that opens evaluate_frictional, over many candidates at once so
     /// that it vectorises, and with a margin of 1e-12 of the reach so that
@@ -563,8 +566,17 @@ namespace swellcheck::dem
     FrictionalContacts &c = s.contacts;
     const std::size_t existing_contacts = c.size();
     const std::size_t contact_blocks = reduction_blocks(existing_contacts);
-    c.load.resize(existing_contacts);
-    c.acting.resize(existing_contacts);
+    if (!c.incidence.valid_for(n))
+      {
+        // A new list of pairs: its incidence, each contact's two slots in
+        // it, and every slot empty (no contact acted yet).
+        c.incidence.build(c.i, c.j, n);
+        c.slot.resize(2 * existing_contacts);
+        for (std::uint32_t m = 0; m < c.incidence.entries.size(); ++m)
+          c.slot[c.incidence.entries[m]] = m;
+        c.entry_load.assign(2 * existing_contacts, EntryLoad{0.0, 0.0, 0.0, 0.0});
+        c.acting.assign(existing_contacts, 0);
+      }
     std::vector<FrictionalSums> contact_sums(contact_blocks);
     std::vector<std::vector<ContactRecord>> block_records(records ? contact_blocks : 0);
     const auto contact_block = [&](const std::size_t block) {
@@ -572,15 +584,23 @@ namespace swellcheck::dem
       const std::size_t end   = std::min(existing_contacts, begin + reduction_block);
       std::vector<ContactRecord> *out = records ? &block_records[block] : nullptr;
       constexpr std::size_t candidate_block = 64;
+      unsigned char may_act[candidate_block];
       for (std::size_t first = begin; first < end; first += candidate_block)
         {
           const std::size_t last = std::min(end, first + candidate_block);
           flag_acting_candidates(first, last, c.i.data(), c.j.data(), p.x.data(), p.y.data(), p.diameter.data(),
-                                 c.reference_overlap.data(), c.tangential_displacement.data(),
-                                 c.acting.data() + first);
+                                 c.reference_overlap.data(), c.tangential_displacement.data(), may_act);
           for (std::size_t k = first; k < last; ++k)
-            if (c.acting[k])
-              c.acting[k] = evaluate_frictional(s, k, law, time_step, contact_sums[block], c.load[k], out);
+            {
+              FrictionalLoad load;
+              const bool acts = may_act[k - first] &&
+                                evaluate_frictional(s, k, law, time_step, contact_sums[block], load, out);
+              if (acts)
+                store_frictional_load(c, k, load);
+              else if (c.acting[k])
+                clear_frictional_load(c, k); // acted at the last evaluation
+              c.acting[k] = acts;
+            }
         }
     };
     if (run_in_parallel(n))
@@ -596,11 +616,7 @@ namespace swellcheck::dem
     for (const FrictionalSums &sums : contact_sums)
       add_sums(e, sums);
     if (existing_contacts > 0)
-      {
-        if (!c.incidence.valid_for(n))
-          c.incidence.build(c.i, c.j, n);
-        for_each_index(n, [&](const std::size_t k) { gather_frictional_loads(c, loads, k); });
-      }
+      for_each_index(n, [&](const std::size_t k) { gather_frictional_loads(c, loads, k); });
     std::vector<ContactRecord> frictional_records; // empty unless records: no allocation
     for (auto &block : block_records)
       frictional_records.insert(frictional_records.end(), block.begin(), block.end());

@@ -36,6 +36,12 @@ namespace swellcheck::dem
     double energy_per_diameter; ///< added to both particles'
   };
 
+  /// One particle's share of a contact's loads, in its incidence slot.
+  struct EntryLoad
+  {
+    double fx, fy, torque, energy_per_diameter; ///< added to the particle's
+  };
+
   struct FrictionalContacts
   {
     std::vector<std::uint32_t> i, j;             ///< local indices, i < j
@@ -43,11 +49,14 @@ namespace swellcheck::dem
     std::vector<double> reference_overlap;       ///< per (r_i + r_j); 0 unless a broken bond
     std::vector<std::uint8_t> broken_bond;       ///< 1: kept for good
 
-    /// evaluate_contacts' work arrays: each contact's loads, whether it
-    /// touched, and the particles' incidence (rebuilt when the pairs change).
-    std::vector<FrictionalLoad> load;
-    std::vector<unsigned char>  acting;
-    Incidence                   incidence;
+    /// evaluate_contacts' work arrays, rebuilt when the pairs change: the
+    /// particles' incidence, each contact's two slots in it (slot[2 k + side],
+    /// side 0 for i), the loads in those slots (zero for a contact that does
+    /// not act), and which contacts acted at the last evaluation.
+    Incidence                  incidence;
+    std::vector<std::uint32_t> slot;
+    std::vector<EntryLoad>     entry_load;
+    std::vector<unsigned char> acting;
 
     std::size_t size() const { return i.size(); }
 
