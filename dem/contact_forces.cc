@@ -603,16 +603,7 @@ namespace swellcheck::dem
             }
         }
     };
-    if (run_in_parallel(n))
-      {
-        const long long count = (long long)contact_blocks;
-#pragma omp parallel for schedule(static)
-        for (long long block = 0; block < count; ++block)
-          contact_block(std::size_t(block));
-      }
-    else
-      for (std::size_t block = 0; block < contact_blocks; ++block)
-        contact_block(block);
+    for_each_block(contact_blocks, run_in_parallel(n), contact_block);
     for (const FrictionalSums &sums : contact_sums)
       add_sums(e, sums);
     if (existing_contacts > 0)

@@ -191,16 +191,7 @@ namespace swellcheck::dem
             }
           partial[block] = b;
         };
-        if (run_in_parallel(n))
-          {
-            const long long count = (long long)blocks;
-#pragma omp parallel for schedule(static)
-            for (long long block = 0; block < count; ++block)
-              block_moments(std::size_t(block));
-          }
-        else
-          for (std::size_t block = 0; block < blocks; ++block)
-            block_moments(block);
+        for_each_block(blocks, run_in_parallel(n), block_moments);
         double mass = 0.0, mx = 0.0, my = 0.0, px = 0.0, py = 0.0, L0 = 0.0, J0 = 0.0;
         for (const Moments &b : partial)
           {

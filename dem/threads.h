@@ -84,6 +84,34 @@ namespace swellcheck::dem
     return body(begin, std::min(n, begin + reduction_block));
   }
 
+  /// body(block), the one compiled copy for_each_block calls.
+  template <typename Body>
+  [[gnu::noinline]] void run_block(Body &body, const std::size_t block)
+  {
+    body(block);
+  }
+
+  /// body(block) for every block in [0, blocks), on the DEM's threads if
+  /// `in_parallel`, else inline. The blocks must be independent (each
+  /// writes only its own results). Both paths call one compiled copy of the
+  /// body (run_block is not inlined), so a block's results have the same
+  /// bits forked or not; the serial path does not pay for an OpenMP region
+  /// (measured: 9% of a step at 1133 disks when sum_over_blocks did).
+  template <typename Body>
+  void for_each_block(const std::size_t blocks, const bool in_parallel, Body &&body)
+  {
+    if (!in_parallel)
+      {
+        for (std::size_t block = 0; block < blocks; ++block)
+          run_block(body, block);
+        return;
+      }
+    const long long count = (long long)blocks;
+#pragma omp parallel for schedule(static)
+    for (long long block = 0; block < count; ++block)
+      run_block(body, std::size_t(block));
+  }
+
   /// The sum over blocks of body(begin, end), which returns the partial
   /// result of items [begin, end) (and may update those items; its loop
   /// vectorises under `#pragma omp simd reduction(+ : ...)`): the blocks
@@ -92,22 +120,10 @@ namespace swellcheck::dem
   template <typename Body>
   double sum_over_blocks(const std::size_t n, Body &&body)
   {
-    const std::size_t blocks = reduction_blocks(n);
+    const std::size_t   blocks = reduction_blocks(n);
     std::vector<double> partial(blocks);
-    // Both paths call one compiled copy of the body (block_partial is not
-    // inlined), so a block's partial result has the same bits forked or
-    // not; the serial path does not pay for an OpenMP region (measured: 9%
-    // of a step at 1133 disks when it did).
-    if (!run_in_parallel(n))
-      for (std::size_t block = 0; block < blocks; ++block)
-        partial[block] = block_partial(body, n, block);
-    else
-      {
-        const long long count = (long long)blocks;
-#pragma omp parallel for schedule(static)
-        for (long long block = 0; block < count; ++block)
-          partial[std::size_t(block)] = block_partial(body, n, std::size_t(block));
-      }
+    for_each_block(blocks, run_in_parallel(n),
+                   [&](const std::size_t block) { partial[block] = block_partial(body, n, block); });
     double sum = 0.0;
     for (const double value : partial)
       sum += value;
