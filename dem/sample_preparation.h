@@ -32,9 +32,9 @@
 // stage that does not get there within its step budget throws, naming the
 // stage and the ratio it reached.
 //
-// Deterministic: GSL's mt19937 seeded by Sample/seed, one thread, a fixed
-// order of operations: the same seed gives the same sample bit for bit with
-// the same build.
+// Deterministic: GSL's mt19937 seeded by Sample/seed and a fixed order of
+// operations on any thread count (dem/threads.h): the same seed gives the
+// same sample bit for bit with the same build, on one thread or many.
 #pragma once
 
 #include "dem/parameters.h"

@@ -1,6 +1,8 @@
 // Static relaxation with the background drag (dem/static_relaxation.h): the
 // drag leaves the equilibrium where it is, and with it the preparation's
-// relaxation grows with the sample's radius, not its area.
+// relaxation grows with the sample's radius, not its area; and with the
+// drag on the rigid motion, which ends an assembly's sloshing in a central
+// field and moves no equilibrium either.
 #include "dem/elastic_test.h"
 #include "dem/sample_preparation.h"
 #include "dem/static_relaxation.h"
