@@ -21,7 +21,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>

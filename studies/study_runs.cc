@@ -10,6 +10,7 @@
 #include "rundir/run_directory.h"
 #include "pipeline/scene.h"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 
 #include <algorithm>
@@ -120,8 +121,11 @@ namespace swellcheck::studies
     gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
     t.intercept       = c0;
     t.per_decade      = c1;
-    t.per_decade_low  = c1 - 1.96 * std::sqrt(cov11);
-    t.per_decade_high = c1 + 1.96 * std::sqrt(cov11);
+    // gsl_fit_linear estimates cov11 from the residuals (n - 2 degrees of
+    // freedom): Student's t, as every other 95% interval of the studies.
+    const double half = gsl_cdf_tdist_Pinv(0.975, double(x.size() - 2)) * std::sqrt(cov11);
+    t.per_decade_low  = c1 - half;
+    t.per_decade_high = c1 + half;
     if (t.per_decade_low > 0.0)
       t.size_at_target = std::pow(10.0, (target - c0) / c1);
     return t;

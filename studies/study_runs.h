@@ -63,7 +63,8 @@ namespace swellcheck::studies
 
   /// A size trend y = a + b log10(N), least squares over every member's
   /// value (not the means; non-finite values left out), with b's 95%
-  /// interval (1.96 standard errors) and the size at which y would reach
+  /// interval (Student's t at n - 2 degrees of freedom times its standard
+  /// error, estimated from the residuals) and the size at which y would reach
   /// `target` if the trend held (NaN unless b is significantly positive).
   /// Fewer than three values or a single size: every field NaN.
   struct SizeTrend

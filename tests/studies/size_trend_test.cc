@@ -27,6 +27,16 @@ namespace swellcheck::studies
     EXPECT_LT(t.per_decade_low, 0.5);
     EXPECT_GT(t.per_decade_high, 0.5);
     EXPECT_NEAR(std::log10(t.size_at_target), 3.3 / 0.5, 1e-9); // 4.3 = 1 + 0.5 log10 N
+    // The slope's 95% half-width by the textbook formula: Student's t at 6
+    // degrees of freedom (2.446912, tables) times sqrt(s^2 / Sxx), s^2 the
+    // residuals' sum of squares (8 of 1e-4) over n - 2.
+    double mean_x = 0.0, sxx = 0.0;
+    for (const double n : sizes)
+      mean_x += std::log10(n) / double(sizes.size());
+    for (const double n : sizes)
+      sxx += (std::log10(n) - mean_x) * (std::log10(n) - mean_x);
+    const double half = 2.446912 * std::sqrt(8e-4 / 6.0 / sxx);
+    EXPECT_NEAR(0.5 * (t.per_decade_high - t.per_decade_low), half, 1e-6 * half);
   }
 
   TEST(SizeTrend, ScatterWithoutATrendGivesNoSizeAndTooFewPointsNoFit)
