@@ -154,6 +154,13 @@ namespace swellcheck::pipeline
       const rundir::RunDirectory run(scene_directory.parent_path(), report.scene);
       run.write_text("report/index.html", reports::scene_report_html(report));
     }
+
+    /// The disks and contacts the report's snapshot slider holds in all
+    /// (about 35 bytes each in the page): every snapshot of the paper's
+    /// samples (41 of 3600), about 14 of a 20000-disk run's, three of a
+    /// 100000-disk run's (whose 41 made a 430 MB page that took 3.5 GB to
+    /// write).
+    constexpr std::size_t report_slider_element_budget = 1'000'000;
   } // namespace
 
   void run_report_stage(const std::filesystem::path &given_directory)
@@ -169,7 +176,8 @@ namespace swellcheck::pipeline
     report.version  = rundir::version_text();
     add_engines(report, scene_directory);
     report.over_time.push_back(reports::read_lesson_run(
-      scene_directory, "run", "The force network at each snapshot; the last is the final state."));
+      scene_directory, "run", "The force network at each snapshot; the last is the final state.",
+      report_slider_element_budget));
     if (report.summary.value("field", "gradient") == "gradient" &&
         std::filesystem::is_regular_file(scene_directory / "continuum/profiles.csv"))
       {

@@ -112,8 +112,8 @@ namespace swellcheck::reports
       var broken = 0;
       for (var b = 0; b < run.breaks.length; b += 3) broken += run.breaks[b] <= snap.t + 1e-9 ? 1 : 0;
       label.textContent = 't = ' + snap.t.toPrecision(4) + ', R/R0 = ' + snap.R.toFixed(6) + ', ' + broken + ' broken' +
-        ', largest |f_n| = ' + (run.fmax * snap.fmax).toPrecision(3) + ' (snapshot ' + (s + 1) + ' of ' +
-        run.snapshots.length + ')';
+        ', largest |f_n| = ' + (run.fmax * snap.fmax).toPrecision(3) + ' (snapshot ' + (snap.n + 1) + ' of ' +
+        run.total + (run.total > run.snapshots.length ? ', ' + run.snapshots.length + ' of them in this page' : '') + ')';
     }
     var timer = null;
     play.addEventListener('click', function () {
@@ -297,7 +297,9 @@ details.question summary { cursor: pointer; font-weight: bold; }
         for (std::size_t r = 0; r < run.radius_t.size(); ++r)
           if (std::abs(run.radius_t[r] - s.time) <= 1e-9 * std::max(1.0, s.time))
             radius = run.radius_over_R0[r];
-        snapshots.push_back({{"t", s.time}, {"R", radius}, {"fmax", largest}, {"x", x}, {"y", y}, {"c", c}});
+        const std::size_t number = k < run.snapshot_numbers.size() ? run.snapshot_numbers[k] : k;
+        snapshots.push_back(
+          {{"t", s.time}, {"R", radius}, {"fmax", largest}, {"n", number}, {"x", x}, {"y", y}, {"c", c}});
       }
     std::vector<double> diameters;
     if (!run.snapshots.empty())
@@ -325,17 +327,39 @@ details.question summary { cursor: pointer; font-weight: bold; }
                           {"d", diameters},
                           {"rt", run.radius_t},
                           {"rv", run.radius_over_R0},
+                          {"total", std::max(run.snapshots_in_run, run.snapshots.size())},
                           {"snapshots", snapshots}}
       .dump();
   }
 
-  LessonRun read_lesson_run(const std::filesystem::path &dir, const std::string &id, const std::string &caption)
+  std::vector<std::size_t> snapshots_within_budget(const std::size_t count, const std::size_t kept,
+                                                   const std::size_t before_first_break)
+  {
+    std::vector<std::size_t> chosen;
+    if (count == 0)
+      return chosen;
+    const std::size_t limit = std::max<std::size_t>(kept, 2);
+    const auto take = [&](const std::size_t k) {
+      if (k < count && chosen.size() < limit &&
+          std::find(chosen.begin(), chosen.end(), k) == chosen.end())
+        chosen.push_back(k);
+    };
+    take(count - 1);
+    take(before_first_break);
+    for (std::size_t i = 0; i < limit; ++i)
+      take((i * (count - 1) + (limit - 1) / 2) / (limit - 1));
+    for (std::size_t k = 0; k < count; ++k) // the rounded spacing may have met the two above
+      take(k);
+    std::sort(chosen.begin(), chosen.end());
+    return chosen;
+  }
+
+  LessonRun read_lesson_run(const std::filesystem::path &dir, const std::string &id, const std::string &caption,
+                            const std::size_t element_budget)
   {
     LessonRun run;
     run.id      = id;
     run.caption = caption;
-    for (const auto &entry : read_snapshot_index(dir))
-      run.snapshots.push_back(read_snapshot_picture(entry));
     const nlohmann::json   sample = rundir::read_json_file(dir / "sample/sample.json");
     run.R0       = sample.at("R0").get<double>();
     run.centre_x = sample.at("centre").at(0).get<double>();
@@ -343,6 +367,29 @@ details.question summary { cursor: pointer; font-weight: bold; }
     run.breaks = read_broken_bonds(dir);
     if (!run.breaks.empty())
       run.first_break_time = run.breaks.front().time;
+    // The snapshots the page holds: every one, or within the budget (the
+    // first snapshot's disks and contacts the cost of each), read one at a
+    // time so that only the kept ones are in memory.
+    const std::vector<SnapshotEntry> entries = read_snapshot_index(dir);
+    run.snapshots_in_run                     = entries.size();
+    std::vector<std::size_t> kept(entries.size());
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      kept[k] = k;
+    if (element_budget > 0 && !entries.empty())
+      {
+        SnapshotPicture first = read_snapshot_picture(entries.front());
+        const std::size_t cost = std::max<std::size_t>(1, first.disks.size() + first.contacts.size());
+        std::size_t before = 0;
+        for (std::size_t k = 0; k < entries.size(); ++k)
+          if (run.first_break_time < 0.0 || entries[k].time < run.first_break_time)
+            before = k;
+        kept = snapshots_within_budget(entries.size(), element_budget / cost, before);
+      }
+    for (const std::size_t k : kept)
+      {
+        run.snapshots.push_back(read_snapshot_picture(entries[k]));
+        run.snapshot_numbers.push_back(k);
+      }
     const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
     index.require_columns({"t", "R"});
     for (std::size_t r = 0; r < index.rows(); ++r)

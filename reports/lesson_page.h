@@ -19,6 +19,10 @@ namespace swellcheck::reports
     std::string                  id;      ///< unique in the page (letters, digits, '-')
     std::string                  caption; ///< HTML
     std::vector<SnapshotPicture> snapshots;
+    /// Each kept snapshot's row in dem/snapshots.csv (empty: every row, in
+    /// order), and the run's number of snapshots (0: snapshots.size()).
+    std::vector<std::size_t>     snapshot_numbers;
+    std::size_t                  snapshots_in_run = 0;
     std::vector<double>          radius_t, radius_over_R0; ///< R(t)/R0 (dem/snapshots.csv)
     double                       centre_x = 0.0, centre_y = 0.0, R0 = 1.0; ///< the sample's
     /// The continuum's profiles to draw beside the coarse-grained ones: the
@@ -73,10 +77,21 @@ namespace swellcheck::reports
   /// browser test can move a slider by script.
   std::string lesson_page_html(const std::vector<LessonStep> &steps, const std::string &version);
 
-  /// A run directory's snapshots (every one, with its disks and contacts),
-  /// R(t)/R0 and the sample's centre and R0, as a slider draws them.
+  /// A run directory's snapshots (with their disks and contacts), R(t)/R0
+  /// and the sample's centre and R0, as a slider draws them. Every snapshot
+  /// if `element_budget` is 0; otherwise as many as fit in that many disks
+  /// and contacts in all (two at least), spread evenly over the run and
+  /// always holding the final state and the last snapshot before the first
+  /// break, so that a page of a large sample stays a page.
   LessonRun read_lesson_run(const std::filesystem::path &scene_directory, const std::string &id,
-                            const std::string &caption);
+                            const std::string &caption, std::size_t element_budget = 0);
+
+  /// The rows of a run's `count` snapshots that a page keeps when only
+  /// `kept` fit: the last, `before_first_break`, then evenly spread ones
+  /// (round(i (count - 1) / (kept - 1))), in ascending order; all if
+  /// kept >= count, two at least.
+  std::vector<std::size_t> snapshots_within_budget(std::size_t count, std::size_t kept,
+                                                   std::size_t before_first_break);
 
   /// The coarse-graining widget of `cg` (its canvas and annulus-width slider).
   std::string coarse_graining_html(const LessonCoarseGraining &cg);

@@ -219,6 +219,50 @@ namespace swellcheck::reports
       cairo_clip(cr);
     }
 
+    /// Draws the particle layer (`draw(cr)` in the picture's coordinates)
+    /// inside the frame: as vector paths, or, for a sample of more than
+    /// `vector_picture_element_limit` disks and contacts, into an image of
+    /// `raster_pixels_per_point` pixels a point that the SVG embeds as one
+    /// PNG (the axes, legend and colour bar stay vectors). A 100000-disk
+    /// snapshot as paths is 24 MB of SVG; as an image about 1 MB, and at
+    /// 1.3 points a disk no detail is lost.
+    template <typename Draw>
+    void draw_particle_layer(cairo_t *cr, const Frame &f, const SnapshotPicture &snapshot, const Draw &draw)
+    {
+      if (snapshot.disks.size() + snapshot.contacts.size() <= vector_picture_element_limit)
+        {
+          clip_to(cr, f);
+          draw(cr);
+          cairo_restore(cr);
+          return;
+        }
+      const double     k     = raster_pixels_per_point;
+      cairo_surface_t *image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(f.width * k)),
+                                                          static_cast<int>(std::ceil(f.height * k)));
+      cairo_t *layer = cairo_create(image);
+      cairo_set_source_rgb(layer, 1, 1, 1); // the canvas's white: the image has no alpha
+      cairo_paint(layer);
+      cairo_scale(layer, k, k);
+      cairo_translate(layer, -f.left, -f.top);
+      draw(layer);
+      const cairo_status_t drawn = cairo_status(layer);
+      cairo_destroy(layer);
+      cairo_surface_flush(image);
+      if (drawn == CAIRO_STATUS_SUCCESS)
+        {
+          clip_to(cr, f);
+          cairo_translate(cr, f.left, f.top);
+          cairo_scale(cr, 1.0 / k, 1.0 / k);
+          cairo_set_source_surface(cr, image, 0.0, 0.0);
+          cairo_paint(cr);
+          cairo_restore(cr);
+        }
+      cairo_surface_destroy(image);
+      if (drawn != CAIRO_STATUS_SUCCESS)
+        throw std::runtime_error(std::string("cairo failed to draw a particle picture's image: ") +
+                                 cairo_status_to_string(drawn));
+    }
+
     struct LegendEntry
     {
       Colour      colour;
@@ -267,15 +311,15 @@ namespace swellcheck::reports
     SvgCanvas    canvas(canvas_width, canvas_height);
     cairo_t     *cr = canvas.context();
     const Frame  f  = frame_around(snapshot, 24);
-    clip_to(cr, f);
-    draw_disks(cr, f, snapshot);
-    set_colour(cr, bond_colour);
-    cairo_set_line_width(cr, 0.8);
-    for (const auto &c : snapshot.contacts)
-      if (c.bonded)
-        add_segment(cr, f, c);
-    cairo_stroke(cr);
-    cairo_restore(cr);
+    draw_particle_layer(cr, f, snapshot, [&](cairo_t *layer) {
+      draw_disks(layer, f, snapshot);
+      set_colour(layer, bond_colour);
+      cairo_set_line_width(layer, 0.8);
+      for (const auto &c : snapshot.contacts)
+        if (c.bonded)
+          add_segment(layer, f, c);
+      cairo_stroke(layer);
+    });
     draw_axes(cr, f);
     draw_legend(cr, f, {{disk_edge, 0, "disk (to scale)"}, {bond_colour, 1.5, "bonded contact"}});
     return canvas.finish();
@@ -287,8 +331,6 @@ namespace swellcheck::reports
     cairo_t    *cr      = canvas.context();
     const Frame f       = frame_around(snapshot, 24);
     const double largest = largest_normal_force(snapshot);
-    clip_to(cr, f);
-    draw_disks(cr, f, snapshot);
     // Widths rounded to 1/20 px, so that contacts of one colour and width
     // share one path (one SVG element); weakest first, so that the strong
     // chains are drawn on top.
@@ -310,20 +352,22 @@ namespace swellcheck::reports
     std::sort(strokes.begin(), strokes.end(), [](const Stroke &a, const Stroke &b) {
       return std::tie(a.width_twentieths, a.tensile) < std::tie(b.width_twentieths, b.tensile);
     });
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    for (std::size_t first = 0; first < strokes.size();)
-      {
-        std::size_t last = first;
-        while (last < strokes.size() && strokes[last].width_twentieths == strokes[first].width_twentieths &&
-               strokes[last].tensile == strokes[first].tensile)
-          add_segment(cr, f, snapshot.contacts[strokes[last++].contact]);
-        set_colour(cr, strokes[first].tensile ? tension_colour : compression_colour);
-        cairo_set_line_width(cr, strokes[first].width_twentieths / 20.0);
-        cairo_stroke(cr);
-        first = last;
-      }
-    cairo_restore(cr);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    draw_particle_layer(cr, f, snapshot, [&](cairo_t *layer) {
+      draw_disks(layer, f, snapshot);
+      cairo_set_line_cap(layer, CAIRO_LINE_CAP_ROUND);
+      for (std::size_t first = 0; first < strokes.size();)
+        {
+          std::size_t last = first;
+          while (last < strokes.size() && strokes[last].width_twentieths == strokes[first].width_twentieths &&
+                 strokes[last].tensile == strokes[first].tensile)
+            add_segment(layer, f, snapshot.contacts[strokes[last++].contact]);
+          set_colour(layer, strokes[first].tensile ? tension_colour : compression_colour);
+          cairo_set_line_width(layer, strokes[first].width_twentieths / 20.0);
+          cairo_stroke(layer);
+          first = last;
+        }
+      cairo_set_line_cap(layer, CAIRO_LINE_CAP_BUTT);
+    });
     draw_axes(cr, f);
     draw_legend(cr, f, {{tension_colour, 3, "tension (f_n < 0)"},
                         {compression_colour, 3, "compression (f_n > 0)"}});
@@ -344,19 +388,19 @@ namespace swellcheck::reports
         if (t1 - t0 <= 1e-12 * std::max(1.0, std::abs(t1)))
           t0 -= 1.0, t1 += 1.0;
       }
-    clip_to(cr, f);
-    draw_disks(cr, f, snapshot);
-    cairo_set_line_width(cr, 0.6);
-    for (const auto &b : breaks)
-      {
-        cairo_new_path(cr);
-        cairo_arc(cr, f.px(b.x), f.py(b.y), 3.5, 0, 2 * M_PI);
-        set_colour(cr, time_colour((b.time - t0) / (t1 - t0)));
-        cairo_fill_preserve(cr);
-        set_colour(cr, ink);
-        cairo_stroke(cr);
-      }
-    cairo_restore(cr);
+    draw_particle_layer(cr, f, snapshot, [&](cairo_t *layer) {
+      draw_disks(layer, f, snapshot);
+      cairo_set_line_width(layer, 0.6);
+      for (const auto &b : breaks)
+        {
+          cairo_new_path(layer);
+          cairo_arc(layer, f.px(b.x), f.py(b.y), 3.5, 0, 2 * M_PI);
+          set_colour(layer, time_colour((b.time - t0) / (t1 - t0)));
+          cairo_fill_preserve(layer);
+          set_colour(layer, ink);
+          cairo_stroke(layer);
+        }
+    });
     draw_axes(cr, f);
     if (breaks.empty())
       {

@@ -6,6 +6,7 @@
 #include "rundir/errors.h"
 #include "reports/gnuplot_chart.h"
 #include "reports/html_page.h"
+#include "reports/lesson_page.h"
 #include "reports/particle_pictures.h"
 #include "reports/run_index.h"
 #include "reports/stress_charts.h"
@@ -13,6 +14,7 @@
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sstream>
 
@@ -136,6 +138,63 @@ namespace swellcheck::reports
     const std::string forces = normal_force_picture_svg(snapshot);
     EXPECT_NE(forces.find("stroke-width:1.6"), std::string::npos);
     EXPECT_NE(forces.find("stroke-width:4"), std::string::npos);
+  }
+
+  TEST(ParticlePictures, ALargeSampleIsOneEmbeddedImageInsideTheVectorFrame)
+  {
+    // 180 x 180 disks, each bonded to its right-hand neighbour: 64620
+    // disks and contacts, past vector_picture_element_limit.
+    SnapshotPicture snapshot;
+    const int       side = 180;
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j)
+        {
+          snapshot.disks.push_back({double(i), double(j), 1.0});
+          if (i + 1 < side)
+            snapshot.contacts.push_back({double(i), double(j), double(i + 1), double(j), (i % 7) - 3.0, true});
+        }
+    ASSERT_GT(snapshot.disks.size() + snapshot.contacts.size(), vector_picture_element_limit);
+    const auto count = [](const std::string &text, const std::string &what) {
+      std::size_t n = 0;
+      for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+      return n;
+    };
+    for (const std::string &svg :
+         {sample_picture_svg(snapshot), normal_force_picture_svg(snapshot),
+          crack_picture_svg(snapshot, {{1.0, 5.5, 3.0, 0.1}, {2.0, 90.0, 90.0, 0.3}})})
+      {
+        EXPECT_EQ(svg.find("<svg"), svg.find('<', svg.find("?>") + 2)) << "still an SVG document";
+        EXPECT_EQ(count(svg, "data:image/png;base64,"), 1u) << "the particles as one PNG";
+        EXPECT_LT(count(svg, "<path"), 200u) << "the frame, ticks and legend only";
+        // As vector paths these pictures are 5.1 to 6.6 MB; the image's size
+        // is bounded by its pixels, not the sample's size.
+        EXPECT_LT(svg.size(), 3u << 20) << svg.size() << " bytes";
+      }
+    // Below the limit nothing is rasterised.
+    snapshot.disks.resize(100);
+    snapshot.contacts.resize(100);
+    EXPECT_EQ(count(sample_picture_svg(snapshot), "data:image/png"), 0u);
+  }
+
+  TEST(LessonPage, ASliderOverItsBudgetKeepsTheFinalStateTheLastSnapshotBeforeTheBreakAndAnEvenSpread)
+  {
+    using V = std::vector<std::size_t>;
+    EXPECT_EQ(snapshots_within_budget(41, 3, 20), (V{0, 20, 40}));
+    EXPECT_EQ(snapshots_within_budget(41, 5, 13), (V{0, 10, 13, 20, 40}));
+    EXPECT_EQ(snapshots_within_budget(41, 0, 7), (V{7, 40})) << "two at least";
+    EXPECT_EQ(snapshots_within_budget(41, 2, 40), (V{0, 40}));
+    EXPECT_EQ(snapshots_within_budget(4, 100, 1), (V{0, 1, 2, 3})) << "all when they fit";
+    EXPECT_EQ(snapshots_within_budget(1, 3, 0), (V{0}));
+    EXPECT_TRUE(snapshots_within_budget(0, 3, 0).empty());
+    // The page's data number each kept snapshot by its row and give the total.
+    LessonRun run;
+    run.snapshots.resize(2);
+    run.snapshot_numbers = {3, 9};
+    run.snapshots_in_run = 10;
+    const auto json      = nlohmann::json::parse(lesson_run_json(run));
+    EXPECT_EQ(json.at("total"), 10);
+    EXPECT_EQ(json.at("snapshots").at(1).at("n"), 9);
   }
 
   TEST(RunIndex, ChecksAreReadBackFromSummaryJson)
