@@ -133,13 +133,20 @@ namespace swellcheck::pipeline
         origin = "the embedded default sample";
       }
     // The embedded files are checked like any; the scene's demands on the
-    // sample before anything is written.
-    const dem::Sample sample = rundir::read_sample(texts, origin, wanted);
+    // sample before anything is written. The texts are consumed by the
+    // reading (each freed once parsed), so that the admissibility check's
+    // simulation does not sit beside them: they were a fifth of a
+    // 100000-disk `dem` run's peak memory (24 of 112 MB).
+    const std::string sample_json = texts.sample_json;
+    const dem::Sample sample      = rundir::read_sample(std::move(texts), origin, wanted);
     admissible_simulation(run, sample, run.scene.dem_parameters());
-    // Copied verbatim, so that the hash still holds.
-    run.directory.write_text("sample/particles.csv", texts.particles_csv);
-    run.directory.write_text("sample/bonds.csv", texts.bonds_csv);
-    run.directory.write_text("sample/sample.json", texts.sample_json);
+    // Copied verbatim, one file at a time, so that the hash still holds (a
+    // file altered since its reading fails the hash when the run reads it).
+    for (const std::string name : {"particles.csv", "bonds.csv"})
+      run.directory.write_text("sample/" + name,
+                               directory.empty() ? std::string(*embedded_file("paper-sample/" + name))
+                                                 : rundir::read_text_file(std::filesystem::path(directory) / name));
+    run.directory.write_text("sample/sample.json", sample_json);
     *run.log << "  sample from " << origin << '\n';
     print_statistics(*run.log, rundir::read_sample_information(texts.sample_json, origin), sample);
   }
