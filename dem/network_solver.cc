@@ -25,10 +25,16 @@ namespace swellcheck::dem
     constexpr unsigned most_newton_iterations = 100;
     // Each Newton step's linear solve: relative residual, and the
     // iterations after which a solve counts as failed (a new factorisation
-    // then, and the solve again).
-    constexpr double   linear_tolerance = 1e-8;
+    // then, and the solve again). An inexact Newton step: the iteration's
+    // own contraction with this stiffness is about a tenth a step (the
+    // linearisation leaves out the bonds' geometric terms), so a solve
+    // tighter than 1e-2 buys nothing. Measured on a 20000-disk sample to
+    // its first 158 breaks (the same bonds in the same order, break times
+    // within 2e-11): 1e-2 took 2982 CG and 977 Newton iterations and 72
+    // factorisations, 0.58 of the wall time of 1e-8 (7681, 864 and 56).
+    constexpr double   linear_tolerance = 1e-2;
     constexpr unsigned most_linear_iterations   = 200;
-    constexpr unsigned refactorising_iterations = 10;
+    constexpr unsigned refactorising_iterations = 5;
     // A strength no action reaches: the residual evaluations never break a
     // bond (the run breaks them, one event at a time). 1e100, not the
     // largest double, so that its inverse and squares stay normal numbers.
@@ -86,6 +92,47 @@ namespace swellcheck::dem
           c.col(m).normalize();
         }
       return c;
+    }
+
+    /// The sample's rigid motions over the unknowns: translations along x
+    /// and y and the turn about the centre of mass (every disk moving
+    /// z x (r - r_c) and turning by 1). They load no bond and no contact.
+    Eigen::Matrix<double, Eigen::Dynamic, 3> rigid_motions(const Particles &p)
+    {
+      const std::size_t n = p.size();
+      double mass = 0.0, cx = 0.0, cy = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          mass += p.mass[k];
+          cx += p.mass[k] * p.x[k];
+          cy += p.mass[k] * p.y[k];
+        }
+      cx /= mass;
+      cy /= mass;
+      Eigen::Matrix<double, Eigen::Dynamic, 3> r = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(3 * n, 3);
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const Eigen::Index d = Eigen::Index(3 * k);
+          r(d, 0)     = 1.0;
+          r(d + 1, 1) = 1.0;
+          r(d, 2)     = -(p.y[k] - cy);
+          r(d + 1, 2) = p.x[k] - cx;
+          r(d + 2, 2) = 1.0;
+        }
+      return r;
+    }
+
+    /// Takes the rigid motion out of a step that carries momentum (c^T step
+    /// != 0, as an inexact linear solve leaves it): step -= R a with
+    /// c^T (step - R a) = 0. A rigid motion changes no force, so the
+    /// residual the step was solved for is kept, and the sample's momenta
+    /// stay zero to round-off however loosely each step was solved.
+    void remove_momentum(Eigen::VectorXd &step, const Eigen::Matrix<double, Eigen::Dynamic, 3> &momenta,
+                         const Eigen::Matrix<double, Eigen::Dynamic, 3> &motions)
+    {
+      const Eigen::Matrix3d pairing = momenta.transpose() * motions;
+      const Eigen::Vector3d a       = pairing.partialPivLu().solve(momenta.transpose() * step);
+      step -= motions * a;
     }
   } // namespace
 
@@ -295,6 +342,7 @@ namespace swellcheck::dem
           }
         LinearisedNetwork network(p, s.bonds, law_at_rest_.stiffness);
         const Eigen::Matrix<double, Eigen::Dynamic, 3> rigid = momentum_directions(p);
+        const Eigen::Matrix<double, Eigen::Dynamic, 3> motions = rigid_motions(p);
         const double penalty = kn;
         const auto apply = [&](const Eigen::VectorXd &v, Eigen::VectorXd &y) {
           network.apply(v, y);
@@ -331,11 +379,14 @@ namespace swellcheck::dem
             // A new factorisation when the last solve on the old one took
             // more than refactorising_iterations (each break since adds about
             // three); counts, not timings, so that the bits do not depend on
-            // the machine. (Measured: a budget of 10 spent before each new
-            // factorisation, then the solve again, wasted it at every one;
-            // a threshold of 20 halved the factorisations but added 70% of
-            // iterations; a threshold from the factorisation's operation
-            // count overrated it against the memory-bound solves.)
+            // the machine. (Measured at the solve tolerance 1e-8: a budget
+            // of 10 spent before each new factorisation, then the solve
+            // again, wasted it at every one; a threshold of 20 halved the
+            // factorisations but added 70% of iterations; a threshold from
+            // the factorisation's operation count overrated it against the
+            // memory-bound solves. At 1e-2, thresholds 3 / 5 / 7 / 10 took
+            // 269 / 72 / 22 / 15 factorisations and 0.92 / 0.58 / 0.66 /
+            // 0.78 of 1e-8's wall time.)
             if (!factorisation_ || last_linear_iterations_ > refactorising_iterations ||
                 broken_since_factorisation(s) > most_bonds_taken_out(n))
               factorise(network);
@@ -351,6 +402,7 @@ namespace swellcheck::dem
                 statistics_.linear_iterations += solve.iterations;
               }
             last_linear_iterations_ = solve.iterations;
+            remove_momentum(step, rigid, motions);
             bool changed = false;
             for (std::size_t k = 0; k < c.size(); ++k)
               {

@@ -155,6 +155,8 @@ namespace swellcheck::dem
             r -= alpha * q;
             residual_norm2 = r.squaredNorm();
             ++outcome.iterations;
+            if (residual_norm2 < threshold)
+              break; // converged: no preconditioning of the last residual (a solve saved)
             precondition(r, z);
             const double rz_next = r.dot(z);
             d = z + (rz_next / rz) * d;
