@@ -157,7 +157,7 @@ namespace swellcheck::pipeline
 
     /// The disks and contacts the report's snapshot slider holds in all
     /// (about 35 bytes each in the page): every snapshot of the paper's
-    /// samples (41 of 3600), about 14 of a 20000-disk run's, three of a
+    /// samples (41 of 3600), about 12 of a 20000-disk run's, three of a
     /// 100000-disk run's (whose 41 made a 430 MB page that took 3.5 GB to
     /// write).
     constexpr std::size_t report_slider_element_budget = 1'000'000;

@@ -377,7 +377,7 @@ details.question summary { cursor: pointer; font-weight: bold; }
       kept[k] = k;
     if (element_budget > 0 && !entries.empty())
       {
-        SnapshotPicture first = read_snapshot_picture(entries.front());
+        const SnapshotPicture first = read_snapshot_picture(entries.front());
         const std::size_t cost = std::max<std::size_t>(1, first.disks.size() + first.contacts.size());
         std::size_t before = 0;
         for (std::size_t k = 0; k < entries.size(); ++k)
