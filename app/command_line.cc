@@ -31,31 +31,32 @@ namespace swellcheck::app
     // Every study by name: the names CLI11 accepts and the dispatch are one
     // table. Empty sizes: the study's own defaults.
     using StudyRunner = std::function<int(const std::filesystem::path &out, std::ostream &log,
-                                          const std::vector<unsigned> &sizes)>;
+                                          const std::vector<unsigned> &sizes, bool resume)>;
     const std::map<std::string, StudyRunner> &studies_by_name()
     {
       static const std::map<std::string, StudyRunner> table = {
         {"work-precision",
-         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes) {
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes, bool) {
            return sizes.empty() ? studies::run_work_precision_study(out, log)
                                 : studies::run_work_precision_study(out, log, sizes);
          }},
         {"stability",
-         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &, bool) {
            return studies::run_stability_study(out, log);
          }},
         {"adequacy",
-         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &, bool) {
            return studies::run_adequacy_study(out, log);
          }},
         {"mutants",
-         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &) {
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &, bool) {
            return studies::run_mutants_study(out, log);
          }},
         {"ensemble",
-         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes) {
-           return sizes.empty() ? studies::run_ensemble_study(out, log)
-                                : studies::run_ensemble_study(out, log, sizes);
+         [](const std::filesystem::path &out, std::ostream &log, const std::vector<unsigned> &sizes,
+            const bool resume) {
+           return studies::run_ensemble_study(out, log, sizes.empty() ? studies::default_ensemble_sizes : sizes,
+                                              studies::default_ensemble_seeds, resume);
          }},
       };
       return table;
@@ -264,6 +265,10 @@ namespace swellcheck::app
                         std::to_string(pipeline::largest_sample) +
                         ") of work-precision's and ensemble's size sweeps (defaults 300,1133,4000,20000 "
                         "and 300,1133,4000)");
+    bool study_resume = false;
+    study->add_flag("--resume", study_resume,
+                    "ensemble: read back each member that finished earlier in --out for the same parameters "
+                    "(its used.prm) instead of running it again");
 
     // An unknown command is named (CLI11 would only say that one is required).
     if (argc >= 2 && argv[1][0] != '-')
@@ -367,8 +372,11 @@ namespace swellcheck::app
             // CLI11 has restricted the name to the table's.
             if (study->count("--sizes") > 0)
               study_sizes = parse_sizes(study_sizes_text);
+            if (study_resume && study_name != "ensemble")
+              throw rundir::InputError("--resume: only `study ensemble` reads finished members back (not " +
+                                       study_name + ")");
             rundir::require_writable_directory(study_out, "--out");
-            return studies_by_name().at(study_name)(study_out, err, study_sizes);
+            return studies_by_name().at(study_name)(study_out, err, study_sizes, study_resume);
           }
         return rundir::exit_status::success;
       }

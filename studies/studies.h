@@ -24,9 +24,13 @@ namespace swellcheck::studies
   /// ensemble (studies/study_ensemble.cc): seeds and sizes of the paper's
   /// swelling scene; writes DIR/study/ensemble/. The default sizes (4 seeds
   /// of 300, 1133 and 4000 disks) run in about 3 minutes.
+  /// With `resume`, a member that finished earlier for the same parameters
+  /// (finished_study_member) is read back instead of run again.
+  inline const std::vector<unsigned> default_ensemble_sizes = {300, 1133, 4000};
+  inline const std::vector<unsigned> default_ensemble_seeds = {1, 2, 3, 4};
   int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
-                         const std::vector<unsigned> &sizes = {300, 1133, 4000},
-                         const std::vector<unsigned> &seeds = {1, 2, 3, 4});
+                         const std::vector<unsigned> &sizes = default_ensemble_sizes,
+                         const std::vector<unsigned> &seeds = default_ensemble_seeds, bool resume = false);
 
   /// adequacy (studies/study_adequacy.cc): each scene with each part of the
   /// model the paper calls irrelevant switched off or varied; writes

@@ -78,7 +78,8 @@ namespace swellcheck::studies
   } // namespace
 
   int run_ensemble_study(const std::filesystem::path &out, std::ostream &log,
-                         const std::vector<unsigned> &sizes, const std::vector<unsigned> &seeds)
+                         const std::vector<unsigned> &sizes, const std::vector<unsigned> &seeds,
+                         const bool resume)
   {
     const auto                  runs  = out / "study" / "ensemble" / "runs";
     std::vector<Member>         members;
@@ -102,11 +103,17 @@ namespace swellcheck::studies
         for (const unsigned particles : sizes)
           for (const unsigned seed : seeds)
             if (ranks.runs(index++))
-              // The paper's swelling scene with another sample (prepared by
-              // the sample stage; none is embedded for these).
-              run_study_member(base, "subsection Sample\n  set particles = " + std::to_string(particles) +
-                                       "\n  set seed = " + std::to_string(seed) + "\nend\n",
-                               runs, member_name(particles, seed));
+              {
+                // The paper's swelling scene with another sample (prepared by
+                // the sample stage; none is embedded for these).
+                const std::string overrides = "subsection Sample\n  set particles = " + std::to_string(particles) +
+                                              "\n  set seed = " + std::to_string(seed) + "\nend\n";
+                const std::string name = member_name(particles, seed);
+                if (resume && finished_study_member(base, overrides, runs, name))
+                  log << "  " << name << ": finished earlier for the same parameters; read back (--resume)\n";
+                else
+                  run_study_member(base, overrides, runs, name);
+              }
       }
     catch (const std::exception &)
       {

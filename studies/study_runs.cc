@@ -33,6 +33,32 @@ namespace swellcheck::studies
     });
   }
 
+  namespace
+  {
+    /// RUNS/NAME.prm: BASE included, `overrides` over it.
+    std::filesystem::path write_member_scene(const std::filesystem::path &base, const std::string &overrides,
+                                             const std::filesystem::path &runs, const std::string &name)
+    {
+      const auto scene = runs / (name + ".prm");
+      rundir::write_file_atomically(scene, [&](std::ostream &o) {
+        o << "include " << std::filesystem::absolute(base).string() << '\n' << overrides;
+      });
+      return scene;
+    }
+  } // namespace
+
+  bool finished_study_member(const std::filesystem::path &base, const std::string &overrides,
+                             const std::filesystem::path &runs, const std::string &name)
+  {
+    const auto directory = runs / name;
+    if (!std::filesystem::is_regular_file(directory / "study_member.json") ||
+        !std::filesystem::is_regular_file(directory / "used.prm"))
+      return false;
+    const auto scene = write_member_scene(base, overrides, runs, name);
+    return rundir::read_text_file(directory / "used.prm") ==
+           pipeline::Scene::load(scene.string(), pipeline::scene_overrides()).used_prm();
+  }
+
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,
                                const std::filesystem::path &runs, const std::string &name,
                                const pipeline::Mutation *mutation)
@@ -40,10 +66,10 @@ namespace swellcheck::studies
     StudyMember member;
     member.name        = name;
     member.directory   = runs / name;
-    const auto scene   = runs / (name + ".prm");
-    rundir::write_file_atomically(scene, [&](std::ostream &o) {
-      o << "include " << std::filesystem::absolute(base).string() << '\n' << overrides;
-    });
+    // A member run again leaves no record of its earlier run behind until
+    // it has finished (a stopped run is not read back as finished).
+    std::filesystem::remove(member.directory / "study_member.json");
+    const auto scene   = write_member_scene(base, overrides, runs, name);
     std::ostringstream quiet;
     pipeline::SceneRun run = pipeline::begin_scene_run(scene.string(), runs, quiet);
     run.mutation           = mutation;

@@ -34,6 +34,15 @@ namespace swellcheck::studies
   void write_study_base(const std::filesystem::path &base, const std::string &scene,
                         const std::string &extra = "");
 
+  /// Whether RUNS/NAME holds a member that finished (its study_member.json
+  /// written at its end) for exactly the parameters that BASE with
+  /// `overrides` and the command line's --set give now: its used.prm, every
+  /// parameter resolved, the same text. Writes RUNS/NAME.prm as
+  /// run_study_member does. A member run by another build of swellcheck
+  /// counts as finished (its dem/run.json names the build).
+  bool finished_study_member(const std::filesystem::path &base, const std::string &overrides,
+                             const std::filesystem::path &runs, const std::string &name);
+
   /// Writes RUNS/NAME.prm ("include BASE" and `overrides`, PRM text) and runs
   /// it: sample, dem (timed), compare. A run that stops with an error (an
   /// instability, a stage that throws) is a member with `failure` set, not

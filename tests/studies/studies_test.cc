@@ -10,11 +10,13 @@
 //     stop at the blow-up of R(t).
 //   ensemble, adequacy: small runs of each; a sample that cannot be prepared
 //     is a stopped point of the size sweep.
+#include "pipeline/pipeline.h"
 #include "rundir/csv_reader.h"
 
 #include "rundir/errors.h"
 #include "studies/studies.h"
 #include "studies/study_dem_sweeps.h"
+#include "studies/study_runs.h"
 
 #include "tests/test_support.h"
 
@@ -23,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -228,6 +231,43 @@ namespace swellcheck::studies
     EXPECT_TRUE(trend["strength_ratio"]["per_decade"].is_null());
     EXPECT_NE(read_file(dir / "study/ensemble/index.html").find("needs three values over two sizes"),
               std::string::npos);
+  }
+
+  TEST(Study, AResumedEnsembleReadsBackTheMembersThatFinishedForTheSameParametersAndRunsTheOthers)
+  {
+    const ScratchDirectory dir;
+    std::ostringstream     log;
+    const auto table_value = [&] {
+      return rundir::CsvTable::read(dir / "study/ensemble/ensemble.csv").number(0, "strength_ratio");
+    };
+    ASSERT_EQ(run_ensemble_study(dir.path(), log, {300}, {1}), rundir::exit_status::success) << log.str();
+    const double measured = table_value();
+    // A mark in the finished member's summary: read back, it shows.
+    const auto summary_file = dir / "study/ensemble/runs/swelling-300-seed-1/summary.json";
+    auto       summary      = nlohmann::json::parse(read_file(summary_file));
+    summary["strength"]["ratio"] = 123.0;
+    std::ofstream(summary_file) << summary.dump();
+    ASSERT_EQ(run_ensemble_study(dir.path(), log, {300}, {1}, true), rundir::exit_status::success) << log.str();
+    EXPECT_EQ(table_value(), 123.0) << "read back, not run again";
+    EXPECT_NE(log.str().find("swelling-300-seed-1: finished earlier for the same parameters"), std::string::npos);
+    // Without --resume it runs again.
+    ASSERT_EQ(run_ensemble_study(dir.path(), log, {300}, {1}), rundir::exit_status::success) << log.str();
+    EXPECT_EQ(table_value(), measured);
+    // Other parameters (a --set): run again, whatever is on disk.
+    summary = nlohmann::json::parse(read_file(summary_file));
+    summary["strength"]["ratio"] = 123.0;
+    std::ofstream(summary_file) << summary.dump();
+    pipeline::use_scene_overrides({"Contact/tangential stiffness=0.25"});
+    const int status = run_ensemble_study(dir.path(), log, {300}, {1}, true);
+    pipeline::use_scene_overrides({});
+    ASSERT_EQ(status, rundir::exit_status::success) << log.str();
+    EXPECT_NE(table_value(), 123.0);
+    EXPECT_NE(table_value(), measured) << "another E_t, another strength";
+    // A member stopped before its end leaves no record: run again.
+    std::filesystem::remove(dir / "study/ensemble/runs/swelling-300-seed-1/study_member.json");
+    EXPECT_FALSE(finished_study_member(dir / "study/ensemble/base.prm",
+                                       "subsection Sample\n  set particles = 300\n  set seed = 1\nend\n",
+                                       dir / "study/ensemble/runs", "swelling-300-seed-1"));
   }
 
   TEST(Study, AdequacyOnTheSmallScene)
