@@ -208,10 +208,11 @@ namespace swellcheck::dem
   {
     const YieldSurface surface(law_.strength);
     const Particles &p = system_.particles;
+    // The whole avalanche, whatever the end condition: a run that ends
+    // (at its first break, or its crack through) ends in an equilibrium
+    // with every intact bond inside its surface, as every other load does.
     for (;;)
       {
-        if (!result_.breaks.empty() && end_condition_reached())
-          return;
         const MostLoadedBond most = most_loaded_bond(system_, law_);
         if (!most.found || most.zeta < -zeta_margin)
           return;

@@ -54,6 +54,11 @@ namespace swellcheck::studies
     if (!std::filesystem::is_regular_file(directory / "study_member.json") ||
         !std::filesystem::is_regular_file(directory / "used.prm"))
       return false;
+    // A member that stopped (an instability, a run that threw) runs again:
+    // the build that reads it back may be one that runs it through.
+    const auto record = nlohmann::json::parse(rundir::read_text_file(directory / "study_member.json"));
+    if (!record.value("failure", std::string()).empty())
+      return false;
     const auto scene = write_member_scene(base, overrides, runs, name);
     return rundir::read_text_file(directory / "used.prm") ==
            pipeline::Scene::load(scene.string(), pipeline::scene_overrides()).used_prm();

@@ -34,8 +34,9 @@ namespace swellcheck::studies
   void write_study_base(const std::filesystem::path &base, const std::string &scene,
                         const std::string &extra = "");
 
-  /// Whether RUNS/NAME holds a member that finished (its study_member.json
-  /// written at its end) for exactly the parameters that BASE with
+  /// Whether RUNS/NAME holds a member that finished without a failure (its
+  /// study_member.json, written at its end, says none) for exactly the
+  /// parameters that BASE with
   /// `overrides` and the command line's --set give now: its used.prm, every
   /// parameter resolved, the same text. Writes RUNS/NAME.prm as
   /// run_study_member does. A member run by another build of swellcheck

@@ -176,6 +176,40 @@ namespace swellcheck::dem
                 result.final_state.time);
   }
 
+  TEST(QuasiStatic, StoppedAtTheFirstBreakItEndsWithThatLoadsWholeAvalancheAndNoBondBeyondItsSurface)
+  {
+    // The run of the test above, stopped at its first break: it ends at
+    // that load, after the avalanche the break set off there (the same
+    // breaks as the whole run's at that load), in an equilibrium whose every
+    // intact bond is inside its yield surface. (Stopped after the first
+    // break alone, it left bonds beyond their surface, which the state's
+    // evaluation then broke: a 100000-disk sample's run threw on it.)
+    const Sample sample = testing::lattice(300, 1.2, 1);
+    Parameters p = quasi_static(1e-5, 500.0, 50.0);
+    p.contact.normal_yield_force = p.contact.tangential_yield_force = p.contact.yield_moment = 5e-4;
+    const RunResult whole = Simulation(sample, p).run();
+    p.integration.end_condition = EndCondition::first_break;
+    const RunResult stopped = Simulation(sample, p).run();
+    EXPECT_EQ(to_string(stopped.stop_reason), "first break") << stopped.stop_detail;
+    std::size_t at_first_load = 0;
+    for (const BreakRecord &b : whole.breaks)
+      at_first_load += b.time == whole.breaks.front().time ? 1 : 0;
+    ASSERT_GE(at_first_load, 2u) << "the avalanche this test is about";
+    ASSERT_EQ(stopped.breaks.size(), at_first_load);
+    for (std::size_t k = 0; k < at_first_load; ++k)
+      {
+        EXPECT_EQ(stopped.breaks[k].particle_i, whole.breaks[k].particle_i);
+        EXPECT_EQ(stopped.breaks[k].particle_j, whole.breaks[k].particle_j);
+        EXPECT_EQ(stopped.breaks[k].time, whole.breaks[k].time);
+      }
+    EXPECT_EQ(stopped.final_state.time, whole.breaks.front().time);
+    for (const ContactRecord &c : stopped.final_state.contacts)
+      if (c.bonded)
+        {
+          EXPECT_LT(c.zeta, 0.0);
+        }
+  }
+
   TEST(QuasiStatic, ARunWhoseEquilibriumCannotBeFoundEndsAtItsLastOne)
   {
     // A tolerance below round-off: no equilibrium can be found after the

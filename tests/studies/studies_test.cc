@@ -263,11 +263,20 @@ namespace swellcheck::studies
     ASSERT_EQ(status, rundir::exit_status::success) << log.str();
     EXPECT_NE(table_value(), 123.0);
     EXPECT_NE(table_value(), measured) << "another E_t, another strength";
-    // A member stopped before its end leaves no record: run again.
-    std::filesystem::remove(dir / "study/ensemble/runs/swelling-300-seed-1/study_member.json");
-    EXPECT_FALSE(finished_study_member(dir / "study/ensemble/base.prm",
-                                       "subsection Sample\n  set particles = 300\n  set seed = 1\nend\n",
-                                       dir / "study/ensemble/runs", "swelling-300-seed-1"));
+    // A member stopped before its end leaves no record, and one that
+    // stopped with a failure says so: both run again.
+    const auto record_file = dir / "study/ensemble/runs/swelling-300-seed-1/study_member.json";
+    const auto base        = dir / "study/ensemble/base.prm";
+    const std::string overrides = "subsection Sample\n  set particles = 300\n  set seed = 1\nend\n";
+    pipeline::use_scene_overrides({"Contact/tangential stiffness=0.25"});
+    EXPECT_TRUE(finished_study_member(base, overrides, dir / "study/ensemble/runs", "swelling-300-seed-1"));
+    auto record = nlohmann::json::parse(read_file(record_file));
+    record["failure"] = "a stop";
+    std::ofstream(record_file) << record.dump();
+    EXPECT_FALSE(finished_study_member(base, overrides, dir / "study/ensemble/runs", "swelling-300-seed-1"));
+    std::filesystem::remove(record_file);
+    EXPECT_FALSE(finished_study_member(base, overrides, dir / "study/ensemble/runs", "swelling-300-seed-1"));
+    pipeline::use_scene_overrides({});
   }
 
   TEST(Study, AdequacyOnTheSmallScene)
