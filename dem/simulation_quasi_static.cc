@@ -208,9 +208,61 @@ namespace swellcheck::dem
   {
     const YieldSurface surface(law_.strength);
     const Particles &p = system_.particles;
-    // The whole avalanche, whatever the end condition: a run that ends
-    // (at its first break, or its crack through) ends in an equilibrium
-    // with every intact bond inside its surface, as every other load does.
+    // A run that ends at its first break ends there, as the dynamic run
+    // ends in the step of its first break: the bonds at or beyond their
+    // surface at the located load (one, or those that reach it together,
+    // as a symmetric lattice's do; the most loaded first) break, and the
+    // network is not solved again. Otherwise the whole avalanche, so that
+    // the run ends in an equilibrium with every intact bond inside its
+    // surface. (Stopped after the first break's re-solve, a run left bonds
+    // beyond their surface, which the state's evaluation then broke: a
+    // 100000-disk sample's run threw on it; that sample's whole avalanche
+    // at its first load ran for more than ten minutes.)
+    if (parameters_.integration.end_condition == EndCondition::first_break)
+      {
+        struct AtSurface
+        {
+          std::size_t bond;
+          BondAction  action;
+          double      zeta;
+        };
+        std::vector<AtSurface> at_surface;
+        for (std::size_t k = 0; k < system_.bonds.size(); ++k)
+          {
+            const BondAction a = bond_action_of(system_, k, law_.stiffness);
+            const double zeta  = bond_yield_function(a, surface);
+            if (zeta >= -zeta_margin)
+              at_surface.push_back({k, a, zeta});
+          }
+        std::stable_sort(at_surface.begin(), at_surface.end(),
+                         [](const AtSurface &x, const AtSurface &y) { return x.zeta > y.zeta; });
+        const double before   = ledger_.elastic_bonds + ledger_.elastic_frictional;
+        double       released = 0.0;
+        const std::size_t first = result_.breaks.size();
+        const Bonds &b = system_.bonds;
+        for (const AtSurface &x : at_surface)
+          {
+            const BondAction &a = x.action;
+            result_.breaks.push_back({time_, step_, p.id[b.i[x.bond]], p.id[b.j[x.bond]], a.contact_x, a.contact_y,
+                                      0.0, a.f_n, a.f_t, a.moment, x.zeta, surface.dominant(a.f_n, a.f_t, a.moment)});
+            released += a.energy - (a.d_n > 0.0 ? 0.5 * law_.stiffness.normal * a.d_n * a.d_n : 0.0);
+          }
+        // Converted from the highest index down: a removal moves no bond
+        // that is still to be converted.
+        std::sort(at_surface.begin(), at_surface.end(),
+                  [](const AtSurface &x, const AtSurface &y) { return x.bond > y.bond; });
+        for (const AtSurface &x : at_surface)
+          convert_broken_bond(system_, x.bond, x.action.d_n);
+        ledger_.released_by_breaking += released;
+        book_breaks_from(first);
+        refresh_evaluation();
+        const double after = evaluation_.elastic_bond_energy + evaluation_.elastic_frictional_energy;
+        ledger_.dissipated_by_damping += before - released - after;
+        ledger_.elastic_bonds      = evaluation_.elastic_bond_energy;
+        ledger_.elastic_frictional = evaluation_.elastic_frictional_energy;
+        ++step_;
+        return;
+      }
     for (;;)
       {
         const MostLoadedBond most = most_loaded_bond(system_, law_);

@@ -176,14 +176,15 @@ namespace swellcheck::dem
                 result.final_state.time);
   }
 
-  TEST(QuasiStatic, StoppedAtTheFirstBreakItEndsWithThatLoadsWholeAvalancheAndNoBondBeyondItsSurface)
+  TEST(QuasiStatic, StoppedAtTheFirstBreakItEndsAtThatLoadWithNoBondBeyondItsSurface)
   {
     // The run of the test above, stopped at its first break: it ends at
-    // that load, after the avalanche the break set off there (the same
-    // breaks as the whole run's at that load), in an equilibrium whose every
-    // intact bond is inside its yield surface. (Stopped after the first
-    // break alone, it left bonds beyond their surface, which the state's
-    // evaluation then broke: a 100000-disk sample's run threw on it.)
+    // the located load with the bonds at their surface there broken (the
+    // whole run's first break first), before the avalanche that the
+    // network's re-solve sets off, and with every intact bond inside its
+    // surface. (Stopped after the first break's re-solve, it left bonds
+    // beyond their surface, which the state's evaluation then broke: a
+    // 100000-disk sample's run threw on it.)
     const Sample sample = testing::lattice(300, 1.2, 1);
     Parameters p = quasi_static(1e-5, 500.0, 50.0);
     p.contact.normal_yield_force = p.contact.tangential_yield_force = p.contact.yield_moment = 5e-4;
@@ -194,13 +195,15 @@ namespace swellcheck::dem
     std::size_t at_first_load = 0;
     for (const BreakRecord &b : whole.breaks)
       at_first_load += b.time == whole.breaks.front().time ? 1 : 0;
-    ASSERT_GE(at_first_load, 2u) << "the avalanche this test is about";
-    ASSERT_EQ(stopped.breaks.size(), at_first_load);
-    for (std::size_t k = 0; k < at_first_load; ++k)
+    ASSERT_GE(at_first_load, 2u) << "an avalanche at the first load, as the 100000-disk sample had";
+    ASSERT_GE(stopped.breaks.size(), 1u);
+    EXPECT_LT(stopped.breaks.size(), at_first_load) << "not the avalanche";
+    EXPECT_EQ(stopped.breaks.front().particle_i, whole.breaks.front().particle_i);
+    EXPECT_EQ(stopped.breaks.front().particle_j, whole.breaks.front().particle_j);
+    for (const BreakRecord &b : stopped.breaks)
       {
-        EXPECT_EQ(stopped.breaks[k].particle_i, whole.breaks[k].particle_i);
-        EXPECT_EQ(stopped.breaks[k].particle_j, whole.breaks[k].particle_j);
-        EXPECT_EQ(stopped.breaks[k].time, whole.breaks[k].time);
+        EXPECT_EQ(b.time, whole.breaks.front().time);
+        EXPECT_GE(b.zeta, -1e-12);
       }
     EXPECT_EQ(stopped.final_state.time, whole.breaks.front().time);
     for (const ContactRecord &c : stopped.final_state.contacts)
@@ -208,6 +211,8 @@ namespace swellcheck::dem
         {
           EXPECT_LT(c.zeta, 0.0);
         }
+    std::printf("first load: %zu breaks in the whole run, %zu at its surface together\n", at_first_load,
+                stopped.breaks.size());
   }
 
   TEST(QuasiStatic, ARunWhoseEquilibriumCannotBeFoundEndsAtItsLastOne)
