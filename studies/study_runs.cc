@@ -60,8 +60,18 @@ namespace swellcheck::studies
     if (!record.value("failure", std::string()).empty())
       return false;
     const auto scene = write_member_scene(base, overrides, runs, name);
-    return rundir::read_text_file(directory / "used.prm") ==
-           pipeline::Scene::load(scene.string(), pipeline::scene_overrides()).used_prm();
+    // The parameters, not the comments: the header names the scene file's
+    // path, which differs for a member gathered from another directory.
+    const auto parameters = [](const std::string &prm) {
+      std::istringstream in(prm);
+      std::string        line, kept;
+      while (std::getline(in, line))
+        if (line.find_first_not_of(' ') == std::string::npos || line[line.find_first_not_of(' ')] != '#')
+          kept += line + '\n';
+      return kept;
+    };
+    return parameters(rundir::read_text_file(directory / "used.prm")) ==
+           parameters(pipeline::Scene::load(scene.string(), pipeline::scene_overrides()).used_prm());
   }
 
   StudyMember run_study_member(const std::filesystem::path &base, const std::string &overrides,

@@ -38,7 +38,8 @@ namespace swellcheck::studies
   /// study_member.json, written at its end, says none) for exactly the
   /// parameters that BASE with
   /// `overrides` and the command line's --set give now: its used.prm, every
-  /// parameter resolved, the same text. Writes RUNS/NAME.prm as
+  /// parameter resolved, the same text but for comments (whose header names
+  /// the scene file's path, another for a member gathered from elsewhere). Writes RUNS/NAME.prm as
   /// run_study_member does. A member run by another build of swellcheck
   /// counts as finished (its dem/run.json names the build).
   bool finished_study_member(const std::filesystem::path &base, const std::string &overrides,

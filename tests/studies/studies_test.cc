@@ -250,6 +250,13 @@ namespace swellcheck::studies
     ASSERT_EQ(run_ensemble_study(dir.path(), log, {300}, {1}, true), rundir::exit_status::success) << log.str();
     EXPECT_EQ(table_value(), 123.0) << "read back, not run again";
     EXPECT_NE(log.str().find("swelling-300-seed-1: finished earlier for the same parameters"), std::string::npos);
+    // Gathered into another study's directory, it is read back there too.
+    const std::filesystem::path other = dir / "gathered";
+    std::filesystem::create_directories(other / "study/ensemble/runs");
+    std::filesystem::copy(dir / "study/ensemble/runs/swelling-300-seed-1",
+                          other / "study/ensemble/runs/swelling-300-seed-1", std::filesystem::copy_options::recursive);
+    ASSERT_EQ(run_ensemble_study(other, log, {300}, {1}, true), rundir::exit_status::success) << log.str();
+    EXPECT_EQ(rundir::CsvTable::read(other / "study/ensemble/ensemble.csv").number(0, "strength_ratio"), 123.0);
     // Without --resume it runs again.
     ASSERT_EQ(run_ensemble_study(dir.path(), log, {300}, {1}), rundir::exit_status::success) << log.str();
     EXPECT_EQ(table_value(), measured);
