@@ -54,49 +54,10 @@ namespace swellcheck::dem
     // Passes of a step's contact set (each a linear solve).
     constexpr unsigned most_contact_passes = 5;
 
-    /// The three momenta of the disks' steps, as unit vectors c_m over the
-    /// unknowns (u, v, w of each disk): c_x.du = sum m du_x (linear momentum
-    /// along x), c_y, and c_r.du = sum (m (r - r_c) x du + I w) (angular
-    /// momentum about the centre of mass r_c), orthonormalised. The dynamic
-    /// run, from rest and without external force, keeps all three at zero:
-    /// its centre of mass stays and it does not turn; a quasi-static step
-    /// keeps them too. (The gradient field is fixed in space, so a drift of
-    /// the sample against it would change the load.)
-    Eigen::Matrix<double, Eigen::Dynamic, 3> momentum_directions(const Particles &p)
-    {
-      const std::size_t n = p.size();
-      double mass = 0.0, cx = 0.0, cy = 0.0;
-      for (std::size_t k = 0; k < n; ++k)
-        {
-          mass += p.mass[k];
-          cx += p.mass[k] * p.x[k];
-          cy += p.mass[k] * p.y[k];
-        }
-      cx /= mass;
-      cy /= mass;
-      Eigen::Matrix<double, Eigen::Dynamic, 3> c = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(3 * n, 3);
-      for (std::size_t k = 0; k < n; ++k)
-        {
-          const Eigen::Index d = Eigen::Index(3 * k);
-          c(d, 0)     = p.mass[k];
-          c(d + 1, 1) = p.mass[k];
-          c(d, 2)     = -p.mass[k] * (p.y[k] - cy);
-          c(d + 1, 2) = p.mass[k] * (p.x[k] - cx);
-          c(d + 2, 2) = p.inertia[k];
-        }
-      // Gram-Schmidt (the columns are independent: three different momenta).
-      for (int m = 0; m < 3; ++m)
-        {
-          for (int l = 0; l < m; ++l)
-            c.col(m) -= c.col(l).dot(c.col(m)) * c.col(l);
-          c.col(m).normalize();
-        }
-      return c;
-    }
-
-    /// The sample's rigid motions over the unknowns: translations along x
-    /// and y and the turn about the centre of mass (every disk moving
-    /// z x (r - r_c) and turning by 1). They load no bond and no contact.
+    /// The sample's rigid motions over the unknowns (u, v, w of each disk):
+    /// translations along x and y and the turn about the centre of mass r_c
+    /// (every disk moving z x (r - r_c) and turning by 1). They load no bond
+    /// and no contact.
     Eigen::Matrix<double, Eigen::Dynamic, 3> rigid_motions(const Particles &p)
     {
       const std::size_t n = p.size();
@@ -120,6 +81,36 @@ namespace swellcheck::dem
           r(d + 2, 2) = 1.0;
         }
       return r;
+    }
+
+    /// The three momenta of the disks' steps, as unit vectors c_m over the
+    /// unknowns: the rigid motions weighted by each disk's mass (u, v) and
+    /// moment of inertia (w), so that c_x.du = sum m du_x (linear momentum
+    /// along x), c_y, and c_r.du = sum (m (r - r_c) x du + I w) (angular
+    /// momentum about the centre of mass r_c), orthonormalised. The dynamic
+    /// run, from rest and without external force, keeps all three at zero:
+    /// its centre of mass stays and it does not turn; a quasi-static step
+    /// keeps them too. (The gradient field is fixed in space, so a drift of
+    /// the sample against it would change the load.)
+    Eigen::Matrix<double, Eigen::Dynamic, 3> momentum_directions(const Particles &p,
+                                                                 const Eigen::Matrix<double, Eigen::Dynamic, 3> &motions)
+    {
+      Eigen::Matrix<double, Eigen::Dynamic, 3> c = motions;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        {
+          const Eigen::Index d = Eigen::Index(3 * k);
+          c.row(d) *= p.mass[k];
+          c.row(d + 1) *= p.mass[k];
+          c.row(d + 2) *= p.inertia[k];
+        }
+      // Gram-Schmidt (the columns are independent: three different momenta).
+      for (int m = 0; m < 3; ++m)
+        {
+          for (int l = 0; l < m; ++l)
+            c.col(m) -= c.col(l).dot(c.col(m)) * c.col(l);
+          c.col(m).normalize();
+        }
+      return c;
     }
 
     /// Takes the rigid motion out of a step that carries momentum (c^T step
@@ -341,8 +332,8 @@ namespace swellcheck::dem
             acting[k]   = overlap[k] > 0.0;
           }
         LinearisedNetwork network(p, s.bonds, law_at_rest_.stiffness);
-        const Eigen::Matrix<double, Eigen::Dynamic, 3> rigid = momentum_directions(p);
         const Eigen::Matrix<double, Eigen::Dynamic, 3> motions = rigid_motions(p);
+        const Eigen::Matrix<double, Eigen::Dynamic, 3> rigid   = momentum_directions(p, motions);
         const double penalty = kn;
         const auto apply = [&](const Eigen::VectorXd &v, Eigen::VectorXd &y) {
           network.apply(v, y);

@@ -87,8 +87,8 @@ namespace swellcheck::dem
     /// if a bond did (the state is then there, the bond not yet broken).
     bool advance_load(double target, NetworkSolver &solver);
     /// Breaks, one at a time and re-solving at the same load, every bond at
-    /// or beyond its yield surface (an avalanche), to its end whatever the
-    /// end condition.
+    /// or beyond its yield surface (an avalanche); a run that ends at its
+    /// first break breaks only the bonds at their surface now, unsolved.
     void break_yielding_bonds(NetworkSolver &solver);
     /// Books the increment from `from` to the current equilibrium: the
     /// swelling's work (trapezoidal rule on dU/dD, as the dynamic run) and

@@ -218,15 +218,46 @@ namespace swellcheck::dem
     // beyond their surface, which the state's evaluation then broke: a
     // 100000-disk sample's run threw on it; that sample's whole avalanche
     // at its first load ran for more than ten minutes.)
+    struct Yielded
+    {
+      std::size_t bond;
+      BondAction  action;
+      double      zeta;
+    };
+    // Breaks `yielded` (recorded in its order, converted from the highest
+    // index down so that a removal moves no bond still to be converted),
+    // lets `settle` give the state's evaluation after it, and books the
+    // energy: released by the breaks (a new contact keeps its bond's
+    // compression, if any: its overlap beyond its reference is d_n), the
+    // rest of the change dissipated.
+    const auto break_bonds = [&](std::vector<Yielded> yielded, const auto &settle) {
+      const Bonds &b = system_.bonds;
+      const double before   = ledger_.elastic_bonds + ledger_.elastic_frictional;
+      double       released = 0.0;
+      const std::size_t first = result_.breaks.size();
+      for (const Yielded &y : yielded)
+        {
+          const BondAction &a = y.action;
+          result_.breaks.push_back({time_, step_, p.id[b.i[y.bond]], p.id[b.j[y.bond]], a.contact_x, a.contact_y,
+                                    0.0, a.f_n, a.f_t, a.moment, y.zeta, surface.dominant(a.f_n, a.f_t, a.moment)});
+          const double kept = a.d_n > 0.0 ? 0.5 * law_.stiffness.normal * a.d_n * a.d_n : 0.0;
+          released += a.energy - kept;
+        }
+      std::sort(yielded.begin(), yielded.end(), [](const Yielded &x, const Yielded &y) { return x.bond > y.bond; });
+      for (const Yielded &y : yielded)
+        convert_broken_bond(system_, y.bond, y.action.d_n);
+      ledger_.released_by_breaking += released;
+      book_breaks_from(first);
+      const ContactEvaluation at_rest = settle();
+      const double after = at_rest.elastic_bond_energy + at_rest.elastic_frictional_energy;
+      ledger_.dissipated_by_damping += before - released - after;
+      ledger_.elastic_bonds      = at_rest.elastic_bond_energy;
+      ledger_.elastic_frictional = at_rest.elastic_frictional_energy;
+      ++step_;
+    };
     if (parameters_.integration.end_condition == EndCondition::first_break)
       {
-        struct AtSurface
-        {
-          std::size_t bond;
-          BondAction  action;
-          double      zeta;
-        };
-        std::vector<AtSurface> at_surface;
+        std::vector<Yielded> at_surface;
         for (std::size_t k = 0; k < system_.bonds.size(); ++k)
           {
             const BondAction a = bond_action_of(system_, k, law_.stiffness);
@@ -235,32 +266,11 @@ namespace swellcheck::dem
               at_surface.push_back({k, a, zeta});
           }
         std::stable_sort(at_surface.begin(), at_surface.end(),
-                         [](const AtSurface &x, const AtSurface &y) { return x.zeta > y.zeta; });
-        const double before   = ledger_.elastic_bonds + ledger_.elastic_frictional;
-        double       released = 0.0;
-        const std::size_t first = result_.breaks.size();
-        const Bonds &b = system_.bonds;
-        for (const AtSurface &x : at_surface)
-          {
-            const BondAction &a = x.action;
-            result_.breaks.push_back({time_, step_, p.id[b.i[x.bond]], p.id[b.j[x.bond]], a.contact_x, a.contact_y,
-                                      0.0, a.f_n, a.f_t, a.moment, x.zeta, surface.dominant(a.f_n, a.f_t, a.moment)});
-            released += a.energy - (a.d_n > 0.0 ? 0.5 * law_.stiffness.normal * a.d_n * a.d_n : 0.0);
-          }
-        // Converted from the highest index down: a removal moves no bond
-        // that is still to be converted.
-        std::sort(at_surface.begin(), at_surface.end(),
-                  [](const AtSurface &x, const AtSurface &y) { return x.bond > y.bond; });
-        for (const AtSurface &x : at_surface)
-          convert_broken_bond(system_, x.bond, x.action.d_n);
-        ledger_.released_by_breaking += released;
-        book_breaks_from(first);
-        refresh_evaluation();
-        const double after = evaluation_.elastic_bond_energy + evaluation_.elastic_frictional_energy;
-        ledger_.dissipated_by_damping += before - released - after;
-        ledger_.elastic_bonds      = evaluation_.elastic_bond_energy;
-        ledger_.elastic_frictional = evaluation_.elastic_frictional_energy;
-        ++step_;
+                         [](const Yielded &x, const Yielded &y) { return x.zeta > y.zeta; });
+        break_bonds(std::move(at_surface), [&] {
+          refresh_evaluation();
+          return evaluation_;
+        });
         return;
       }
     for (;;)
@@ -268,26 +278,8 @@ namespace swellcheck::dem
         const MostLoadedBond most = most_loaded_bond(system_, law_);
         if (!most.found || most.zeta < -zeta_margin)
           return;
-        const Bonds &b = system_.bonds;
-        const BondAction a = bond_action_of(system_, most.bond, law_.stiffness);
-        const std::size_t first = result_.breaks.size();
-        result_.breaks.push_back({time_, step_, p.id[b.i[most.bond]], p.id[b.j[most.bond]], a.contact_x,
-                                  a.contact_y, 0.0, a.f_n, a.f_t, a.moment, most.zeta,
-                                  surface.dominant(a.f_n, a.f_t, a.moment)});
-        // The new contact keeps the bond's compression, if any (its overlap
-        // beyond its reference is d_n).
-        const double kept     = a.d_n > 0.0 ? 0.5 * law_.stiffness.normal * a.d_n * a.d_n : 0.0;
-        const double released = a.energy - kept;
-        const double before   = ledger_.elastic_bonds + ledger_.elastic_frictional;
-        ledger_.released_by_breaking += released;
-        convert_broken_bond(system_, most.bond, a.d_n);
-        book_breaks_from(first);
-        const ContactEvaluation at_rest = solver.equilibrate(system_, grid_);
-        const double after = at_rest.elastic_bond_energy + at_rest.elastic_frictional_energy;
-        ledger_.dissipated_by_damping += before - released - after;
-        ledger_.elastic_bonds      = at_rest.elastic_bond_energy;
-        ledger_.elastic_frictional = at_rest.elastic_frictional_energy;
-        ++step_;
+        break_bonds({{most.bond, bond_action_of(system_, most.bond, law_.stiffness), most.zeta}},
+                    [&] { return solver.equilibrate(system_, grid_); });
       }
   }
 

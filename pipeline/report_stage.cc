@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 
 namespace swellcheck::pipeline
@@ -195,19 +196,32 @@ namespace swellcheck::pipeline
 
     reports::SceneFigures &figures = report.figures;
     const auto    index   = reports::read_snapshot_index(scene_directory);
+    // A snapshot the slider holds (it keeps the final state and the last
+    // before the first break, and the first unless a large sample's budget
+    // spares it) is not read again; another is read into `read`.
+    std::optional<reports::SnapshotPicture> read;
+    const auto picture = [&](const reports::SnapshotEntry &entry) -> const reports::SnapshotPicture & {
+      const reports::LessonRun &slider = report.over_time.back();
+      const std::size_t         row    = std::size_t(&entry - index.data());
+      for (std::size_t k = 0; k < slider.snapshot_numbers.size(); ++k)
+        if (slider.snapshot_numbers[k] == row)
+          return slider.snapshots[k];
+      read = reports::read_snapshot_picture(entry);
+      return *read;
+    };
     {
-      const reports::SnapshotPicture first = reports::read_snapshot_picture(index.front());
+      const reports::SnapshotPicture &first = picture(index.front());
       figures.sample_time         = first.time;
       figures.sample_svg          = reports::sample_picture_svg(first);
     }
     {
-      const reports::SnapshotPicture before = reports::read_snapshot_picture(last_snapshot_before(index, first_break));
+      const reports::SnapshotPicture &before = picture(last_snapshot_before(index, first_break));
       figures.forces_time          = before.time;
       figures.largest_normal_force = reports::largest_normal_force(before);
       figures.forces_svg           = reports::normal_force_picture_svg(before);
     }
     {
-      const reports::SnapshotPicture final_state = reports::read_snapshot_picture(index.back());
+      const reports::SnapshotPicture &final_state = picture(index.back());
       figures.crack_time                = final_state.time;
       figures.crack_svg = reports::crack_picture_svg(final_state, reports::read_broken_bonds(scene_directory));
     }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace swellcheck::reports
 {
@@ -375,10 +376,11 @@ details.question summary { cursor: pointer; font-weight: bold; }
     std::vector<std::size_t> kept(entries.size());
     for (std::size_t k = 0; k < kept.size(); ++k)
       kept[k] = k;
+    std::optional<SnapshotPicture> first; // read for its cost, kept if the page keeps it
     if (element_budget > 0 && !entries.empty())
       {
-        const SnapshotPicture first = read_snapshot_picture(entries.front());
-        const std::size_t cost = std::max<std::size_t>(1, first.disks.size() + first.contacts.size());
+        first = read_snapshot_picture(entries.front());
+        const std::size_t cost = std::max<std::size_t>(1, first->disks.size() + first->contacts.size());
         std::size_t before = 0;
         for (std::size_t k = 0; k < entries.size(); ++k)
           if (run.first_break_time < 0.0 || entries[k].time < run.first_break_time)
@@ -387,7 +389,7 @@ details.question summary { cursor: pointer; font-weight: bold; }
       }
     for (const std::size_t k : kept)
       {
-        run.snapshots.push_back(read_snapshot_picture(entries[k]));
+        run.snapshots.push_back(k == 0 && first ? std::move(*first) : read_snapshot_picture(entries[k]));
         run.snapshot_numbers.push_back(k);
       }
     const rundir::CsvTable index = rundir::CsvTable::read(dir / "dem/snapshots.csv");
